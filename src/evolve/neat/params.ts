@@ -1,0 +1,270 @@
+/**
+ * NEAT hyper-parameters: one table, MultiNEAT's names in camelCase ("Treshold" spelt right).
+ *
+ * Each field is written once, in PARAM_SPECS (meaning in the comment, default, kind and range);
+ * the NeatParams type, the defaults and the validator are all derived from that table, so a new
+ * field cannot be documented in one place and forgotten in another.
+ *
+ * Defaults are the original project's `Experiment::getDefaultParameters()` (original-implementation
+ * §5), not MultiNEAT's library defaults. Where a saved champion population differs (training-time
+ * values such as ActivationAMutationMaxPower 0.0), the code at HEAD is used and the comment says so.
+ *
+ * MultiNEAT fields left out because they do nothing in this batch, non-leaky CPPN setting:
+ * AllowClones (both branches behave alike in Species::Reproduce), time constants and neuron biases
+ * (CompiledCppn ignores them, as MultiNEAT's Activate() does), phased search, delta coding, novelty
+ * search, ES-HyperNEAT and LEO fields, and the uninitialised AllowLoops / NeuronTries.
+ */
+import { ACTIVATION_NAMES, isActivationName } from '../activations.js';
+import type { ActivationName } from '../genome-types.js';
+
+type Spec =
+  | { kind: 'int' | 'real'; def: number; min: number; max: number }
+  | { kind: 'bool'; def: boolean }
+  | { kind: 'activation'; def: ActivationName }
+  | { kind: 'probs'; def: Readonly<Record<ActivationName, number>> };
+
+const BIG = 1e9;
+const int = (def: number, min: number, max = BIG) => ({ kind: 'int', def, min, max }) as const;
+const real = (def: number, min: number, max: number) => ({ kind: 'real', def, min, max }) as const;
+const prob = (def: number) => real(def, 0, 1);
+const bool = (def: boolean) => ({ kind: 'bool', def }) as const;
+const act = (def: ActivationName) => ({ kind: 'activation', def }) as const;
+
+/** The original's default CPPN activation set: SignedSigmoid, SignedGauss, SignedSine, Linear = 1. */
+export const DEFAULT_ACTIVATION_PROBS: Readonly<Record<ActivationName, number>> = probsOf(
+  ['signed_sigmoid', 'signed_gauss', 'signed_sine', 'linear'],
+);
+
+export const PARAM_SPECS = {
+  // --- population and speciation ---
+  /** Genomes per generation. Default 150. Integer >= 2. */
+  populationSize: int(150, 2),
+  /** Adapt compatThreshold each generation to hold the species count in [minSpecies, maxSpecies]. Default true. */
+  dynamicCompatibility: bool(true),
+  /** Lower end of the target species band. Default 10. */
+  minSpecies: int(10, 1),
+  /** Upper end of the target species band. Default 15. */
+  maxSpecies: int(15, 1),
+  /** Starting compatibility threshold (distance units; same species iff distance <= threshold). Default 3.0. */
+  compatThreshold: real(3.0, 0, BIG),
+  /** Step by which the dynamic threshold rises (too many species) or falls (too few). Default 0.3. */
+  compatThresholdModifier: real(0.3, 0, BIG),
+  /** Floor of the dynamic threshold. Default 0.2. */
+  minCompatThreshold: real(0.2, 0, BIG),
+  /** Adjust the threshold every this many generations. Default 1. */
+  compatThreshChangeIntervalGenerations: int(1, 1),
+  /** Keep innovation numbers across generations (false: the database is flushed after every generation). Default false. */
+  innovationsForever: bool(false),
+  /** Give every genome of the initial population one mutation, as MultiNEAT's Population constructor does. Default true. */
+  mutateInitialPopulation: bool(true),
+  // --- species ageing, stagnation ---
+  /** Species younger than this (generations) get youngAgeFitnessBoost. Default 5. */
+  youngAgeThreshold: int(5, 0),
+  /** Fitness multiplier for young species. Default 1.1. Range [0, 100]. */
+  youngAgeFitnessBoost: real(1.1, 0, 100),
+  /** Generations without improvement after which a species gets no offspring (unless it is the best). Default 15. */
+  speciesMaxStagnation: int(15, 0),
+  /** Minimum jump of the best-ever fitness that counts as population progress (reported only). Default 0. */
+  stagnationDelta: real(0, 0, BIG),
+  /** Species older than this (generations) get oldAgePenalty. Default 30. */
+  oldAgeThreshold: int(30, 0),
+  /**
+   * Fitness multiplier for old species. Default 1.1 (the original's value: MultiNEAT multiplies,
+   * so a "penalty" above 1 actually favours old species; kept for fidelity). Range [0, 100].
+   */
+  oldAgePenalty: real(1.1, 0, 100),
+  /** Every killWorstSpeciesEach generations, the worst species older than killWorstAge gets no offspring. Default false. */
+  detectCompetitiveCoevolutionStagnation: bool(false),
+  /** Period of the kill-worst-species rule (generations). Default 15. */
+  killWorstSpeciesEach: int(15, 1),
+  /** Minimum age (generations) of a species the kill-worst-species rule may kill. Default 10. */
+  killWorstAge: int(10, 0),
+  // --- reproduction ---
+  /** Fraction of each species (best first) that may be a parent. Default 0.2. */
+  survivalRate: prob(0.2),
+  /** Probability that a non-elite baby comes from crossover (otherwise a mutated clone). Default 0.7. */
+  crossoverRate: prob(0.7),
+  /** Probability that a crossover baby is also mutated (clones always are). Default 0.25. */
+  overallMutationRate: prob(0.25),
+  /** Probability that the father comes from a random species. Default 0.0001. */
+  interspeciesCrossoverRate: prob(0.0001),
+  /** Probability that matching genes come from a random parent (else their weights are averaged). Default 0.65. */
+  multipointCrossoverRate: prob(0.65),
+  /** Select parents by fitness-proportional roulette instead of tournament. Default false. */
+  rouletteWheelSelection: bool(false),
+  /** Extra contestants in a parent tournament (among the surviving fraction). Default 4. */
+  tournamentSize: int(4, 0, 1000),
+  /** Fraction of each species copied unchanged (the champion always is). MultiNEAT's "Elitism". Default 0.1. */
+  eliteFraction: prob(0.1),
+  // --- structural mutation (one mutation type is drawn by roulette over these weights) ---
+  /** Roulette weight of add-neuron (split a link). Default 0.04. */
+  mutateAddNeuronProb: prob(0.04),
+  /** Allow splitting recurrent links. Default true. */
+  splitRecurrent: bool(true),
+  /** Allow splitting looped (self) recurrent links when splitRecurrent is false. Default true. */
+  splitLoopedRecurrent: bool(true),
+  /** Roulette weight of add-link. Default 0.4. */
+  mutateAddLinkProb: prob(0.4),
+  /** Probability that a non-recurrent new link starts at the bias. Default 0. */
+  mutateAddLinkFromBiasProb: prob(0),
+  /** Roulette weight of remove-link. Default 0.1. */
+  mutateRemLinkProb: prob(0.1),
+  /** Roulette weight of remove-simple-neuron (a hidden neuron with one in- and one out-link). Default 0.1. */
+  mutateRemSimpleNeuronProb: prob(0.1),
+  /** Attempts to find an unconnected neuron pair before add-link gives up. Default 32. */
+  linkTries: int(32, 1, 100000),
+  /** Probability that a new link is recurrent (backward in splitY). Default 0.5. */
+  recurrentProb: prob(0.5),
+  /** Probability that a recurrent new link is a self-loop. Default 0.25. */
+  recurrentLoopProb: prob(0.25),
+  // --- weights ---
+  /** Roulette weight of weight mutation. Default 0.8. */
+  mutateWeightsProb: prob(0.8),
+  /** Probability that a weight mutation is severe (many replacements). Default 0.5. */
+  mutateWeightsSevereProb: prob(0.5),
+  /** Per-link probability of being touched by a non-severe weight mutation. Default 0.96. */
+  weightMutationRate: prob(0.96),
+  /** Perturbation amplitude: w += U(-1,1) * this. Default 0.5. */
+  weightMutationMaxPower: real(0.5, 0, BIG),
+  /** Replacement amplitude: w = U(-1,1) * this (also new links' weights). Default 1.0. */
+  weightReplacementMaxPower: real(1.0, 0, BIG),
+  /** CPPN weights are clamped to [-maxWeight, maxWeight]; seed weights are uniform in it. Default 3.0. */
+  maxWeight: real(3.0, 0, BIG),
+  // --- neuron parameters ---
+  /** Roulette weight of the slope (A) mutation. Default 0.1. */
+  mutateActivationAProb: prob(0.1),
+  /** A += U(-1,1) * this for every non-input neuron. Default 0.2 (the saved champions' runs used 0.0). */
+  activationAMutationMaxPower: real(0.2, 0, BIG),
+  /** Lower bound of A; new hidden neurons draw A uniform in [min, max]; seed outputs get (min+max)/2. Default 1. */
+  minActivationA: real(1, -BIG, BIG),
+  /** Upper bound of A. Default 6 (so seed outputs start at A = 3.5). */
+  maxActivationA: real(6, -BIG, BIG),
+  /** Roulette weight of the shift (B) mutation. Default 0. */
+  mutateActivationBProb: prob(0),
+  /** B += U(-1,1) * this. Default 0. */
+  activationBMutationMaxPower: real(0, 0, BIG),
+  /** Lower bound of B. Default 0. */
+  minActivationB: real(0, -BIG, BIG),
+  /** Upper bound of B. Default 0. */
+  maxActivationB: real(0, -BIG, BIG),
+  /** Roulette weight of changing one non-input neuron's activation function. Default 0.15. */
+  mutateNeuronActivationTypeProb: prob(0.15),
+  /** Relative weights of the activations a new or mutated neuron may get (MultiNEAT ActivationFunction_*_Prob). */
+  activationProbs: { kind: 'probs', def: DEFAULT_ACTIVATION_PROBS },
+  // --- compatibility distance coefficients ---
+  /** Weight of the disjoint-gene count. Default 1. */
+  disjointCoeff: real(1, 0, BIG),
+  /** Weight of the excess-gene count. Default 1. */
+  excessCoeff: real(1, 0, BIG),
+  /** Weight of the mean |weight difference| of matching links. Default 1. */
+  weightDiffCoeff: real(1, 0, BIG),
+  /** Weight of the mean |A difference| of matching neurons. Default 0. */
+  activationADiffCoeff: real(0, 0, BIG),
+  /** Weight of the mean |B difference| of matching neurons. Default 0. */
+  activationBDiffCoeff: real(0, 0, BIG),
+  /** Weight of the fraction of matching neurons whose activation differs. Default 1. */
+  activationFunctionDiffCoeff: real(1, 0, BIG),
+  // --- seed CPPN: MultiNEAT Genome(0, cppnInputs, 0, cppnOutputs, false, output, hidden, 0) ---
+  /** CPPN inputs including the bias (last): x1,y1,z1,x2,y2,z2,bias. Default 7. */
+  cppnInputs: int(7, 2, 1000),
+  /** CPPN outputs: [0] link expression, [1] weight. Default 2. */
+  cppnOutputs: int(2, 1, 1000),
+  /** Seed output activation. Default signed_sine. */
+  seedOutputActivation: act('signed_sine'),
+  /** Seed hidden activation (unused by seed type 0, which has no hidden neurons; kept for fidelity). Default signed_gauss. */
+  seedHiddenActivation: act('signed_gauss'),
+} satisfies Record<string, Spec>;
+
+type SpecValue<S> = S extends { kind: 'bool' } ? boolean
+  : S extends { kind: 'activation' } ? ActivationName
+  : S extends { kind: 'probs' } ? Record<ActivationName, number>
+  : number;
+
+/** Every NEAT hyper-parameter; see PARAM_SPECS for each field's meaning, default and range. */
+export type NeatParams = { [K in keyof typeof PARAM_SPECS]: SpecValue<(typeof PARAM_SPECS)[K]> };
+
+const SPEC_ENTRIES = Object.entries(PARAM_SPECS) as [keyof NeatParams, Spec][];
+
+export const DEFAULT_NEAT_PARAMS: Readonly<NeatParams> = freeze(
+  Object.fromEntries(SPEC_ENTRIES.map(([k, s]) => [k, s.kind === 'probs' ? { ...s.def } : s.def])) as NeatParams,
+);
+
+/** Walking08: the defaults with 8 CPPN activations enabled. */
+export const WALKING_PRESET: Readonly<NeatParams> = freeze({
+  ...DEFAULT_NEAT_PARAMS,
+  activationProbs: probsOf(['signed_sigmoid', 'tanh', 'tanh_cubic', 'signed_step', 'signed_gauss', 'abs', 'signed_sine', 'linear']),
+});
+
+/** Standing0304 (same as Standing0102): default activations, these overrides. */
+export const STANDING_PRESET: Readonly<NeatParams> = freeze({
+  ...DEFAULT_NEAT_PARAMS,
+  activationProbs: { ...DEFAULT_ACTIVATION_PROBS },
+  survivalRate: 0.25,
+  multipointCrossoverRate: 0.75,
+  eliteFraction: 0.2,
+  mutateAddNeuronProb: 0.03,
+  mutateAddLinkProb: 0.2,
+  maxWeight: 4.0,
+  activationFunctionDiffCoeff: 0.0,
+  compatThreshold: 2.0,
+});
+
+/** Defaults (or `base`) with `overrides`, validated; throws listing every error. */
+export function makeNeatParams(overrides: Partial<NeatParams> = {}, base: Readonly<NeatParams> = DEFAULT_NEAT_PARAMS): NeatParams {
+  const merged = { ...base, ...overrides, activationProbs: { ...(overrides.activationProbs ?? base.activationProbs) } };
+  const v = validateNeatParams(merged);
+  if (!v.ok) throw new RangeError(`invalid NEAT parameters:\n  ${v.errors.join('\n  ')}`);
+  return merged;
+}
+
+/** Checks a candidate NeatParams; lists ALL problems (unknown/missing keys, types, ranges, cross-field rules). */
+export function validateNeatParams(obj: unknown): { ok: boolean; errors: string[] } {
+  const errors: string[] = [];
+  if (typeof obj !== 'object' || obj === null || Array.isArray(obj)) return { ok: false, errors: ['parameters must be an object'] };
+  const o = obj as Record<string, unknown>;
+  for (const k of Object.keys(o)) if (!(k in PARAM_SPECS)) errors.push(`${k}: unknown parameter`);
+  for (const [k, s] of SPEC_ENTRIES) {
+    const v = o[k];
+    if (v === undefined) { errors.push(`${k}: missing`); continue; }
+    if (s.kind === 'bool') { if (typeof v !== 'boolean') errors.push(`${k}: expected boolean, got ${typeof v}`); }
+    else if (s.kind === 'activation') { if (!isActivationName(v)) errors.push(`${k}: unknown activation ${JSON.stringify(v)}`); }
+    else if (s.kind === 'probs') errors.push(...checkProbs(k, v));
+    else if (typeof v !== 'number' || !Number.isFinite(v)) errors.push(`${k}: expected a finite number, got ${JSON.stringify(v)}`);
+    else if (s.kind === 'int' && !Number.isInteger(v)) errors.push(`${k}: expected an integer, got ${v}`);
+    else if (v < s.min || v > s.max) errors.push(`${k}: ${v} out of range [${s.min}, ${s.max}]`);
+  }
+  const num = (k: string): number | undefined => (typeof o[k] === 'number' ? (o[k] as number) : undefined);
+  const order = (lo: string, hi: string): void => {
+    const a = num(lo); const b = num(hi);
+    if (a !== undefined && b !== undefined && a > b) errors.push(`${lo} (${a}) must be <= ${hi} (${b})`);
+  };
+  order('minSpecies', 'maxSpecies');
+  order('minActivationA', 'maxActivationA');
+  order('minActivationB', 'maxActivationB');
+  order('minSpecies', 'populationSize');
+  return { ok: errors.length === 0, errors };
+}
+
+function checkProbs(key: string, v: unknown): string[] {
+  if (typeof v !== 'object' || v === null || Array.isArray(v)) return [`${key}: expected an object of activation weights`];
+  const errs: string[] = [];
+  const rec = v as Record<string, unknown>;
+  for (const name of Object.keys(rec)) if (!isActivationName(name)) errs.push(`${key}.${name}: unknown activation`);
+  let total = 0;
+  for (const name of ACTIVATION_NAMES) {
+    const p = rec[name];
+    if (typeof p !== 'number' || !Number.isFinite(p) || p < 0) errs.push(`${key}.${name}: expected a number >= 0, got ${JSON.stringify(p)}`);
+    else total += p;
+  }
+  if (errs.length === 0 && total <= 0) errs.push(`${key}: at least one activation needs a weight > 0`);
+  return errs;
+}
+
+function probsOf(enabled: readonly ActivationName[]): Record<ActivationName, number> {
+  return Object.fromEntries(ACTIVATION_NAMES.map((n) => [n, enabled.includes(n) ? 1 : 0])) as Record<ActivationName, number>;
+}
+
+function freeze<T extends NeatParams>(p: T): Readonly<T> {
+  Object.freeze(p.activationProbs);
+  return Object.freeze(p);
+}

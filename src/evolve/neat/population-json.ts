@@ -1,0 +1,90 @@
+/**
+ * The population checkpoint format: everything a resumed run needs to continue bit-for-bit
+ * (parameters, the dynamic threshold, genomes and their ids, species with their ages and
+ * representatives, the innovation database, the rng's four state words, counters, best-ever).
+ *
+ * Versioned: a newer version is rejected with a clear message rather than misread. The shape is
+ * checked here, once, so Population itself can trust its state.
+ */
+import type { CppnGenome } from '../genome-types.js';
+import type { InnovationDbJson } from './innovation.js';
+import { freezeGenome, genomeProblems } from './genome-ops.js';
+import { type NeatParams, validateNeatParams } from './params.js';
+import type { Species } from './species.js';
+
+export const POPULATION_FORMAT = 'arachne-neat-population';
+export const POPULATION_VERSION = 1;
+
+/** Population's mutable state (the rng and innovation db live beside it). */
+export interface PopulationState {
+  params: NeatParams;
+  compatThreshold: number;
+  generation: number;
+  genomes: CppnGenome[];
+  ids: number[];
+  species: Species[];
+  nextGenomeId: number;
+  nextSpeciesId: number;
+  bestEver: { genome: CppnGenome; fitness: number; genomeId: number; generation: number } | null;
+  bestSpeciesId: number | null;
+  gensSinceBestFitnessLastChanged: number;
+}
+
+export interface PopulationJson extends PopulationState {
+  format: typeof POPULATION_FORMAT;
+  version: typeof POPULATION_VERSION;
+  rng: [number, number, number, number];
+  innovations: InnovationDbJson;
+}
+
+/** Checks a parsed checkpoint; throws one error listing every problem found. */
+export function parsePopulationJson(json: PopulationJson): {
+  state: PopulationState; rng: number[]; innovations: InnovationDbJson;
+} {
+  if (typeof json !== 'object' || json === null) throw new Error('population checkpoint: not an object');
+  if (json.format !== POPULATION_FORMAT) throw new Error(`population checkpoint: format is ${JSON.stringify(json.format)}, expected "${POPULATION_FORMAT}"`);
+  if (typeof json.version !== 'number' || json.version > POPULATION_VERSION) {
+    throw new Error(`population checkpoint: version ${json.version} is newer than this build reads (${POPULATION_VERSION}); update Arachne`);
+  }
+  const errors: string[] = [];
+  const v = validateNeatParams(json.params);
+  if (!v.ok) errors.push(...v.errors.map((e) => `params.${e}`));
+  const isInt = (x: unknown): boolean => Number.isInteger(x) && (x as number) >= 0;
+  for (const k of ['generation', 'nextGenomeId', 'nextSpeciesId', 'gensSinceBestFitnessLastChanged'] as const) {
+    if (!isInt(json[k])) errors.push(`${k}: expected a non-negative integer`);
+  }
+  if (typeof json.compatThreshold !== 'number' || !Number.isFinite(json.compatThreshold)) errors.push('compatThreshold: expected a number');
+  const genomes = Array.isArray(json.genomes) ? json.genomes : [];
+  if (!Array.isArray(json.genomes) || genomes.length === 0) errors.push('genomes: expected a non-empty array');
+  genomes.forEach((g, i) => errors.push(...checkGenome(`genomes[${i}]`, g)));
+  if (!Array.isArray(json.ids) || json.ids.length !== genomes.length || !json.ids.every(isInt)) errors.push('ids: expected one integer id per genome');
+  const seen = new Set<number>();
+  if (!Array.isArray(json.species)) errors.push('species: expected an array');
+  else json.species.forEach((sp, k) => {
+    if (!isInt(sp?.id) || !isInt(sp.age) || !isInt(sp.gensNoImprovement) || typeof sp.bestFitness !== 'number' || typeof sp.isBest !== 'boolean') {
+      errors.push(`species[${k}]: bad fields`);
+      return;
+    }
+    errors.push(...checkGenome(`species[${k}].representative`, sp.representative));
+    if (!Array.isArray(sp.members) || sp.members.length === 0) errors.push(`species[${k}].members: expected a non-empty array`);
+    else for (const m of sp.members) {
+      if (!isInt(m) || m >= genomes.length || seen.has(m)) errors.push(`species[${k}].members: bad or repeated index ${m}`);
+      seen.add(m);
+    }
+  });
+  if (seen.size !== genomes.length) errors.push('species: every genome must belong to exactly one species');
+  if (json.bestEver !== null) {
+    if (typeof json.bestEver?.fitness !== 'number') errors.push('bestEver: expected null or {genome, fitness, genomeId, generation}');
+    else errors.push(...checkGenome('bestEver.genome', json.bestEver.genome));
+  }
+  if (!Array.isArray(json.rng) || json.rng.length !== 4) errors.push('rng: expected four uint32 words');
+  if (errors.length > 0) throw new Error(`population checkpoint is invalid:\n  ${errors.join('\n  ')}`);
+  const { format: _f, version: _v, rng, innovations, ...rest } = structuredClone(json);
+  return { state: { ...rest, genomes: rest.genomes.map(freezeGenome) }, rng, innovations };
+}
+
+function checkGenome(where: string, g: unknown): string[] {
+  const gg = g as CppnGenome;
+  if (typeof g !== 'object' || g === null || !Array.isArray(gg.nodes) || !Array.isArray(gg.connections)) return [`${where}: expected {nodes, connections}`];
+  return genomeProblems(gg).map((e) => `${where}: ${e}`);
+}

@@ -1,0 +1,209 @@
+/**
+ * The NEAT population, ask/tell style (evosax): `ask()` gives the current generation's CPPNs,
+ * `tell(fitness)` (maximised, finite, >= 0) scores them and breeds the next generation.
+ *
+ * tell() reads like MultiNEAT's Population::Epoch: sort each species, update ages and stagnation,
+ * mark the best species, share fitness, allocate offspring, adapt the compatibility threshold,
+ * breed every species, speciate the babies against last generation's representatives, drop empty
+ * species, pick new representatives, flush the innovation database.
+ *
+ * Everything random comes from one Rng owned by the population, so a run is fixed by its seed, and
+ * toJSON() captures the whole state (rng words included): a run resumed from a checkpoint continues
+ * exactly as if it had never stopped.
+ */
+import type { CppnGenome } from '../genome-types.js';
+import { Rng } from '../../core/rng.js';
+import { cloneGenome, freezeGenome, randomizeWeights, seedGenome } from './genome-ops.js';
+import { InnovationDb } from './innovation.js';
+import { mutateGenome } from './mutate.js';
+import { type NeatParams, validateNeatParams } from './params.js';
+import { breedSpecies } from './reproduce.js';
+import { type Species, type SpeciesReport, adjustedFitness, allocateOffspring, assignSpecies, isStagnant, nextThreshold } from './species.js';
+import { type PopulationJson, type PopulationState, parsePopulationJson } from './population-json.js';
+
+export interface GenerationStats {
+  /** The generation just evaluated (0 = the initial population). */
+  generation: number;
+  bestFitness: number;
+  meanFitness: number;
+  /** Index (in ask() order) and genome id of this generation's best. */
+  bestIndex: number;
+  bestGenomeId: number;
+  bestEverFitness: number;
+  /** Species of the evaluated generation, fittest first. */
+  species: SpeciesReport[];
+  speciesCount: number;
+  /** Threshold used to speciate the new generation. */
+  compatThreshold: number;
+  /** Species of the newly bred generation. */
+  nextSpeciesCount: number;
+  meanNodes: number;
+  meanConnections: number;
+}
+
+export interface BestGenome {
+  genome: CppnGenome;
+  fitness: number;
+  genomeId: number;
+  generation: number;
+}
+
+export class Population {
+  private constructor(private readonly s: PopulationState, private readonly rng: Rng, private readonly db: InnovationDb) {}
+
+  /** The initial population: seed clones with weights uniform in +-maxWeight, each mutated once. */
+  static create(params: Readonly<NeatParams>, rng: Rng): Population {
+    const v = validateNeatParams(params);
+    if (!v.ok) throw new RangeError(`invalid NEAT parameters:\n  ${v.errors.join('\n  ')}`);
+    const p = structuredClone(params) as NeatParams;
+    const seed = seedGenome(p);
+    const db = InnovationDb.forSeed(seed);
+    const genomes: CppnGenome[] = [];
+    for (let i = 0; i < p.populationSize; i++) {
+      const g = cloneGenome(seed);
+      randomizeWeights(g, p.maxWeight, rng);
+      if (p.mutateInitialPopulation) mutateGenome(g, p, db, rng);
+      genomes.push(g);
+    }
+    db.flush(); // the initial population is one innovation period of its own
+    const state: PopulationState = {
+      params: p, compatThreshold: p.compatThreshold, generation: 0,
+      genomes: [], ids: [], species: [], nextGenomeId: 0, nextSpeciesId: 1,
+      bestEver: null, bestSpeciesId: null, gensSinceBestFitnessLastChanged: 0,
+    };
+    const pop = new Population(state, rng, db);
+    pop.install(genomes, []);
+    return pop;
+  }
+
+  static fromJSON(json: PopulationJson): Population {
+    const { state, rng, innovations } = parsePopulationJson(json);
+    return new Population(state, Rng.fromState(rng), InnovationDb.fromJSON(innovations));
+  }
+
+  toJSON(): PopulationJson {
+    return structuredClone({
+      format: 'arachne-neat-population' as const, version: 1 as const, ...this.s,
+      rng: this.rng.state(), innovations: this.db.toJSON(),
+    });
+  }
+
+  /** Index of the generation that ask() returns (0 = initial). */
+  get generation(): number { return this.s.generation; }
+
+  get params(): Readonly<NeatParams> { return this.s.params; }
+
+  /** The current threshold (it changes when dynamicCompatibility is on). */
+  get compatThreshold(): number { return this.s.compatThreshold; }
+
+  /** The current generation's CPPNs; the index is the genome index tell() expects. Frozen. */
+  ask(): readonly CppnGenome[] { return this.s.genomes; }
+
+  /** Stable ids of the current genomes, parallel to ask(). */
+  genomeIds(): readonly number[] { return this.s.ids; }
+
+  /** Best genome ever told, or null before the first tell(). */
+  best(): BestGenome | null { return this.s.bestEver ? structuredClone(this.s.bestEver) : null; }
+
+  /** Species of the current (not yet evaluated) generation. */
+  speciesSummary(): Array<{ id: number; size: number; age: number; gensNoImprovement: number; bestFitness: number; members: number[] }> {
+    return this.s.species.map((sp) => ({
+      id: sp.id, size: sp.members.length, age: sp.age, gensNoImprovement: sp.gensNoImprovement,
+      bestFitness: sp.bestFitness, members: [...sp.members],
+    }));
+  }
+
+  /** Score the current generation (one finite fitness >= 0 per genome, maximised) and breed the next. */
+  tell(fitness: readonly number[]): GenerationStats {
+    const s = this.s;
+    const p = s.params;
+    if (fitness.length !== s.genomes.length) throw new RangeError(`tell: expected ${s.genomes.length} fitness values, got ${fitness.length}`);
+    fitness.forEach((f, i) => {
+      if (typeof f !== 'number' || !Number.isFinite(f) || f < 0) throw new RangeError(`tell: fitness[${i}] = ${f}; must be finite and >= 0`);
+    });
+    const f = [...fitness];
+    const gen = s.generation;
+    // Rank members and species; update ages and stagnation counters.
+    for (const sp of s.species) {
+      sp.members.sort((a, b) => f[b] - f[a] || a - b);
+      sp.age++;
+      const best = f[sp.members[0]];
+      if (best > sp.bestFitness) { sp.bestFitness = best; sp.gensNoImprovement = 0; } else sp.gensNoImprovement++;
+    }
+    s.species.sort((a, b) => b.bestFitness - a.bestFitness);
+    this.markBestSpecies();
+    const bestIndex = f.reduce((bi, x, i) => (x > f[bi] ? i : bi), 0);
+    const prevBest = s.bestEver?.fitness ?? -Infinity;
+    s.gensSinceBestFitnessLastChanged++;
+    if (f[bestIndex] > prevBest) {
+      if (!s.bestEver || f[bestIndex] - prevBest >= p.stagnationDelta) s.gensSinceBestFitnessLastChanged = 0;
+      s.bestEver = { genome: cloneGenome(s.genomes[bestIndex]), fitness: f[bestIndex], genomeId: s.ids[bestIndex], generation: gen };
+    }
+    // Fitness sharing and offspring allocation.
+    const killed = this.competitiveCoevolutionVictim(gen);
+    const shares = s.species.map((sp) => (sp.id === killed ? 0 : adjustedFitness(sp, f, p).reduce((a, b) => a + b, 0)));
+    const offspring = allocateOffspring(shares, p.populationSize);
+    const reports: SpeciesReport[] = s.species.map((sp, k) => ({
+      id: sp.id, size: sp.members.length, age: sp.age, gensNoImprovement: sp.gensNoImprovement, bestFitness: sp.bestFitness,
+      generationBest: f[sp.members[0]], meanFitness: sp.members.reduce((a, i) => a + f[i], 0) / sp.members.length,
+      offspring: offspring[k], stagnant: isStagnant(sp, p) || sp.id === killed, isBest: sp.isBest,
+    }));
+    const speciesCount = s.species.length;
+    s.compatThreshold = nextThreshold(s.compatThreshold, speciesCount, gen, p);
+    // Breed every species, then speciate the babies against the old representatives.
+    const evaluated = { genomes: s.genomes, ids: s.ids, fitness: f, species: s.species };
+    const babies: CppnGenome[] = [];
+    s.species.forEach((sp, k) => { if (offspring[k] > 0) babies.push(...breedSpecies(sp, offspring[k], evaluated, p, this.db, this.rng)); });
+    const carried = s.species.map((sp) => ({ ...sp, members: [] }));
+    const stats: GenerationStats = {
+      generation: gen, bestFitness: f[bestIndex], meanFitness: f.reduce((a, b) => a + b, 0) / f.length,
+      bestIndex, bestGenomeId: s.ids[bestIndex], bestEverFitness: s.bestEver!.fitness,
+      species: reports, speciesCount, compatThreshold: s.compatThreshold, nextSpeciesCount: 0,
+      meanNodes: mean(s.genomes.map((g) => g.nodes.length)), meanConnections: mean(s.genomes.map((g) => g.connections.length)),
+    };
+    this.install(babies, carried);
+    s.generation++;
+    if (!p.innovationsForever) this.db.flush();
+    stats.nextSpeciesCount = s.species.length;
+    return stats;
+  }
+
+  /** Make `genomes` the current generation, speciated into `species` (old representatives kept). */
+  private install(genomes: CppnGenome[], species: Species[]): void {
+    const s = this.s;
+    s.genomes = genomes.map(freezeGenome);
+    s.ids = genomes.map(() => s.nextGenomeId++);
+    for (let i = 0; i < genomes.length; i++) {
+      s.nextSpeciesId = assignSpecies(species, s.genomes[i], i, s.compatThreshold, s.params, s.nextSpeciesId);
+    }
+    s.species = species.filter((sp) => sp.members.length > 0);
+    for (const sp of s.species) sp.representative = s.genomes[sp.members[0]];
+  }
+
+  /**
+   * Mark the species with the highest best fitness (MultiNEAT UpdateSpecies). If the mark moves,
+   * the previous holder's age is reset, so it is not killed off the moment it loses the mark.
+   */
+  private markBestSpecies(): void {
+    const s = this.s;
+    const top = s.species[0]; // sorted by bestFitness, stable
+    if (s.bestSpeciesId !== null && s.bestSpeciesId !== top.id) {
+      const old = s.species.find((sp) => sp.id === s.bestSpeciesId);
+      if (old) old.age = 0;
+    }
+    for (const sp of s.species) sp.isBest = sp === top;
+    s.bestSpeciesId = top.id;
+  }
+
+  /** With detectCompetitiveCoevolutionStagnation: every killWorstSpeciesEach generations, the worst old species. */
+  private competitiveCoevolutionVictim(gen: number): number | null {
+    const p = this.s.params;
+    if (!p.detectCompetitiveCoevolutionStagnation || gen === 0 || gen % p.killWorstSpeciesEach !== 0) return null;
+    const old = this.s.species.filter((sp) => sp.age > p.killWorstAge && !sp.isBest);
+    return old.length > 0 ? old[old.length - 1].id : null;
+  }
+}
+
+function mean(xs: number[]): number {
+  return xs.reduce((a, b) => a + b, 0) / xs.length;
+}
