@@ -1,0 +1,95 @@
+/**
+ * A CPPN compiled to typed arrays, evaluated the way MultiNEAT evaluates it:
+ * Flush() (all activations 0), set the inputs, then `passes` synchronous
+ * Activate() calls: every connection's signal uses the activations of the
+ * previous pass; sums are gathered per target; every non-input node then gets
+ * y = f(sum). Node biases are not added (MultiNEAT's Activate() ignores them).
+ *
+ * Depth matters: the original walking champion has a 9-hop path, longer than
+ * the 8 passes, so a topological (depth-first) evaluation gives other outputs.
+ */
+import { ACTIVATION_CODE, activate } from './activations.js';
+import type { CppnGenome } from './genome-types.js';
+
+/** MultiNEAT's `dp = 8` in Genome::BuildHyperNEATPhenotype. */
+export const CPPN_PASSES = 8;
+
+export class CompiledCppn {
+  readonly inputCount: number;
+  readonly outputCount: number;
+  private readonly nodeCount: number;
+  private readonly isInput: Uint8Array;
+  private readonly actCode: Int32Array;
+  private readonly slope: Float64Array;
+  private readonly shift: Float64Array;
+  private readonly connFrom: Int32Array;
+  private readonly connTo: Int32Array;
+  private readonly connWeight: Float64Array;
+  private readonly inputSlots: Int32Array;
+  private readonly outputSlots: Int32Array;
+  // Re-usable working arrays: a decode runs 18,816 queries, so nothing is allocated per query.
+  private readonly act: Float64Array;
+  private readonly sum: Float64Array;
+
+  constructor(genome: CppnGenome, readonly passes = CPPN_PASSES) {
+    const index = new Map<number, number>();
+    genome.nodes.forEach((n, i) => {
+      if (index.has(n.id)) throw new Error(`CPPN has duplicate node id ${n.id}`);
+      index.set(n.id, i);
+    });
+    this.nodeCount = genome.nodes.length;
+    this.isInput = new Uint8Array(this.nodeCount);
+    this.actCode = new Int32Array(this.nodeCount);
+    this.slope = new Float64Array(this.nodeCount);
+    this.shift = new Float64Array(this.nodeCount);
+    const inputs: number[] = [];
+    const outputs: number[] = [];
+    genome.nodes.forEach((n, i) => {
+      const code = ACTIVATION_CODE[n.activation];
+      if (code === undefined) throw new Error(`CPPN node ${n.id} has unknown activation ${String(n.activation)}`);
+      this.actCode[i] = code;
+      this.slope[i] = n.slope;
+      this.shift[i] = n.shift;
+      if (n.kind === 'input' || n.kind === 'bias') {
+        this.isInput[i] = 1;
+        inputs.push(i);
+      } else if (n.kind === 'output') outputs.push(i);
+    });
+    // MultiNEAT orders its inputs with the bias last; node order in the genome decides.
+    this.inputSlots = Int32Array.from(inputs);
+    this.outputSlots = Int32Array.from(outputs);
+    this.inputCount = inputs.length;
+    this.outputCount = outputs.length;
+    const conns = genome.connections.filter((c) => c.enabled);
+    this.connFrom = new Int32Array(conns.length);
+    this.connTo = new Int32Array(conns.length);
+    this.connWeight = new Float64Array(conns.length);
+    conns.forEach((c, k) => {
+      const f = index.get(c.from);
+      const t = index.get(c.to);
+      if (f === undefined || t === undefined) throw new Error(`CPPN connection ${c.innovation} refers to a missing node`);
+      this.connFrom[k] = f;
+      this.connTo[k] = t;
+      this.connWeight[k] = c.weight;
+    });
+    this.act = new Float64Array(this.nodeCount);
+    this.sum = new Float64Array(this.nodeCount);
+  }
+
+  /** One query: flush, inputs, `passes` synchronous activations, outputs into `out`. */
+  query(inputs: ArrayLike<number>, out: Float64Array | number[]): void {
+    const { act, sum, connFrom, connTo, connWeight, isInput, actCode, slope, shift } = this;
+    act.fill(0);
+    for (let i = 0; i < this.inputCount; i++) act[this.inputSlots[i]] = inputs[i];
+    const nc = connFrom.length;
+    const nn = this.nodeCount;
+    for (let p = 0; p < this.passes; p++) {
+      sum.fill(0);
+      for (let k = 0; k < nc; k++) sum[connTo[k]] += act[connFrom[k]] * connWeight[k];
+      for (let i = 0; i < nn; i++) {
+        if (isInput[i] === 0) act[i] = activate(actCode[i], sum[i], slope[i], shift[i]);
+      }
+    }
+    for (let o = 0; o < this.outputCount; o++) out[o] = act[this.outputSlots[o]];
+  }
+}

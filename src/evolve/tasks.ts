@@ -1,0 +1,146 @@
+/**
+ * Tasks: what a controller is rewarded for. Each task watches the episode tick
+ * by tick (after physics) and turns what it saw into a Fitness at the end.
+ *
+ * Walk. The paper names the exploit: throwing itself forward from the start
+ * pose wins 4-5 units, then dominates. So progress is counted per 1 s window
+ * and each window's credit is capped (WALK_WINDOW_CAP units), and the episode
+ * stops at a fall: only sustained walking adds up. Lateral drift is subtracted.
+ *
+ * Stand. Rewarded for surviving (lifespan), staying where it started (drift of
+ * the sternum), keeping still (path length of the sternum) and balanced
+ * (sternum up-axis against world up) at standing height.
+ *
+ * Turn left / right. Heading change in the commanded direction per window
+ * (capped the same way), while upright; translation is not penalised.
+ */
+import type { Fitness } from './fitness.js';
+import { makeFitness } from './fitness.js';
+
+export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
+export type TaskName = (typeof TASKS)[number];
+
+export function isTaskName(s: unknown): s is TaskName {
+  return typeof s === 'string' && (TASKS as readonly string[]).includes(s);
+}
+
+/** Units of forward credit a 1 s window can earn at most (a lunge cannot earn more than this once). */
+export const WALK_WINDOW_CAP = 3;
+/** Radians of heading credit a 1 s window can earn at most. */
+export const TURN_WINDOW_CAP = 1.5;
+
+/** What a task sees each control tick. */
+export interface TickView {
+  /** Sternum centre of mass (engine frame: +x left, +y up, +z forward). */
+  x: number; y: number; z: number;
+  /** Sternum velocity. */
+  vx: number; vy: number; vz: number;
+  /** Sternum heading (yaw, rad) and its local up axis' world y component (1 = level). */
+  heading: number;
+  upright: number;
+}
+
+export interface TaskTracker {
+  /** Called once per control tick after physics. */
+  tick(v: TickView): void;
+  /** Fitness at the end; `alive` seconds survived of `seconds` scheduled. */
+  finish(alive: number, seconds: number): Fitness;
+}
+
+export function createTracker(task: TaskName, hz: number): TaskTracker {
+  switch (task) {
+    case 'walk': return new WalkTracker(hz);
+    case 'stand': return new StandTracker(hz);
+    case 'turn_left': return new TurnTracker(hz, +1);
+    case 'turn_right': return new TurnTracker(hz, -1);
+  }
+}
+
+class WalkTracker implements TaskTracker {
+  private ticks = 0;
+  private x0 = NaN; private z0 = NaN;
+  private windowStart = NaN;
+  private credit = 0;
+  private lastZ = 0; private lastX = 0;
+  private maxLateral = 0;
+  constructor(private readonly hz: number) {}
+  tick(v: TickView): void {
+    if (this.ticks === 0) { this.x0 = v.x; this.z0 = v.z; this.windowStart = v.z; }
+    this.ticks++;
+    this.lastZ = v.z; this.lastX = v.x;
+    this.maxLateral = Math.max(this.maxLateral, Math.abs(v.x - this.x0));
+    if (this.ticks % this.hz === 0) this.closeWindow();
+  }
+  private closeWindow(): void {
+    this.credit += Math.max(-WALK_WINDOW_CAP, Math.min(WALK_WINDOW_CAP, this.lastZ - this.windowStart));
+    this.windowStart = this.lastZ;
+  }
+  finish(alive: number, seconds: number): Fitness {
+    if (this.ticks === 0) return makeFitness(0, { distance: 0, progress: 0, lateral: 0, lifespan: 0 });
+    if (this.ticks % this.hz !== 0) this.closeWindow();
+    const distance = this.lastZ - this.z0;
+    const value = Math.max(0, this.credit - this.maxLateral);
+    return makeFitness(value, { distance, progress: this.credit, lateral: this.maxLateral, lifespan: alive, scheduled: seconds });
+  }
+}
+
+class StandTracker implements TaskTracker {
+  private ticks = 0;
+  private x0 = 0; private z0 = 0; private y0 = 0;
+  private path = 0;
+  private px = 0; private py = 0; private pz = 0;
+  private uprightSum = 0;
+  private heightSum = 0;
+  private drift = 0;
+  constructor(private readonly hz: number) {}
+  tick(v: TickView): void {
+    if (this.ticks === 0) { this.x0 = v.x; this.y0 = v.y; this.z0 = v.z; this.px = v.x; this.py = v.y; this.pz = v.z; }
+    this.ticks++;
+    this.path += Math.hypot(v.x - this.px, v.y - this.py, v.z - this.pz);
+    this.px = v.x; this.py = v.y; this.pz = v.z;
+    this.uprightSum += Math.max(0, v.upright);
+    this.heightSum += Math.min(1, Math.max(0, v.y / Math.max(this.y0, 1e-6)));
+    this.drift = Math.hypot(v.x - this.x0, v.z - this.z0);
+  }
+  finish(alive: number, seconds: number): Fitness {
+    if (this.ticks === 0) return makeFitness(0, { lifespan: 0, drift: 0, path: 0, upright: 0, height: 0 });
+    const upright = this.uprightSum / this.ticks;
+    const height = this.heightSum / this.ticks;
+    const stillness = 1 / (1 + this.drift + 0.5 * this.path);
+    const value = alive * stillness * upright * height;
+    return makeFitness(value, { lifespan: alive, drift: this.drift, path: this.path, upright, height, stillness, scheduled: seconds });
+  }
+}
+
+class TurnTracker implements TaskTracker {
+  private ticks = 0;
+  private lastHeading = 0;
+  private turned = 0; // unwrapped heading change, signed by direction
+  private windowStart = 0;
+  private credit = 0;
+  private uprightSum = 0;
+  constructor(private readonly hz: number, private readonly direction: 1 | -1) {}
+  tick(v: TickView): void {
+    if (this.ticks > 0) {
+      let d = v.heading - this.lastHeading;
+      if (d > Math.PI) d -= 2 * Math.PI;
+      else if (d < -Math.PI) d += 2 * Math.PI;
+      this.turned += this.direction * d;
+    }
+    this.lastHeading = v.heading;
+    this.ticks++;
+    this.uprightSum += Math.max(0, v.upright);
+    if (this.ticks % this.hz === 0) this.closeWindow();
+  }
+  private closeWindow(): void {
+    this.credit += Math.max(-TURN_WINDOW_CAP, Math.min(TURN_WINDOW_CAP, this.turned - this.windowStart));
+    this.windowStart = this.turned;
+  }
+  finish(alive: number, seconds: number): Fitness {
+    if (this.ticks === 0) return makeFitness(0, { turned: 0, progress: 0, upright: 0, lifespan: 0 });
+    if (this.ticks % this.hz !== 0) this.closeWindow();
+    const upright = this.uprightSum / this.ticks;
+    const value = Math.max(0, this.credit) * upright;
+    return makeFitness(value, { turned: this.turned, progress: this.credit, upright, lifespan: alive, scheduled: seconds });
+  }
+}

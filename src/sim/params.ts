@@ -1,0 +1,107 @@
+/**
+ * Simulation parameters: one typed object, every field with its unit and default.
+ * `defaultSimParams()` is the paper's arachnoid; `ORIGINAL_SIM_PARAMS` is what the
+ * original code ran (needed to replay its champions).
+ */
+export type MassPreset = 'paper' | 'original';
+
+export interface SimParams {
+  /** Body masses: 'paper' (sternum 10, abdomen 8, head 5, others 1 kg; paper 2.1) or 'original' (5, 10, 2.5, 1). @default 'paper' */
+  massPreset: MassPreset;
+  /**
+   * Proportional gain of the joint motors (1/s): velocity = gain x (target - angle).
+   * The paper's rule is 1. Measured here (25 iterations, JSON order): at gain 1
+   * the rest pose sags and collapses ~0.45 s after preparation with either mass
+   * preset; at 16 (the preparation's own gain) it stands for 60 s. A controller
+   * cannot hold the body up at gain 1, so the default is 16. @default 16
+   */
+  motorGain: number;
+  /** Clamp on the commanded joint velocity (rad/s); 0 means no clamp (the original). @default 0 */
+  maxMotorVelocity: number;
+  /** Max motor impulse per substep for controlled and held joints (N m s). @default 16 */
+  maxMotorImpulse: number;
+  /** Gravity along y (m/s^2). @default -9.81 */
+  gravity: number;
+  /** Control ticks per second (Hz). @default 60 */
+  controlHz: number;
+  /** Fixed physics substeps per control tick. @default 2 (1/120 s each) */
+  substeps: number;
+  /** Sequential-impulse solver iterations. @default 25 */
+  solverIterations: number;
+  /** Joint error reduction (solver m_erp). @default 0.8 */
+  jointErp: number;
+  /** Global constraint force mixing. @default 1e-5 */
+  globalCfm: number;
+  /** Friction of every spider part and of the ground. @default 0.84 */
+  friction: number;
+  /** Preparation ticks before the controller is asked (the original's 1 s loop runs 61). @default 61 */
+  prepTicks: number;
+  /** Preparation motors: velocity = clamp(rest - angle, +-prepClamp) x prepGain, impulse prepImpulse. @default 16, 1, 5 */
+  prepGain: number;
+  prepClamp: number;
+  prepImpulse: number;
+  /** Held (passive) joints: velocity = clamp(rest - angle, +-heldClamp) x heldGain, impulse maxMotorImpulse. @default 16, 0.3 */
+  heldGain: number;
+  heldClamp: number;
+  /** Seeded uniform noise on the preparation's rest targets (rad); 0 gives identical starts. @default 0 */
+  restNoise: number;
+}
+
+export function defaultSimParams(): SimParams {
+  return {
+    massPreset: 'paper',
+    motorGain: 16,
+    maxMotorVelocity: 0,
+    maxMotorImpulse: 16,
+    gravity: -9.81,
+    controlHz: 60,
+    substeps: 2,
+    solverIterations: 25,
+    jointErp: 0.8,
+    globalCfm: 1e-5,
+    friction: 0.84,
+    prepTicks: 61,
+    prepGain: 16,
+    prepClamp: 1,
+    prepImpulse: 5,
+    heldGain: 16,
+    heldClamp: 0.3,
+    restNoise: 0,
+  };
+}
+
+/** The original code's settings: its masses and the paper's gain of 1. */
+export const ORIGINAL_SIM_PARAMS: Readonly<SimParams> = Object.freeze({
+  ...defaultSimParams(),
+  massPreset: 'original',
+  motorGain: 1,
+});
+
+const RANGES: Record<Exclude<keyof SimParams, 'massPreset'>, [number, number]> = {
+  motorGain: [0, 1000], maxMotorVelocity: [0, 1000], maxMotorImpulse: [0, 1000], gravity: [-100, 100],
+  controlHz: [1, 1000], substeps: [1, 64], solverIterations: [1, 1000], jointErp: [0, 1],
+  globalCfm: [0, 1], friction: [0, 10], prepTicks: [0, 6000], prepGain: [0, 1000], prepClamp: [0, 100],
+  prepImpulse: [0, 1000], heldGain: [0, 1000], heldClamp: [0, 100], restNoise: [0, 1],
+};
+const INTEGER_KEYS = new Set(['controlHz', 'substeps', 'solverIterations', 'prepTicks']);
+
+/** Checks a partial or full parameter record; returns every error found, not just the first. */
+export function validateSimParams(input: unknown): { ok: true; params: SimParams } | { ok: false; errors: string[] } {
+  const errors: string[] = [];
+  if (typeof input !== 'object' || input === null || Array.isArray(input)) return { ok: false, errors: ['sim params: expected an object'] };
+  const params = defaultSimParams();
+  for (const [key, value] of Object.entries(input)) {
+    if (key === 'massPreset') {
+      if (value === 'paper' || value === 'original') params.massPreset = value;
+      else errors.push(`sim.massPreset: expected "paper" or "original", got ${JSON.stringify(value)}`);
+      continue;
+    }
+    const range = (RANGES as Record<string, [number, number]>)[key];
+    if (!range) { errors.push(`sim.${key}: unknown parameter`); continue; }
+    if (typeof value !== 'number' || !Number.isFinite(value)) { errors.push(`sim.${key}: expected a finite number`); continue; }
+    if (value < range[0] || value > range[1]) { errors.push(`sim.${key}: ${value} outside [${range[0]}, ${range[1]}]`); continue; }
+    if (INTEGER_KEYS.has(key) && !Number.isInteger(value)) { errors.push(`sim.${key}: expected an integer`); continue; }
+    (params as unknown as Record<string, number>)[key] = value;
+  }
+  return errors.length ? { ok: false, errors } : { ok: true, params };
+}

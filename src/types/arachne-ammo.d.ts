@@ -1,0 +1,4 @@
+declare module '*/wasm/dist/arachne-ammo.js' {
+  const createArachneAmmo: (options: object) => Promise<unknown>;
+  export default createArachneAmmo;
+}
