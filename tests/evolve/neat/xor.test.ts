@@ -1,0 +1,26 @@
+import { describe, expect, it } from 'vitest';
+import { Rng } from '../../../src/core/rng.js';
+import { Population } from '../../../src/evolve/neat/index.js';
+import { XOR_PARAMS, evaluateXor } from './helpers.js';
+
+/** Generation (0 = initial population) in which some genome first gets every XOR sign right. */
+function solveXor(seed: number, maxGenerations: number): number {
+  const pop = Population.create(XOR_PARAMS, new Rng(seed));
+  for (let g = 0; g < maxGenerations; g++) {
+    const results = pop.ask().map(evaluateXor);
+    if (results.some((r) => r.solved)) return g;
+    pop.tell(results.map((r) => r.fitness));
+  }
+  return -1;
+}
+
+describe('XOR', () => {
+  // Sigmoid-only CPPN, population 150, otherwise the walking defaults.
+  // Measured: seed 1 -> generation 17, seed 2 -> 41, seed 3 -> 5 (and seeds 4..8: 109, 17, 23, 39, 11).
+  it.each([[1, 17], [2, 41], [3, 5]])('seed %i is solved (measured at generation %i), within 60 generations', (seed, measured) => {
+    const g = solveXor(seed, 60);
+    expect(g).toBeGreaterThanOrEqual(0);
+    expect(g).toBeLessThanOrEqual(60);
+    expect(g).toBe(measured); // fully deterministic given the seed
+  });
+});
