@@ -1,0 +1,89 @@
+import { readFileSync } from 'node:fs';
+import { describe, expect, it } from 'vitest';
+import { decode, type DecodeStats } from '../../src/evolve/decoder.js';
+import { CompiledCppn } from '../../src/evolve/cppn.js';
+import { MultiNeatParseError, parseMultiNeatGenome, parseMultiNeatSubstrate } from '../../src/evolve/multineat.js';
+
+const DIR = '/work/shared/reference/champions/';
+const read = (f: string) => readFileSync(DIR + f, 'utf8');
+
+function champion(name: 'Walking' | 'Standing') {
+  const { id, genome } = parseMultiNeatGenome(read(`${name}Champion.genome`));
+  const substrate = parseMultiNeatSubstrate(read(`${name}Champion.substrate`));
+  const stats: DecodeStats = { queries: 0, links: 0, minMargin: 0 };
+  const net = decode(genome, substrate, stats);
+  return { id, genome, substrate, stats, net };
+}
+
+describe('MultiNEAT import of the original champions', () => {
+  it('walking champion: 17 neurons, 26 links, 9,646 substrate links', () => {
+    const w = champion('Walking');
+    expect(w.id).toBe(42616);
+    expect(w.genome.nodes.length).toBe(17);
+    expect(w.genome.connections.length).toBe(26);
+    expect(w.genome.nodes.find((n) => n.id === 8)).toMatchObject({ kind: 'output', activation: 'signed_sine', slope: 3.5 });
+    expect(w.genome.nodes.find((n) => n.id === 1)).toMatchObject({ kind: 'input', activation: 'linear' });
+    expect(w.substrate).toMatchObject({ maxWeight: 2, hiddenActivation: 'signed_sigmoid', outputActivation: 'signed_sigmoid', passesPerTick: 8 });
+    expect(Object.values(w.substrate.links).every(Boolean)).toBe(true);
+    expect(w.stats.queries).toBe(18816);
+    expect(w.net.linkCount).toBe(9646);
+    // No query comes near the cut-off: a semantic slip (passes, input order, bias) would show here.
+    expect(w.stats.minMargin).toBeGreaterThan(0.002);
+  });
+
+  it('the walker needs all 8 passes: 7 or 9 passes per query decode to other networks', () => {
+    const w = champion('Walking');
+    for (const passes of [7, 9]) {
+      expect(decode(new CompiledCppn(w.genome, passes), w.substrate).links()).not.toEqual(w.net.links());
+    }
+  });
+
+  it('standing champion: drives only the tarsus joints', () => {
+    const s = champion('Standing');
+    expect(s.id).toBe(40633);
+    expect(s.genome.nodes.length).toBe(11);
+    expect(s.genome.connections.length).toBe(14);
+    expect(s.substrate).toMatchObject({ maxWeight: 4, hiddenActivation: 'tanh', outputActivation: 'tanh' });
+    expect(s.stats.minMargin).toBeGreaterThan(0.002);
+    const driven = new Set(s.net.links().filter(([, t]) => t >= 56 && t < 112).map(([, t]) => t - 56));
+    const joints = [...driven].filter((slot) => slot >= 16).sort((a, b) => a - b);
+    expect(joints).toEqual([32, 33, 34, 35, 36, 37, 38, 39]);
+    const out = new Float64Array(56);
+    s.net.tick(Array.from({ length: 56 }, (_, i) => Math.cos(i)), out);
+    for (let slot = 16; slot < 56; slot++) if (slot < 32 || slot > 39) expect(out[slot]).toBe(0);
+  });
+});
+
+describe('MultiNEAT parsing errors', () => {
+  const genome = read('WalkingChampion.genome');
+  const expectError = (text: string, pattern: RegExp, parse = parseMultiNeatGenome as (t: string) => unknown) => {
+    try {
+      parse(text);
+    } catch (e) {
+      expect(e).toBeInstanceOf(MultiNeatParseError);
+      expect((e as Error).message).toMatch(pattern);
+      return;
+    }
+    throw new Error('expected a parse error');
+  };
+
+  it('names the line and the problem', () => {
+    expectError(genome.replace('Neuron 3 1', 'Neuron 3 7'), /^line 4: neuron type "7"/);
+    expectError(genome.replace('-1.35367774', 'abc'), /^line 19: weight "abc" is not a number/);
+    expectError(genome.replace('Link 2 8 2 0', 'Link 2 99 2 0'), /^line 19: link 2 -> 99 names a neuron not declared/);
+    expectError(genome.replace('Neuron 12 3 0.50000000 2', 'Neuron 12 3 0.50000000 14'), /^line 11: activation 14/);
+    expectError(genome.replace('Neuron 2 1', 'Neuron 1 1'), /^line 3: duplicate neuron id 1/);
+    expectError(genome.split('\n').slice(0, 20).join('\n'), /missing GenomeEnd/);
+    expectError(genome.replace('Link 3 8 3 0 0.12525023', 'Link 3 8 3 0'), /^line 20: Link needs 5 fields/);
+    expectError('hello', /^line 1: expected GenomeStart/);
+  });
+
+  it('rejects substrates Arachne cannot reproduce', () => {
+    const sub = read('WalkingChampion.substrate');
+    const parse = parseMultiNeatSubstrate as (t: string) => unknown;
+    expectError(sub.replace('m_leaky 0', 'm_leaky 1'), /^line 4: m_leaky 1 is not supported/, parse);
+    expectError(sub.replace('[-0.710000,1.000000,-1.000000]', '[-0.700000,1.000000,-1.000000]'), /^line 1: m_input_coords\[1\]/, parse);
+    expectError(sub.replace('m_max_weight_and_bias 2.000000\n', ''), /missing substrate key m_max_weight_and_bias/, parse);
+    expectError(sub + 'm_bogus 1\n', /unknown substrate key m_bogus/, parse);
+  });
+});
