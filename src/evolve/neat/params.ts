@@ -60,8 +60,8 @@ export const PARAM_SPECS = {
   // --- species ageing, stagnation ---
   /** Species younger than this (generations) get youngAgeFitnessBoost. Default 5. */
   youngAgeThreshold: int(5, 0),
-  /** Fitness multiplier for young species. Default 1.1. Range [0, 100]. */
-  youngAgeFitnessBoost: real(1.1, 0, 100),
+  /** Fitness multiplier for young species. Default 1.1. Range (0, 100]: the best species must keep a positive share. */
+  youngAgeFitnessBoost: real(1.1, 1e-6, 100),
   /** Generations without improvement after which a species gets no offspring (unless it is the best). Default 15. */
   speciesMaxStagnation: int(15, 0),
   /** Minimum jump of the best-ever fitness that counts as population progress (reported only). Default 0. */
@@ -70,9 +70,9 @@ export const PARAM_SPECS = {
   oldAgeThreshold: int(30, 0),
   /**
    * Fitness multiplier for old species. Default 1.1 (the original's value: MultiNEAT multiplies,
-   * so a "penalty" above 1 actually favours old species; kept for fidelity). Range [0, 100].
+   * so a "penalty" above 1 actually favours old species; kept for fidelity). Range (0, 100].
    */
-  oldAgePenalty: real(1.1, 0, 100),
+  oldAgePenalty: real(1.1, 1e-6, 100),
   /** Every killWorstSpeciesEach generations, the worst species older than killWorstAge gets no offspring. Default false. */
   detectCompetitiveCoevolutionStagnation: bool(false),
   /** Period of the kill-worst-species rule (generations). Default 15. */
@@ -92,7 +92,7 @@ export const PARAM_SPECS = {
   multipointCrossoverRate: prob(0.65),
   /** Select parents by fitness-proportional roulette instead of tournament. Default false. */
   rouletteWheelSelection: bool(false),
-  /** Extra contestants in a parent tournament (among the surviving fraction). Default 4. */
+  /** Extra contestants in a parent tournament among the survivors; 0 = uniform pick (truncation selection). Default 4. */
   tournamentSize: int(4, 0, 1000),
   /** Fraction of each species copied unchanged (the champion always is). MultiNEAT's "Elitism". Default 0.1. */
   eliteFraction: prob(0.1),

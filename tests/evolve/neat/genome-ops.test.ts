@@ -124,13 +124,12 @@ describe('mutations', () => {
     expect(mutateAddLink(g1, noRecurrence, db, new Rng(9))).toBe(true);
     expect(mutateAddLink(g2, noRecurrence, db, new Rng(9))).toBe(true);
     expect(g2.connections).toEqual(g1.connections);
-    const before = g1.nodes.length;
+    expect(g1.nodes.length).toBe(10);
     const g3 = cloneGenome(seedGenome(p));
     mutateAddNeuron(g3, p, db, new Rng(1));
     expect(mutateRemoveSimpleNeuron(g3, db, new Rng(0))).toBe(true);
     expect(g3.nodes.length).toBe(9);
     expect(genomeProblems(g3)).toEqual([]);
-    expect(before).toBe(10);
   });
 
   it('random mutation and crossover keep every genome valid', () => {
