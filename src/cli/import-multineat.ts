@@ -1,0 +1,110 @@
+/**
+ * `arachne import-multineat GENOME --substrate SUBSTRATE --task walk|stand --out FILE`
+ *
+ * Converts one of the original's MultiNEAT champions (.genome + .substrate) into an Arachne
+ * genome file, with the original's controller wiring (walk: feedback slots 4-6 and the sin/cos
+ * oscillator; stand: constant 1s, no feedback) and its simulation settings (the code's masses,
+ * motor gain 1). The decode is run once as a check, and its facts are printed.
+ */
+import { readFileSync, writeFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
+import { decode, type DecodeStats } from '../evolve/decoder.js';
+import { createGenomeFile, serializeGenomeFile } from '../evolve/genome-file.js';
+import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../evolve/multineat.js';
+import { STANDING_PRESET, WALKING_PRESET } from '../evolve/neat/params.js';
+import { substrateForTask } from '../evolve/substrate.js';
+import { ORIGINAL_SIM_PARAMS } from '../sim/params.js';
+
+const USAGE = 'usage: arachne import-multineat GENOME --substrate SUBSTRATE --task walk|stand --out FILE\n'
+  + '         [--generation N] [--created-at ISO-TIMESTAMP]\n';
+
+/** The original's I/O wiring per task (original-implementation.md section 3). */
+const CONTROLLER = {
+  walk: { feedbackSlots: [4, 5, 6], oscillator: 'sincos' as const },
+  stand: { feedbackSlots: [], oscillator: 'constant' as const },
+};
+
+export function arachneVersion(): string {
+  const pkg = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8')) as { version?: unknown };
+  return typeof pkg.version === 'string' ? pkg.version : 'unknown';
+}
+
+export async function run(argv: string[]): Promise<number> {
+  let args;
+  try {
+    args = parseArgs({
+      args: argv,
+      allowPositionals: true,
+      options: {
+        substrate: { type: 'string' },
+        task: { type: 'string' },
+        out: { type: 'string' },
+        generation: { type: 'string' },
+        'created-at': { type: 'string' },
+        help: { type: 'boolean', short: 'h' },
+      },
+    });
+  } catch (err) {
+    process.stderr.write(`arachne import-multineat: ${(err as Error).message}\n${USAGE}`);
+    return 2;
+  }
+  const { values, positionals } = args;
+  if (values.help) {
+    process.stdout.write(USAGE);
+    return 0;
+  }
+  const task = values.task;
+  if (positionals.length !== 1 || !values.substrate || !values.out || (task !== 'walk' && task !== 'stand')) {
+    process.stderr.write(`arachne import-multineat: need one GENOME, --substrate, --out and --task walk|stand\n${USAGE}`);
+    return 2;
+  }
+  const generation = values.generation === undefined ? null : Number(values.generation);
+  if (generation !== null && !(Number.isInteger(generation) && generation >= 0)) {
+    process.stderr.write(`arachne import-multineat: --generation must be an integer >= 0\n`);
+    return 2;
+  }
+  try {
+    const genomePath = positionals[0];
+    const { id, genome } = parseMultiNeatGenome(readFileSync(genomePath, 'utf8'));
+    const substrate = parseMultiNeatSubstrate(readFileSync(values.substrate, 'utf8'));
+    const expected = substrateForTask(task);
+    if (substrate.maxWeight !== expected.maxWeight || substrate.hiddenActivation !== expected.hiddenActivation) {
+      process.stderr.write(`arachne import-multineat: note: this substrate (max weight ${substrate.maxWeight}, ${substrate.hiddenActivation}) `
+        + `differs from the original ${task} champion's; the file's values are kept\n`);
+    }
+    const stats: DecodeStats = { queries: 0, links: 0, minMargin: 0 };
+    decode(genome, substrate, stats);
+    const file = createGenomeFile({
+      task,
+      genome,
+      substrate,
+      controller: CONTROLLER[task],
+      params: { sim: { ...ORIGINAL_SIM_PARAMS }, neat: { ...(task === 'walk' ? WALKING_PRESET : STANDING_PRESET) } },
+      fitness: { value: 0, terms: {} },
+      provenance: {
+        seed: null,
+        generation,
+        arachneVersion: arachneVersion(),
+        wasmBuild: 'none (imported, not evaluated)',
+        createdAt: values['created-at'] ?? new Date().toISOString(),
+        source: 'multineat-import',
+        multineatGenomeId: id,
+        notes: `Imported from ${basename(genomePath)} and ${basename(values.substrate)} (MultiNEAT b1aa1e7 format). `
+          + 'The original repository kept no fitness values, so fitness is 0 (not evaluated by Arachne). '
+          + 'params.neat is the Arachne preset of the original experiment, not the champion population\'s saved parameters.',
+      },
+    });
+    writeFileSync(values.out, serializeGenomeFile(file));
+    process.stdout.write(`${values.out}: ${task}, MultiNEAT genome ${id}, CPPN ${genome.nodes.length} nodes / `
+      + `${genome.connections.length} links; substrate ${stats.links} links from ${stats.queries} queries, `
+      + `min |link output| ${stats.minMargin.toFixed(6)}\n`);
+    return 0;
+  } catch (err) {
+    process.stderr.write(`arachne import-multineat: ${(err as Error).message}\n`);
+    return 1;
+  }
+}
+
+function basename(path: string): string {
+  return path.split(/[\\/]/).pop() ?? path;
+}
