@@ -14,6 +14,7 @@ import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../evolve/multine
 import { STANDING_PRESET, WALKING_PRESET } from '../evolve/neat/params.js';
 import { substrateForTask } from '../evolve/substrate.js';
 import { ORIGINAL_SIM_PARAMS } from '../sim/params.js';
+import { ARACHNE_VERSION } from '../core/version.js';
 
 const USAGE = 'usage: arachne import-multineat GENOME --substrate SUBSTRATE --task walk|stand --out FILE\n'
   + '         [--generation N] [--created-at ISO-TIMESTAMP]\n';
@@ -23,11 +24,6 @@ const CONTROLLER = {
   walk: { feedbackSlots: [4, 5, 6], oscillator: 'sincos' as const },
   stand: { feedbackSlots: [], oscillator: 'constant' as const },
 };
-
-export function arachneVersion(): string {
-  const pkg = JSON.parse(readFileSync(new URL('../../package.json', import.meta.url), 'utf8')) as { version?: unknown };
-  return typeof pkg.version === 'string' ? pkg.version : 'unknown';
-}
 
 export async function run(argv: string[]): Promise<number> {
   let args;
@@ -84,7 +80,7 @@ export async function run(argv: string[]): Promise<number> {
       provenance: {
         seed: null,
         generation,
-        arachneVersion: arachneVersion(),
+        arachneVersion: ARACHNE_VERSION,
         wasmBuild: 'none (imported, not evaluated)',
         createdAt: values['created-at'] ?? new Date().toISOString(),
         source: 'multineat-import',
