@@ -126,10 +126,6 @@ export const GenomeFileSchema = v.strictObject({
     wasmBuild: shortString,
     createdAt: v.pipe(v.string(), v.isoTimestamp('expected an ISO 8601 timestamp')),
     source: v.picklist(['arachne', 'multineat-import']),
-    /** Seed of the evaluation that produced `fitness` (with the episode length, it can be replayed). */
-    evalSeed: v.optional(count(0xffffffff)),
-    /** Episode length of that evaluation, simulated seconds. */
-    episodeSeconds: v.optional(v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(3600))),
     /** MultiNEAT genome id of an imported genome. */
     multineatGenomeId: v.optional(id),
     /** Seed of the evaluation that measured `fitness`: replaying with it reproduces the value exactly. */
