@@ -1,0 +1,42 @@
+/**
+ * The 3D view: the stage, the spider meshes, and a render loop that draws the
+ * latest frame the live worker sent. Rendering never waits for physics; with no
+ * new frame it simply redraws (the orbit camera stays smooth while paused).
+ */
+import { createSpiderModel } from '../sim/model.js';
+import { POSE_FLOATS } from '../sim/world.js';
+import { SpiderMesh } from './scene/spider-mesh.js';
+import { Stage } from './scene/stage.js';
+import type { LiveClient, LiveFrame } from './live-client.js';
+
+export class View {
+  readonly stage: Stage;
+  readonly spider: SpiderMesh;
+  private readonly sternum: number;
+  private shown: LiveFrame | null = null;
+  frames = 0;
+
+  constructor(host: HTMLElement, private readonly live: () => LiveClient | null) {
+    const model = createSpiderModel();
+    this.stage = new Stage(host);
+    this.spider = new SpiderMesh(model);
+    this.stage.add(this.spider.group);
+    this.sternum = model.sternum;
+    const s = model.bodies[this.sternum].origin;
+    this.stage.track(s[0], s[1], s[2]);
+    requestAnimationFrame(this.draw);
+  }
+
+  private readonly draw = (): void => {
+    const f = this.live()?.latest ?? null;
+    if (f && f !== this.shown) {
+      this.shown = f;
+      this.spider.apply(f.poses);
+      const o = this.sternum * POSE_FLOATS;
+      this.stage.track(f.poses[o], f.poses[o + 1], f.poses[o + 2]);
+    }
+    this.stage.render();
+    this.frames++;
+    requestAnimationFrame(this.draw);
+  };
+}
