@@ -5,7 +5,8 @@
  * Walk. The paper names the exploit: throwing itself forward from the start
  * pose wins 4-5 units, then dominates. So progress is counted per 1 s window
  * and each window's credit is capped (WALK_WINDOW_CAP units), and the episode
- * stops at a fall: only sustained walking adds up. Lateral drift is subtracted.
+ * stops at a fall: only sustained walking adds up. Lateral drift is subtracted,
+ * and each second survived earns a little (SURVIVAL_CREDIT).
  *
  * Stand. Rewarded for surviving (lifespan), staying where it started (drift of
  * the sternum), keeping still (path length of the sternum) and balanced
@@ -25,7 +26,13 @@ export function isTaskName(s: unknown): s is TaskName {
 }
 
 /** Units of forward credit a 1 s window can earn at most (a lunge cannot earn more than this once). */
-export const WALK_WINDOW_CAP = 3;
+export const WALK_WINDOW_CAP = 2;
+/**
+ * Credit per second survived. Random controllers mostly fall or drift backward,
+ * so without it a whole early population scores 0 and selection is blind; at
+ * 0.1 a full 10 s upright is worth 1 unit of walking, so walking still wins.
+ */
+export const SURVIVAL_CREDIT = 0.1;
 /** Radians of heading credit a 1 s window can earn at most. */
 export const TURN_WINDOW_CAP = 1.5;
 
@@ -79,7 +86,7 @@ class WalkTracker implements TaskTracker {
     if (this.ticks === 0) return makeFitness(0, { distance: 0, progress: 0, lateral: 0, lifespan: 0 });
     if (this.ticks % this.hz !== 0) this.closeWindow();
     const distance = this.lastZ - this.z0;
-    const value = Math.max(0, this.credit - this.maxLateral);
+    const value = Math.max(0, this.credit - this.maxLateral) + SURVIVAL_CREDIT * alive;
     return makeFitness(value, { distance, progress: this.credit, lateral: this.maxLateral, lifespan: alive, scheduled: seconds });
   }
 }
@@ -140,7 +147,7 @@ class TurnTracker implements TaskTracker {
     if (this.ticks === 0) return makeFitness(0, { turned: 0, progress: 0, upright: 0, lifespan: 0 });
     if (this.ticks % this.hz !== 0) this.closeWindow();
     const upright = this.uprightSum / this.ticks;
-    const value = Math.max(0, this.credit) * upright;
+    const value = Math.max(0, this.credit) * upright + SURVIVAL_CREDIT * alive;
     return makeFitness(value, { turned: this.turned, progress: this.credit, upright, lifespan: alive, scheduled: seconds });
   }
 }

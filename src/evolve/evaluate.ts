@@ -1,0 +1,90 @@
+/**
+ * The pure evaluation function every evaluator runs (serial, Node worker,
+ * browser worker): request in, result out. A request carries everything the
+ * result depends on, including its seed, so the result never depends on which
+ * worker ran it or in what order.
+ */
+import type { AmmoModule } from '../sim/ammo-types.js';
+import type { Oscillator } from '../sim/sensors.js';
+import type { SimParams } from '../sim/params.js';
+import { SpiderWorld } from '../sim/world.js';
+import type { CppnGenome } from './genome-types.js';
+import type { SubstrateSettings } from './substrate.js';
+import { EpisodeRunner } from './episode.js';
+import { buildPhenome } from './controller.js';
+import type { TaskName } from './tasks.js';
+
+export interface EvalRequest {
+  /** Genome index within its generation (results are matched by it). */
+  index: number;
+  genome: CppnGenome;
+  substrate: SubstrateSettings;
+  oscillator: Oscillator;
+  task: TaskName;
+  sim: Partial<SimParams>;
+  /** Control-phase length (s), after the preparation. */
+  seconds: number;
+  seed: number;
+}
+
+export interface EvalResult {
+  index: number;
+  /** Maximised, finite, >= 0. 0 when the evaluation failed (see error). */
+  fitness: number;
+  terms: Record<string, number>;
+  fell: boolean;
+  fellAt: number | null;
+  distance: number;
+  nan: boolean;
+  hash: string;
+  /** Why the genome scored 0 without a normal episode (decode error, NaN physics, crashed worker). */
+  error?: string;
+}
+
+/** Holds one world per distinct sim-parameter set, re-used across evaluations on this thread. */
+export class EvalContext {
+  private readonly worlds = new Map<string, SpiderWorld>();
+  private readonly runner = new EpisodeRunner();
+
+  constructor(private readonly ammo: AmmoModule) {}
+
+  evaluate(req: EvalRequest): EvalResult {
+    try {
+      const world = this.worldFor(req.sim);
+      const phenome = buildPhenome(req);
+      const r = this.runner.run(world, phenome, { task: req.task, seconds: req.seconds, seed: req.seed, io: req });
+      return {
+        index: req.index,
+        fitness: r.nan ? 0 : r.fitness.value,
+        terms: { ...r.fitness.terms },
+        fell: r.fell,
+        fellAt: r.fellAt,
+        distance: r.distance,
+        nan: r.nan,
+        hash: r.hash,
+        ...(r.nan ? { error: 'physics produced a non-finite state (NaN); fitness set to 0' } : {}),
+      };
+    } catch (err) {
+      return failedResult(req.index, `evaluation failed: ${err instanceof Error ? err.message : String(err)}`);
+    }
+  }
+
+  dispose(): void {
+    for (const w of this.worlds.values()) w.dispose();
+    this.worlds.clear();
+  }
+
+  private worldFor(sim: Partial<SimParams>): SpiderWorld {
+    const key = JSON.stringify(Object.entries(sim).sort(([a], [b]) => (a < b ? -1 : 1)));
+    let w = this.worlds.get(key);
+    if (!w) {
+      w = new SpiderWorld(this.ammo, sim);
+      this.worlds.set(key, w);
+    }
+    return w;
+  }
+}
+
+export function failedResult(index: number, error: string): EvalResult {
+  return { index, fitness: 0, terms: {}, fell: false, fellAt: null, distance: 0, nan: false, hash: '', error };
+}

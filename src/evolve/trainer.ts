@@ -1,0 +1,178 @@
+/**
+ * The training loop, platform-agnostic (the CLI and the page both drive it):
+ * ask the population for a generation, evaluate it with whatever Evaluator is
+ * given, tell the fitness back, keep the statistics and the champion. The whole
+ * state serialises to one JSON checkpoint after every generation; resuming from
+ * it continues exactly as if the run had never stopped.
+ *
+ * No clocks here: timing (evaluations per second) is measured by the caller.
+ */
+import { Rng, deriveSeed } from '../core/rng.js';
+import type { SimParams } from '../sim/params.js';
+import { Population, type PopulationJson, type NeatParams, makeNeatParams, WALKING_PRESET, STANDING_PRESET } from './neat/index.js';
+import type { CppnGenome } from './genome-types.js';
+import type { Evaluator } from './evaluator.js';
+import type { EvalRequest, EvalResult } from './evaluate.js';
+import { substrateForTask, type SubstrateSettings } from './substrate.js';
+import { oscillatorForTask } from './controller.js';
+import type { TaskName } from './tasks.js';
+
+export const CHECKPOINT_FORMAT = 'arachne-training-checkpoint';
+export const CHECKPOINT_VERSION = 1;
+
+export interface TrainConfig {
+  task: TaskName;
+  seed: number;
+  generations: number;
+  /** Control-phase seconds per evaluation (the paper: 10). */
+  seconds: number;
+  neat: NeatParams;
+  sim: Partial<SimParams>;
+  substrate: SubstrateSettings;
+}
+
+/** Deterministic per-generation statistics (no timing: the caller adds that). */
+export interface GenerationRecord {
+  generation: number;
+  best: number;
+  mean: number;
+  species: number;
+  compatThreshold: number;
+  bestIndex: number;
+  bestTerms: Record<string, number>;
+  bestEver: number;
+  failures: number;
+  meanNodes: number;
+  meanConnections: number;
+}
+
+export interface Champion {
+  genome: CppnGenome;
+  fitness: number;
+  terms: Record<string, number>;
+  generation: number;
+  /** The seed its recorded fitness was measured with: replaying with it reproduces the fitness. */
+  seed: number;
+  index: number;
+}
+
+export interface TrainerCheckpoint {
+  format: typeof CHECKPOINT_FORMAT;
+  version: typeof CHECKPOINT_VERSION;
+  config: TrainConfig;
+  population: PopulationJson;
+  records: GenerationRecord[];
+  champion: Champion | null;
+}
+
+/** The task's defaults: the original's NEAT preset and substrate, population 150, 10 s episodes. */
+export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<TrainConfig, 'task'>> & { populationSize?: number } = {}): TrainConfig {
+  const preset = task === 'stand' ? STANDING_PRESET : WALKING_PRESET;
+  const { populationSize, ...rest } = overrides;
+  const sizeOverrides: Partial<NeatParams> = {};
+  if (populationSize !== undefined) {
+    sizeOverrides.populationSize = populationSize;
+    // The species band (10-15 of 150) scales with smaller populations, so tiny test runs stay valid.
+    if (populationSize < preset.populationSize) {
+      const scale = populationSize / preset.populationSize;
+      sizeOverrides.minSpecies = Math.max(1, Math.round(preset.minSpecies * scale));
+      sizeOverrides.maxSpecies = Math.max(sizeOverrides.minSpecies + 1, Math.round(preset.maxSpecies * scale));
+    }
+  }
+  const neat = makeNeatParams({ ...sizeOverrides, ...(rest.neat ?? {}) }, preset);
+  return {
+    task,
+    seed: rest.seed ?? 1,
+    generations: rest.generations ?? 300,
+    seconds: rest.seconds ?? 10,
+    neat,
+    sim: rest.sim ?? {},
+    substrate: rest.substrate ?? substrateForTask(task),
+  };
+}
+
+export class Trainer {
+  private constructor(
+    readonly config: TrainConfig,
+    private readonly population: Population,
+    readonly records: GenerationRecord[],
+    private championValue: Champion | null,
+  ) {}
+
+  static create(config: TrainConfig): Trainer {
+    const rng = new Rng(deriveSeed(config.seed, 0x4e454154)); // 'NEAT'
+    return new Trainer(config, Population.create(config.neat, rng), [], null);
+  }
+
+  static fromCheckpoint(json: TrainerCheckpoint): Trainer {
+    if (!json || json.format !== CHECKPOINT_FORMAT) throw new Error('not an Arachne training checkpoint');
+    if (json.version > CHECKPOINT_VERSION) throw new Error(`checkpoint version ${json.version} is newer than this Arachne supports (${CHECKPOINT_VERSION})`);
+    return new Trainer(json.config, Population.fromJSON(json.population), [...json.records], json.champion);
+  }
+
+  /** Index of the generation the next runGeneration() evaluates. */
+  get generation(): number { return this.population.generation; }
+  get done(): boolean { return this.generation >= this.config.generations; }
+  get champion(): Champion | null { return this.championValue; }
+
+  /** This generation's evaluation requests; seeds derive from (run seed, generation, index). */
+  requests(): EvalRequest[] {
+    const c = this.config;
+    const gen = this.generation;
+    const oscillator = oscillatorForTask(c.task);
+    return this.population.ask().map((genome, index) => ({
+      index, genome, substrate: c.substrate, oscillator, task: c.task, sim: c.sim, seconds: c.seconds,
+      seed: deriveSeed(c.seed, gen, index),
+    }));
+  }
+
+  async runGeneration(evaluator: Evaluator, onResult?: (r: EvalResult, done: number, total: number) => void): Promise<GenerationRecord> {
+    const requests = this.requests();
+    const results = await evaluator.evaluate(requests, (r, done) => onResult?.(r, done, requests.length));
+    return this.tell(requests, results);
+  }
+
+  /** Scores a generation evaluated elsewhere (results in request order) and breeds the next. */
+  tell(requests: readonly EvalRequest[], results: readonly EvalResult[]): GenerationRecord {
+    if (results.length !== requests.length) throw new Error(`expected ${requests.length} results, got ${results.length}`);
+    const fitness = results.map((r, i) => {
+      if (r.index !== i) throw new Error(`result ${i} belongs to genome ${r.index}`);
+      return Number.isFinite(r.fitness) && r.fitness >= 0 ? r.fitness : 0;
+    });
+    const gen = this.generation;
+    const stats = this.population.tell(fitness);
+    const best = results[stats.bestIndex];
+    if (!this.championValue || best.fitness > this.championValue.fitness) {
+      this.championValue = {
+        genome: requests[stats.bestIndex].genome, fitness: best.fitness, terms: best.terms,
+        generation: gen, seed: requests[stats.bestIndex].seed, index: stats.bestIndex,
+      };
+    }
+    const record: GenerationRecord = {
+      generation: gen,
+      best: stats.bestFitness,
+      mean: stats.meanFitness,
+      species: stats.speciesCount,
+      compatThreshold: stats.compatThreshold,
+      bestIndex: stats.bestIndex,
+      bestTerms: best.terms,
+      bestEver: this.championValue.fitness,
+      failures: results.filter((r) => r.error !== undefined).length,
+      meanNodes: stats.meanNodes,
+      meanConnections: stats.meanConnections,
+    };
+    this.records.push(record);
+    return record;
+  }
+
+  toCheckpoint(): TrainerCheckpoint {
+    return {
+      format: CHECKPOINT_FORMAT,
+      version: CHECKPOINT_VERSION,
+      config: this.config,
+      population: this.population.toJSON(),
+      records: this.records,
+      champion: this.championValue,
+    };
+  }
+}

@@ -1,0 +1,30 @@
+/**
+ * What every evaluation worker does, whatever the platform: validate the
+ * message, run the pure evaluation, answer. A bad message is answered with an
+ * error naming the problem, never a crash.
+ */
+import type { AmmoModule } from '../sim/ammo-types.js';
+import { EvalContext } from '../evolve/evaluate.js';
+import { PROTOCOL_VERSION, parseToWorker, type FromWorkerMessage } from './protocol.js';
+
+export function createEvalHandler(loadAmmo: (wasmModule?: WebAssembly.Module) => Promise<AmmoModule>, reply: (m: FromWorkerMessage) => void) {
+  let ctx: Promise<EvalContext> | null = null;
+  return async (raw: unknown): Promise<void> => {
+    let job = -1;
+    try {
+      const msg = parseToWorker(raw);
+      if (msg.type === 'init') {
+        ctx ??= loadAmmo(msg.wasmModule).then((ammo) => new EvalContext(ammo));
+        await ctx;
+        reply({ v: PROTOCOL_VERSION, type: 'ready' });
+        return;
+      }
+      job = msg.job;
+      ctx ??= loadAmmo().then((ammo) => new EvalContext(ammo));
+      const result = (await ctx).evaluate(msg.request);
+      reply({ v: PROTOCOL_VERSION, type: 'result', job, result });
+    } catch (err) {
+      reply({ v: PROTOCOL_VERSION, type: 'error', job, message: err instanceof Error ? err.message : String(err) });
+    }
+  };
+}

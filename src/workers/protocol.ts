@@ -1,0 +1,89 @@
+/**
+ * The evaluation workers' message protocol (version 1), checked with valibot
+ * on both sides: a worker never trusts what arrives, nor the pool what comes back.
+ *
+ *   pool -> worker  { v: 1, type: 'init', wasmModule? }      (browser: compiled Bullet)
+ *                   { v: 1, type: 'evaluate', job, request }
+ *   worker -> pool  { v: 1, type: 'ready' }
+ *                   { v: 1, type: 'result', job, result }
+ *                   { v: 1, type: 'error', job, message }   (job -1: the worker itself failed)
+ */
+import * as v from 'valibot';
+import { TASKS } from '../evolve/tasks.js';
+import type { EvalRequest, EvalResult } from '../evolve/evaluate.js';
+import { genomeProblems } from '../evolve/neat/genome-ops.js';
+import type { CppnGenome } from '../evolve/genome-types.js';
+
+export const PROTOCOL_VERSION = 1;
+
+const finite = v.pipe(v.number(), v.finite());
+const record = v.record(v.string(), finite);
+
+const RequestSchema = v.object({
+  index: v.pipe(v.number(), v.integer(), v.minValue(0)),
+  genome: v.object({ nodes: v.pipe(v.array(v.any()), v.maxLength(5000)), connections: v.pipe(v.array(v.any()), v.maxLength(50000)) }),
+  substrate: v.object({
+    maxWeight: finite,
+    hiddenActivation: v.string(),
+    outputActivation: v.string(),
+    links: v.record(v.string(), v.boolean()),
+    passesPerTick: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(64)),
+  }),
+  oscillator: v.picklist(['sincos', 'constant']),
+  task: v.picklist(TASKS),
+  sim: v.record(v.string(), v.union([finite, v.string()])),
+  seconds: v.pipe(v.number(), v.minValue(0), v.maxValue(3600)),
+  seed: v.pipe(v.number(), v.integer()),
+});
+
+const ResultSchema = v.object({
+  index: v.pipe(v.number(), v.integer(), v.minValue(0)),
+  fitness: v.pipe(finite, v.minValue(0)),
+  terms: record,
+  fell: v.boolean(),
+  fellAt: v.nullable(finite),
+  distance: finite,
+  nan: v.boolean(),
+  hash: v.string(),
+  error: v.optional(v.string()),
+});
+
+const ToWorker = v.variant('type', [
+  v.object({ v: v.literal(PROTOCOL_VERSION), type: v.literal('init'), wasmModule: v.optional(v.any()) }),
+  v.object({ v: v.literal(PROTOCOL_VERSION), type: v.literal('evaluate'), job: v.number(), request: RequestSchema }),
+]);
+
+const FromWorker = v.variant('type', [
+  v.object({ v: v.literal(PROTOCOL_VERSION), type: v.literal('ready') }),
+  v.object({ v: v.literal(PROTOCOL_VERSION), type: v.literal('result'), job: v.number(), result: ResultSchema }),
+  v.object({ v: v.literal(PROTOCOL_VERSION), type: v.literal('error'), job: v.number(), message: v.string() }),
+]);
+
+export type ToWorkerMessage =
+  | { v: 1; type: 'init'; wasmModule?: WebAssembly.Module }
+  | { v: 1; type: 'evaluate'; job: number; request: EvalRequest };
+export type FromWorkerMessage =
+  | { v: 1; type: 'ready' }
+  | { v: 1; type: 'result'; job: number; result: EvalResult }
+  | { v: 1; type: 'error'; job: number; message: string };
+
+function describe(issues: readonly v.BaseIssue<unknown>[]): string {
+  return issues.slice(0, 3).map((i) => `${v.getDotPath(i) ?? '(root)'}: ${i.message}`).join('; ');
+}
+
+export function parseToWorker(msg: unknown): ToWorkerMessage {
+  const r = v.safeParse(ToWorker, msg);
+  if (!r.success) throw new Error(`bad message to worker: ${describe(r.issues)}`);
+  const m = r.output as ToWorkerMessage;
+  if (m.type === 'evaluate') {
+    const problems = genomeProblems(m.request.genome as CppnGenome);
+    if (problems.length) throw new Error(`bad genome in request ${m.request.index}: ${problems.slice(0, 3).join('; ')}`);
+  }
+  return m;
+}
+
+export function parseFromWorker(msg: unknown): FromWorkerMessage {
+  const r = v.safeParse(FromWorker, msg);
+  if (!r.success) throw new Error(`bad message from worker: ${describe(r.issues)}`);
+  return r.output as FromWorkerMessage;
+}
