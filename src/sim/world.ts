@@ -53,11 +53,11 @@ export class SpiderWorld {
   private readonly groundShape: BtCollisionShape;
   private episode: Episode | null = null;
   private heap: ArrayBufferLike | null = null;
-  private posesView = new Float32Array(0);
-  private velocitiesView = new Float32Array(0);
-  private anglesView = new Float32Array(0);
-  private contactsView = new Int32Array(0);
-  private motorsView = new Float32Array(0);
+  private posesView: Float32Array<ArrayBufferLike> = new Float32Array(0);
+  private velocitiesView: Float32Array<ArrayBufferLike> = new Float32Array(0);
+  private anglesView: Float32Array<ArrayBufferLike> = new Float32Array(0);
+  private contactsView: Int32Array<ArrayBufferLike> = new Int32Array(0);
+  private motorsView: Float32Array<ArrayBufferLike> = new Float32Array(0);
   private readonly restTarget: Float64Array;
   private disposed = false;
 
@@ -147,13 +147,13 @@ export class SpiderWorld {
   }
 
   /** Body poses (7 floats per body, model order); a live view, valid until the next step. */
-  get poses(): Float32Array { this.refreshViews(); return this.posesView; }
+  get poses(): Float32Array<ArrayBufferLike> { this.refreshViews(); return this.posesView; }
   /** Linear then angular velocity (6 floats per body). Live view. */
-  get velocities(): Float32Array { this.refreshViews(); return this.velocitiesView; }
+  get velocities(): Float32Array<ArrayBufferLike> { this.refreshViews(); return this.velocitiesView; }
   /** Hinge angles (rad, hinge order). Live view. */
-  get angles(): Float32Array { this.refreshViews(); return this.anglesView; }
+  get angles(): Float32Array<ArrayBufferLike> { this.refreshViews(); return this.anglesView; }
   /** 1 where a body touches the ground. Live view. */
-  get contacts(): Int32Array { this.refreshViews(); return this.contactsView; }
+  get contacts(): Int32Array<ArrayBufferLike> { this.refreshViews(); return this.contactsView; }
 
   /** A copy of all body poses, for rendering (transferable). */
   frame(out = new Float32Array(this.bodyCount * POSE_FLOATS)): Float32Array {
