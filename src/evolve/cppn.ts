@@ -18,7 +18,8 @@ export class CompiledCppn {
   readonly inputCount: number;
   readonly outputCount: number;
   private readonly nodeCount: number;
-  private readonly isInput: Uint8Array;
+  /** Indices of the non-input nodes: the ones Activate() updates. */
+  private readonly live: Int32Array;
   private readonly actCode: Int32Array;
   private readonly slope: Float64Array;
   private readonly shift: Float64Array;
@@ -38,12 +39,12 @@ export class CompiledCppn {
       index.set(n.id, i);
     });
     this.nodeCount = genome.nodes.length;
-    this.isInput = new Uint8Array(this.nodeCount);
     this.actCode = new Int32Array(this.nodeCount);
     this.slope = new Float64Array(this.nodeCount);
     this.shift = new Float64Array(this.nodeCount);
     const inputs: number[] = [];
     const outputs: number[] = [];
+    const live: number[] = [];
     genome.nodes.forEach((n, i) => {
       const code = ACTIVATION_CODE[n.activation];
       if (code === undefined) throw new Error(`CPPN node ${n.id} has unknown activation ${String(n.activation)}`);
@@ -51,11 +52,14 @@ export class CompiledCppn {
       this.slope[i] = n.slope;
       this.shift[i] = n.shift;
       if (n.kind === 'input' || n.kind === 'bias') {
-        this.isInput[i] = 1;
         inputs.push(i);
-      } else if (n.kind === 'output') outputs.push(i);
+      } else {
+        live.push(i);
+        if (n.kind === 'output') outputs.push(i);
+      }
     });
     // MultiNEAT orders its inputs with the bias last; node order in the genome decides.
+    this.live = Int32Array.from(live);
     this.inputSlots = Int32Array.from(inputs);
     this.outputSlots = Int32Array.from(outputs);
     this.inputCount = inputs.length;
@@ -76,19 +80,32 @@ export class CompiledCppn {
     this.sum = new Float64Array(this.nodeCount);
   }
 
-  /** One query: flush, inputs, `passes` synchronous activations, outputs into `out`. */
+  /**
+   * One query: flush, inputs, `passes` synchronous activations, outputs into `out`.
+   *
+   * Stops early once a pass changes no activation (to the bit, sign of zero included): every
+   * pass is the same function of the previous activations, so all later passes would repeat it.
+   * A feed-forward CPPN of depth d settles after d + 1 passes; the result is unchanged.
+   */
   query(inputs: ArrayLike<number>, out: Float64Array | number[]): void {
-    const { act, sum, connFrom, connTo, connWeight, isInput, actCode, slope, shift } = this;
-    act.fill(0);
+    const { act, sum, connFrom, connTo, connWeight, live, actCode, slope, shift } = this;
+    const nn = this.nodeCount;
+    for (let i = 0; i < nn; i++) act[i] = 0;
     for (let i = 0; i < this.inputCount; i++) act[this.inputSlots[i]] = inputs[i];
     const nc = connFrom.length;
-    const nn = this.nodeCount;
+    const nl = live.length;
     for (let p = 0; p < this.passes; p++) {
-      sum.fill(0);
+      for (let i = 0; i < nn; i++) sum[i] = 0;
       for (let k = 0; k < nc; k++) sum[connTo[k]] += act[connFrom[k]] * connWeight[k];
-      for (let i = 0; i < nn; i++) {
-        if (isInput[i] === 0) act[i] = activate(actCode[i], sum[i], slope[i], shift[i]);
+      let changed = false;
+      for (let m = 0; m < nl; m++) {
+        const i = live[m];
+        const y = activate(actCode[i], sum[i], slope[i], shift[i]);
+        const old = act[i];
+        if (y !== old || (y === 0 && 1 / y !== 1 / old)) changed = true;
+        act[i] = y;
       }
+      if (!changed) break;
     }
     for (let o = 0; o < this.outputCount; o++) out[o] = act[this.outputSlots[o]];
   }
