@@ -1,0 +1,231 @@
+/**
+ * `arachne bench [--ticks N] [--rounds R] [--json]`: control ticks per second
+ * (one tick = observe + act + two substeps of 1/120 s) of the arachnoid holding
+ * its rest pose, measured in one run for
+ *   - ours: SpiderWorld on the project's Bullet 3.24 wasm build, one thread;
+ *   - native: the same scene in Debian's libbullet-dev 3.24 (bench/native,
+ *     built here with g++ -O3 on first use);
+ *   - stock ammo: the same scene in the npm ammo.js build (ammojs-typed),
+ *     read through its bindings (bench/stock-ammo.ts);
+ *   - ours with 1..N worker_threads (N = os.availableParallelism()), each with
+ *     its own ammo instance and world, started together: total ticks/s.
+ * Each engine runs R rounds, interleaved (native, ours, stock, native, ...) so
+ * that load from other processes falls on all of them alike; each round is a
+ * fresh episode (build, the 61 preparation ticks untimed, then N timed ticks).
+ * The ratios use the best round of each engine (the least disturbed window);
+ * medians are printed too. The load average is printed with the figures.
+ *
+ * `arachne bench --evolve ...` delegates to bench/evolve-bench.ts when present.
+ */
+import { existsSync } from 'node:fs';
+import { availableParallelism, loadavg, cpus } from 'node:os';
+import { parseArgs } from 'node:util';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { Worker } from 'node:worker_threads';
+import { loadAmmoNode } from '../sim/load-ammo-node.js';
+import { SpiderWorld, POSE_FLOATS } from '../sim/world.js';
+import { restPoseActions } from '../sim/rest-pose.js';
+import { WASM_BUILD_ID } from '../sim/ammo.js';
+
+const BENCH_DIR = new URL('../../bench/', import.meta.url);
+const EVOLVE_BENCH = new URL('evolve-bench.ts', BENCH_DIR);
+const WORKER_BOOTSTRAP = new URL('worker-bootstrap.mjs', BENCH_DIR);
+const WORKER_ENTRY = new URL('parallel-worker.ts', BENCH_DIR);
+
+interface Series { rates: number[]; best: number; median: number; height: number; fell: boolean }
+
+export async function run(argv: string[]): Promise<number> {
+  if (argv.includes('--evolve')) return runEvolve(argv.filter((a) => a !== '--evolve'));
+  const { values } = parseArgs({
+    args: argv,
+    options: {
+      ticks: { type: 'string', default: '1200' },
+      rounds: { type: 'string', default: '5' },
+      'max-workers': { type: 'string' },
+      json: { type: 'boolean', default: false },
+      'no-native': { type: 'boolean', default: false },
+      'no-stock': { type: 'boolean', default: false },
+    },
+  });
+  const ticks = Number(values.ticks);
+  const rounds = Number(values.rounds);
+  if (!(Number.isInteger(ticks) && ticks > 0 && ticks <= 1e6)) throw new Error('--ticks must be an integer in [1, 1000000]');
+  if (!(Number.isInteger(rounds) && rounds > 0 && rounds <= 100)) throw new Error('--rounds must be an integer in [1, 100]');
+  const maxWorkers = values['max-workers'] !== undefined ? Number(values['max-workers']) : availableParallelism();
+  if (!(Number.isInteger(maxWorkers) && maxWorkers > 0 && maxWorkers <= 256)) throw new Error('--max-workers must be a positive integer');
+  const log = (s: string): void => void process.stderr.write(s + '\n');
+  const loadBefore = loadavg()[0];
+
+  // Load every engine before timing anything.
+  const native = values['no-native'] ? null : await import('../../bench/native/native-bench.js');
+  if (native) {
+    log('building the native harness (g++ -O3, pkg-config bullet) ...');
+    native.buildNative();
+  }
+  const stock = values['no-stock'] ? null : await import('../../bench/stock-ammo.js');
+  if (stock) await stock.loadStockAmmo();
+  const ammo = await loadAmmoNode();
+
+  const ours: number[] = [];
+  const nat: number[] = [];
+  const stk: number[] = [];
+  let oursHeight = 0, oursFell = false, natHeight = 0, natFell = false, stkHeight = 0, stkFell = false;
+  for (let r = 0; r < rounds; r++) {
+    if (native) {
+      const n = native.runNative(ticks, 1);
+      nat.push(n.ticks_per_s);
+      natHeight = n.sternum_height;
+      natFell = n.fell;
+    }
+    const o = timeOurs(ammo, ticks);
+    ours.push(o.rate);
+    oursHeight = o.height;
+    oursFell = o.fell;
+    if (stock) {
+      const s = await stock.runStockAmmo(ticks, 1);
+      stk.push(s.ticks_per_s);
+      stkHeight = s.sternum_height;
+      stkFell = s.fell;
+    }
+    log(`round ${r + 1}/${rounds}: ours ${ours[r].toFixed(0)}` + (native ? `, native ${nat[r].toFixed(0)}` : '') + (stock ? `, stock ammo ${stk[r].toFixed(0)}` : '') + ' ticks/s');
+  }
+  const oursS = series(ours, oursHeight, oursFell);
+  const natS = native ? series(nat, natHeight, natFell) : null;
+  const stkS = stock ? series(stk, stkHeight, stkFell) : null;
+
+  // Parallel scaling: 1..maxWorkers workers, each round started together.
+  const parallel: Record<string, number> = {};
+  const parallelRounds = Math.max(2, Math.min(3, rounds));
+  for (let w = 1; w <= maxWorkers; w++) {
+    let best = 0;
+    for (let r = 0; r < parallelRounds; r++) best = Math.max(best, await timeWorkers(w, ticks));
+    parallel[String(w)] = round1(best);
+    log(`${w} worker(s): ${best.toFixed(0)} ticks/s total`);
+  }
+  const loadAfter = loadavg()[0];
+
+  const ratioNative = natS ? oursS.best / natS.best : null;
+  const ratioStock = stkS ? oursS.best / stkS.best : null;
+  const speedup = (w: number): number | null => (parallel[String(w)] && parallel['1'] ? parallel[String(w)] / parallel['1'] : null);
+  const out = {
+    ticks,
+    rounds,
+    ticks_per_s: round1(oursS.best),
+    ticks_per_s_median: round1(oursS.median),
+    native_ticks_per_s: natS ? round1(natS.best) : null,
+    native_ticks_per_s_median: natS ? round1(natS.median) : null,
+    stock_ammo_ticks_per_s: stkS ? round1(stkS.best) : null,
+    stock_ammo_ticks_per_s_median: stkS ? round1(stkS.median) : null,
+    ratio_vs_native: ratioNative === null ? null : round3(ratioNative),
+    ratio_vs_stock_ammo: ratioStock === null ? null : round3(ratioStock),
+    stock_ammo_vs_native: natS && stkS ? round3(stkS.best / natS.best) : null,
+    parallel,
+    parallel_speedup: Object.fromEntries(Object.keys(parallel).map((w) => [w, round3(speedup(Number(w)) ?? 0)])),
+    sternum_height: { ours: round4(oursS.height), native: natS ? round4(natS.height) : null, stock_ammo: stkS ? round4(stkS.height) : null },
+    fell: { ours: oursS.fell, native: natS?.fell ?? null, stock_ammo: stkS?.fell ?? null },
+    cores: availableParallelism(),
+    cpu: cpus()[0]?.model ?? 'unknown',
+    load_avg_1min: [round3(loadBefore), round3(loadAfter)],
+    wasm_build: WASM_BUILD_ID,
+    node: process.version,
+  };
+
+  const fmt = (v: number | null | undefined): string => (v === null || v === undefined ? '-' : v.toFixed(0));
+  const rows: string[][] = [
+    ['engine', 'best ticks/s', 'median', 'x native', 'sternum y', 'fell'],
+    ['ours (wasm, 1 thread)', fmt(oursS.best), fmt(oursS.median), ratioNative === null ? '-' : ratioNative.toFixed(3), oursS.height.toFixed(4), String(oursS.fell)],
+  ];
+  if (natS) rows.push(['native Bullet 3.24 (g++ -O3)', fmt(natS.best), fmt(natS.median), '1.000', natS.height.toFixed(4), String(natS.fell)]);
+  if (stkS) rows.push(['stock ammo.js (ammojs-typed)', fmt(stkS.best), fmt(stkS.median), natS ? (stkS.best / natS.best).toFixed(3) : '-', stkS.height.toFixed(4), String(stkS.fell)]);
+  const table = [formatTable(rows), '',
+    formatTable([['workers', 'total ticks/s', 'speedup', 'per worker'],
+      ...Object.entries(parallel).map(([w, v]) => [w, v.toFixed(0), (speedup(Number(w)) ?? 0).toFixed(2), (v / Number(w)).toFixed(0)])]),
+    '',
+    `ours vs native: ${ratioNative === null ? '-' : ratioNative.toFixed(3)} (target >= 0.8); ours vs stock ammo: ${ratioStock === null ? '-' : ratioStock.toFixed(3)}; ` +
+      `${maxWorkers} workers: ${(speedup(maxWorkers) ?? 0).toFixed(2)} x (target >= 1.8 on 2 cores)`,
+    `${ticks} timed ticks per round, ${rounds} rounds interleaved; ${availableParallelism()} cores (${out.cpu}); 1-min load ${loadBefore.toFixed(2)} -> ${loadAfter.toFixed(2)}`,
+  ].join('\n');
+  process.stdout.write(table + '\n');
+  if (values.json) process.stdout.write(JSON.stringify(out) + '\n');
+  return 0;
+}
+
+/** One fresh episode of our SpiderWorld on this thread: preparation untimed, then `ticks` timed ticks. */
+function timeOurs(ammo: Awaited<ReturnType<typeof loadAmmoNode>>, ticks: number): { rate: number; height: number; fell: boolean } {
+  const world = new SpiderWorld(ammo);
+  try {
+    world.reset(0);
+    world.prepare();
+    const actions = restPoseActions(world.model);
+    const t0 = performance.now();
+    for (let t = 0; t < ticks; t++) world.step(actions);
+    const rate = ticks / ((performance.now() - t0) / 1000);
+    return { rate, height: world.poses[world.model.sternum * POSE_FLOATS + 1], fell: world.fell };
+  } finally {
+    world.dispose();
+  }
+}
+
+/** `n` workers, each prepared, then released together; total ticks over the wall time from first start to last end. */
+async function timeWorkers(n: number, ticks: number): Promise<number> {
+  const workers = Array.from({ length: n }, () => new Worker(WORKER_BOOTSTRAP, { workerData: { entry: WORKER_ENTRY.href, ticks } }));
+  try {
+    const ready = workers.map((w) => waitFor(w, 'ready'));
+    await Promise.all(ready);
+    const done = workers.map((w) => waitFor(w, 'done'));
+    for (const w of workers) w.postMessage({ type: 'go' });
+    const results = (await Promise.all(done)) as { start: number; end: number; fell: boolean }[];
+    const start = Math.min(...results.map((r) => r.start));
+    const end = Math.max(...results.map((r) => r.end));
+    return (n * ticks) / ((end - start) / 1000);
+  } finally {
+    await Promise.all(workers.map((w) => w.terminate()));
+  }
+}
+
+function waitFor(w: Worker, type: string): Promise<unknown> {
+  return new Promise((resolve, reject) => {
+    const onMessage = (m: { type: string }): void => {
+      if (m.type === type) { cleanup(); resolve(m); }
+    };
+    const onError = (e: Error): void => { cleanup(); reject(e); };
+    const onExit = (code: number): void => { cleanup(); reject(new Error(`bench worker exited with code ${code} before '${type}'`)); };
+    const cleanup = (): void => { w.off('message', onMessage); w.off('error', onError); w.off('exit', onExit); };
+    w.on('message', onMessage);
+    w.on('error', onError);
+    w.on('exit', onExit);
+  });
+}
+
+async function runEvolve(argv: string[]): Promise<number> {
+  if (!existsSync(fileURLToPath(EVOLVE_BENCH))) {
+    process.stderr.write('arachne bench --evolve: unavailable (bench/evolve-bench.ts is not in this tree)\n');
+    return 2;
+  }
+  const mod = (await import(pathToFileURL(fileURLToPath(EVOLVE_BENCH)).href)) as Record<string, unknown>;
+  const fn = [mod.run, mod.runEvolveBench, mod.evolveBench, mod.default, ...Object.values(mod)].find((f) => typeof f === 'function') as
+    ((argv: string[]) => unknown) | undefined;
+  if (!fn) {
+    process.stderr.write('arachne bench --evolve: bench/evolve-bench.ts exports no function\n');
+    return 2;
+  }
+  const r = await fn(argv);
+  return typeof r === 'number' ? r : 0;
+}
+
+function series(rates: number[], height: number, fell: boolean): Series {
+  const sorted = [...rates].sort((a, b) => a - b);
+  return { rates, best: sorted[sorted.length - 1], median: sorted[Math.floor(sorted.length / 2)], height, fell };
+}
+
+function formatTable(rows: string[][]): string {
+  const widths = rows[0].map((_, c) => Math.max(...rows.map((r) => r[c].length)));
+  return rows.map((r, i) => {
+    const line = r.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]) : cell.padStart(widths[c]))).join('  ');
+    return i === 0 ? `${line}\n${widths.map((w) => '-'.repeat(w)).join('  ')}` : line;
+  }).join('\n');
+}
+
+const round1 = (v: number): number => Math.round(v * 10) / 10;
+const round3 = (v: number): number => Math.round(v * 1000) / 1000;
+const round4 = (v: number): number => Math.round(v * 1e4) / 1e4;
