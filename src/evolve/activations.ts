@@ -70,3 +70,22 @@ export function activate(code: number, x: number, a: number, b: number): number 
     default: throw new RangeError(`unknown activation code ${code}`);
   }
 }
+
+/**
+ * out[k] = f(x[from + k]) for k in 0..to-from-1: `activate` over a range, with the dispatch
+ * hoisted out of the loop (the CPPN batch evaluator spends most of its time here). Same
+ * expressions as `activate`, so the same bits.
+ */
+export function activateRange(code: number, x: Float64Array, from: number, to: number, a: number, b: number, out: Float64Array): void {
+  let k = 0;
+  switch (code) {
+    case 0: for (let i = from; i < to; i++) out[k++] = (1 / (1 + Math.exp(-a * x[i] - b)) - 0.5) * 2; return;
+    case 2: for (let i = from; i < to; i++) out[k++] = Math.tanh(x[i] * a); return;
+    case 3: for (let i = from; i < to; i++) { const v = x[i]; out[k++] = Math.tanh(v * v * v * a); } return;
+    case 6: for (let i = from; i < to; i++) { const v = x[i]; out[k++] = (Math.exp(-a * v * v + b) - 0.5) * 2; } return;
+    case 8: for (let i = from; i < to; i++) out[k++] = Math.abs(x[i] + b); return;
+    case 9: for (let i = from; i < to; i++) out[k++] = Math.sin(x[i] * a + b); return;
+    case 11: for (let i = from; i < to; i++) out[k++] = x[i] + b; return;
+    default: for (let i = from; i < to; i++) out[k++] = activate(code, x[i], a, b);
+  }
+}

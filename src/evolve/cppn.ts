@@ -8,7 +8,7 @@
  * Depth matters: the original walking champion has a 9-hop path, longer than
  * the 8 passes, so a topological (depth-first) evaluation gives other outputs.
  */
-import { ACTIVATION_CODE, activate } from './activations.js';
+import { ACTIVATION_CODE, activate, activateRange } from './activations.js';
 import type { CppnGenome } from './genome-types.js';
 
 /** MultiNEAT's `dp = 8` in Genome::BuildHyperNEATPhenotype. */
@@ -31,6 +31,11 @@ export class CompiledCppn {
   // Re-usable working arrays: a decode runs 18,816 queries, so nothing is allocated per query.
   private readonly act: Float64Array;
   private readonly sum: Float64Array;
+  // Batch working arrays, [node * capacity + query], grown on demand.
+  private batchCapacity = 0;
+  private batchAct = new Float64Array(0);
+  private batchSum = new Float64Array(0);
+  private batchTmp = new Float64Array(0);
 
   constructor(genome: CppnGenome, readonly passes = CPPN_PASSES) {
     const index = new Map<number, number>();
@@ -108,5 +113,54 @@ export class CompiledCppn {
       if (!changed) break;
     }
     for (let o = 0; o < this.outputCount; o++) out[o] = act[this.outputSlots[o]];
+  }
+
+  /**
+   * `count` queries at once, in lock-step: the same operations per query, in the same order, as
+   * `query` (so the results are identical to the bit), but each loop runs over the queries
+   * innermost, contiguously, which the JIT turns into tight loops. The decoder sends the 168
+   * sources of one target as one batch.
+   *
+   * Layouts: inputs[i * count + q] (input i of query q); out[o * count + q].
+   */
+  queryBatch(inputs: Float64Array, count: number, out: Float64Array): void {
+    if (count > this.batchCapacity) {
+      this.batchCapacity = count;
+      this.batchAct = new Float64Array(this.nodeCount * count);
+      this.batchSum = new Float64Array(this.nodeCount * count);
+      this.batchTmp = new Float64Array(count);
+    }
+    const B = count;
+    const { batchAct: act, batchSum: sum, batchTmp: tmp, connFrom, connTo, connWeight, live, actCode, slope, shift } = this;
+    act.fill(0, 0, this.nodeCount * B);
+    for (let i = 0; i < this.inputCount; i++) act.set(inputs.subarray(i * B, i * B + B), this.inputSlots[i] * B);
+    const nc = connFrom.length;
+    for (let p = 0; p < this.passes; p++) {
+      sum.fill(0, 0, this.nodeCount * B);
+      for (let k = 0; k < nc; k++) {
+        const w = connWeight[k];
+        const f = connFrom[k] * B;
+        const t = connTo[k] * B;
+        for (let q = 0; q < B; q++) sum[t + q] += act[f + q] * w;
+      }
+      let changed = false;
+      for (let m = 0; m < live.length; m++) {
+        const i = live[m];
+        const code = actCode[i];
+        const a = slope[i];
+        const b = shift[i];
+        const o = i * B;
+        activateRange(code, sum, o, o + B, a, b, tmp);
+        for (let q = o, r = 0; q < o + B; q++, r++) {
+          const y = tmp[r];
+          const old = act[q];
+          if (y !== old || (y === 0 && 1 / y !== 1 / old)) changed = true;
+          act[q] = y;
+        }
+      }
+      // Settled queries would repeat themselves; the batch stops once all have settled.
+      if (!changed) break;
+    }
+    for (let o = 0; o < this.outputCount; o++) out.set(act.subarray(this.outputSlots[o] * B, this.outputSlots[o] * B + B), o * B);
   }
 }

@@ -50,7 +50,8 @@ const COORDS = neuronCoords();
 
 /**
  * Decode a CPPN (genome or already compiled, e.g. to reuse it) into the substrate controller.
- * Allocates nothing per query; the link buffers are sized for the worst case once.
+ * Allocates nothing per query; the link buffers are sized for the worst case once. The queries
+ * of one target run as one CompiledCppn batch, which gives the same bits as one by one.
  */
 export function decode(cppn: CppnGenome | CompiledCppn, settings: SubstrateSettings, stats?: DecodeStats): SubstrateNetwork {
   const net = cppn instanceof CompiledCppn ? cppn : new CompiledCppn(cppn);
@@ -62,29 +63,36 @@ export function decode(cppn: CppnGenome | CompiledCppn, settings: SubstrateSetti
   const sources = new Int32Array(maxLinks);
   const targets = new Int32Array(maxLinks);
   const weights = new Float64Array(maxLinks);
-  // Unused CPPN inputs (beyond the 6 coordinates, before the bias) stay 0, as in MultiNEAT.
-  const query = new Float64Array(net.inputCount);
-  query[net.inputCount - 1] = 1;
-  const out = new Float64Array(net.outputCount);
+  // One CPPN batch per target: its candidate sources, in ascending order (MultiNEAT's).
+  const B = NEURON_COUNT;
+  const nIn = net.inputCount;
+  const batchIn = new Float64Array(nIn * B); // unused inputs between the coordinates and the bias stay 0
+  const batchOut = new Float64Array(net.outputCount * B);
+  const batchSource = new Int32Array(B);
   let n = 0;
   let queries = 0;
   let minMargin = Infinity;
   for (let i = OUTPUT_OFFSET; i < NEURON_COUNT; i++) {
-    query[3] = COORDS[i * 3];
-    query[4] = COORDS[i * 3 + 1];
-    query[5] = COORDS[i * 3 + 2];
-    for (let j = 0; j < NEURON_COUNT; j++) {
-      if (!isCandidate(flags, j, i)) continue;
-      query[0] = COORDS[j * 3];
-      query[1] = COORDS[j * 3 + 1];
-      query[2] = COORDS[j * 3 + 2];
-      net.query(query, out);
-      queries++;
-      const link = out[0];
+    let count = 0;
+    for (let j = 0; j < NEURON_COUNT; j++) if (isCandidate(flags, j, i)) batchSource[count++] = j;
+    if (count === 0) continue;
+    for (let q = 0; q < count; q++) {
+      const j = batchSource[q];
+      for (let d = 0; d < 3; d++) {
+        batchIn[d * count + q] = COORDS[j * 3 + d];
+        batchIn[(3 + d) * count + q] = COORDS[i * 3 + d];
+      }
+      batchIn[(nIn - 1) * count + q] = 1;
+    }
+    net.queryBatch(batchIn, count, batchOut);
+    queries += count;
+    for (let q = 0; q < count; q++) {
+      const link = batchOut[q];
       const margin = Math.abs(link);
       if (margin < minMargin) minMargin = margin;
       if (link > 0) {
-        const w = out[1] * settings.maxWeight;
+        const j = batchSource[q];
+        const w = batchOut[count + q] * settings.maxWeight;
         // A CPPN can only produce a non-finite weight through overflowing activations; such a
         // controller is not viable, and saying so here beats a NaN spreading through the physics.
         if (!Number.isFinite(w)) throw new RangeError(`CPPN gave a non-finite weight for link ${j} -> ${i}`);

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { ACTIVATIONS, activate, ACTIVATION_CODE } from '../../src/evolve/activations.js';
+import { ACTIVATIONS, activate, activateRange, ACTIVATION_CODE } from '../../src/evolve/activations.js';
 import { CompiledCppn } from '../../src/evolve/cppn.js';
 import type { ActivationName, CppnGenome, NodeGene } from '../../src/evolve/genome-types.js';
 
@@ -62,5 +62,45 @@ describe('CompiledCppn (MultiNEAT Flush + 8 synchronous passes)', () => {
     expect(ACTIVATIONS.signed_sigmoid(0.4, 1, 0)).toBeCloseTo(2 / (1 + Math.exp(-0.4)) - 1, 15);
     expect(ACTIVATIONS.tanh_cubic(0.5, 2, 0)).toBeCloseTo(Math.tanh(2 * 0.125), 15);
     expect(ACTIVATIONS.signed_step(0, 1, 0)).toBe(-1);
+  });
+
+  it('activateRange gives the bits of activate for every activation', () => {
+    const xs = Float64Array.from([-3, -1.7, -0.3, -0, 0, 0.2, 0.5, 2.5, 40]);
+    const out = new Float64Array(xs.length - 2);
+    for (const code of Object.values(ACTIVATION_CODE)) {
+      activateRange(code, xs, 1, xs.length - 1, 1.9, 0.25, out);
+      out.forEach((y, k) => expect(Object.is(y, activate(code, xs[k + 1], 1.9, 0.25))).toBe(true));
+    }
+  });
+
+  it('a batch gives the same bits as single queries, and a settled CPPN stops early without changing them', () => {
+    const g = handBuilt();
+    // A loop that never settles (x -> -x), next to the feed-forward part.
+    g.nodes.push({ id: 19, kind: 'hidden', activation: 'linear', slope: 1, shift: 0, splitY: 0 });
+    g.connections.push({ innovation: 30, from: 7, to: 19, weight: 1, enabled: true, recurrent: false },
+      { innovation: 31, from: 19, to: 19, weight: -1, enabled: true, recurrent: true },
+      { innovation: 32, from: 19, to: 9, weight: 0.01, enabled: true, recurrent: false });
+    for (const genome of [g, handBuilt()]) {
+      const cppn = new CompiledCppn(genome);
+      const n = 5;
+      const inputs = new Float64Array(7 * n);
+      for (let q = 0; q < n; q++) for (let i = 0; i < 7; i++) inputs[i * n + q] = i === 6 ? 1 : Math.sin(q * 7 + i);
+      const out = new Float64Array(2 * n);
+      cppn.queryBatch(inputs, n, out);
+      for (let q = 0; q < n; q++) {
+        const one = new Float64Array(2);
+        cppn.query(Array.from({ length: 7 }, (_, i) => inputs[i * n + q]), one);
+        expect(out[q]).toBe(one[0]);
+        expect(out[n + q]).toBe(one[1]);
+      }
+    }
+    // Feed-forward part only: 8 and 40 passes agree once it has settled (depth 9 < 40, 8 < 9: not settled).
+    const ff = handBuilt();
+    ff.connections = ff.connections.filter((c) => c.to !== 8 || c.from !== 17);
+    const a = new Float64Array(2);
+    const b = new Float64Array(2);
+    new CompiledCppn(ff, 8).query(x, a);
+    new CompiledCppn(ff, 40).query(x, b);
+    expect(Array.from(a)).toEqual(Array.from(b));
   });
 });
