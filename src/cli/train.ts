@@ -40,6 +40,7 @@ export async function run(argv: string[]): Promise<number> {
       seconds: { type: 'string', default: '10' },
       out: { type: 'string' },
       resume: { type: 'boolean', default: false },
+      /** No progress bar (for logs); the per-generation lines still print. */
       quiet: { type: 'boolean', default: false },
     },
   });
@@ -56,7 +57,7 @@ export async function run(argv: string[]): Promise<number> {
     if (existsSync(statsPath)) timed = (JSON.parse(readFileSync(statsPath, 'utf8')) as TimedRecord[]).slice(0, trainer.records.length);
     const generations = argv.includes('--generations') ? intArg('generations', values.generations, 1, 1e6) : trainer.config.generations;
     if (generations !== trainer.config.generations) trainer.config.generations = generations;
-    log(values.quiet, `resuming ${trainer.config.task} from generation ${trainer.generation} of ${trainer.config.generations}`);
+    log(`resuming ${trainer.config.task} from generation ${trainer.generation} of ${trainer.config.generations}`);
   } else {
     if (!isTaskName(values.task)) throw new Error(`--task must be one of stand, walk, turn_left, turn_right (got ${values.task})`);
     const config = defaultTrainConfig(values.task, {
@@ -93,7 +94,7 @@ export async function run(argv: string[]): Promise<number> {
       bar?.stop();
       timed.push({ ...record, seconds, evalsPerSecond: size / seconds });
       writeOutputs(out, trainer, timed);
-      log(values.quiet, `gen ${record.generation}: best ${record.best.toFixed(4)} mean ${record.mean.toFixed(4)} species ${record.species} ` +
+      log(`gen ${record.generation}: best ${record.best.toFixed(4)} mean ${record.mean.toFixed(4)} species ${record.species} ` +
         `(${(size / seconds).toFixed(1)} evals/s, ${seconds.toFixed(1)} s)${record.failures ? `, ${record.failures} failed` : ''}`);
     }
   } finally {
@@ -101,7 +102,7 @@ export async function run(argv: string[]): Promise<number> {
     process.off('SIGINT', onSigint);
     await evaluator.close();
   }
-  log(values.quiet, trainer.done ? `done: ${trainer.records.length} generations, champion fitness ${trainer.champion?.fitness.toFixed(4)}` : `stopped at generation ${trainer.generation}; resume with --resume`);
+  log(trainer.done ? `done: ${trainer.records.length} generations, champion fitness ${trainer.champion?.fitness.toFixed(4)}` : `stopped at generation ${trainer.generation}; resume with --resume`);
   return 0;
 }
 
@@ -113,8 +114,8 @@ function writeOutputs(out: string, trainer: Trainer, timed: TimedRecord[]): void
   if (trainer.champion) writeGenomeFile(join(out, 'champion.json'), championFile(trainer.config, trainer.champion));
 }
 
-function log(quiet: boolean | undefined, msg: string): void {
-  if (!quiet) process.stdout.write(msg + '\n');
+function log(msg: string): void {
+  process.stdout.write(msg + '\n');
 }
 
 function intArg(name: string, s: string | undefined, lo: number, hi: number): number {

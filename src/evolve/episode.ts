@@ -107,7 +107,7 @@ export class EpisodeRunner {
     const qx = p[s + 3], qy = p[s + 4], qz = p[s + 5], qw = p[s + 6];
     eulerAngles(qx, qy, qz, qw, this.euler);
     v.heading = this.euler[2];
-    // World y of the sternum's local z axis (the model's "up"): R[1][2] = 2(yz + wx).
-    v.upright = 2 * (qy * qz + qw * qx);
+    // World y of the sternum's local z axis (the model's "up"): R[1][2] = 2(yz - wx).
+    v.upright = 2 * (qy * qz - qw * qx);
   }
 }

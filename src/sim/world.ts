@@ -48,6 +48,8 @@ export class SpiderWorld {
   fellAtTick = -1;
   /** Set when the physics produced a non-finite state; the episode is then void. */
   nan = false;
+  /** Whether a vital part touches the ground now (fell latches; this does not). */
+  vitalContact = false;
 
   private readonly shapes: BtCollisionShape[];
   private readonly groundShape: BtCollisionShape;
@@ -90,6 +92,7 @@ export class SpiderWorld {
     this.fell = false;
     this.fellAtTick = -1;
     this.nan = false;
+    this.vitalContact = false;
     this.episode = this.buildEpisode(options);
     this.episode.io.readState();
     this.refreshViews();
@@ -184,14 +187,16 @@ export class SpiderWorld {
     for (let k = 0; k < POSE_FLOATS; k++) {
       if (!Number.isFinite(pose[s + k])) { this.nan = true; break; }
     }
-    if (!this.inControl || this.fell) return;
+    if (!this.inControl) return;
     const contacts = this.contactsView;
+    let touching = false;
     for (const b of this.model.vital) {
-      if (contacts[b] !== 0) {
-        this.fell = true;
-        this.fellAtTick = this.controlTicks;
-        return;
-      }
+      if (contacts[b] !== 0) { touching = true; break; }
+    }
+    this.vitalContact = touching;
+    if (touching && !this.fell) {
+      this.fell = true;
+      this.fellAtTick = this.controlTicks;
     }
   }
 

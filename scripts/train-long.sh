@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# A long training run that survives the session: resumes from DIR/checkpoint.json
+# when one exists, and commits DIR (checkpoint, stats, champion) to git every
+# COMMIT_EVERY seconds so that a later session can resume exactly.
+#   scripts/train-long.sh TASK SEED DIR [WORKERS]
+set -uo pipefail
+task="$1"; seed="$2"; dir="$3"; workers="${4:-2}"
+every="${COMMIT_EVERY:-600}"
+cd "$(dirname "$0")/.."
+mkdir -p "$dir"
+args=(train --task "$task" --seed "$seed" --population 150 --generations 300 --seconds 10 --workers "$workers" --out "$dir" --quiet)
+[ -f "$dir/checkpoint.json" ] && args+=(--resume)
+node bin/arachne.mjs "${args[@]}" > "$dir/train.log" 2>&1 &
+pid=$!
+commit() {
+  [ -f "$dir/checkpoint.json" ] || return 0
+  gen=$(node -e "const s=require('./$dir/stats.json');console.log(s.length)" 2>/dev/null || echo '?')
+  for i in 1 2 3 4 5; do
+    git add "$dir" 2>/dev/null && git commit -q -m "training: $task seed $seed, checkpoint after $gen generations" -- "$dir" 2>/dev/null && return 0
+    sleep 3
+  done
+}
+while kill -0 "$pid" 2>/dev/null; do
+  sleep "$every" & wait $!
+  commit
+done
+commit

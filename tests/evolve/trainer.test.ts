@@ -1,0 +1,37 @@
+import { describe, expect, it } from 'vitest';
+import { Trainer, defaultTrainConfig, type TrainerCheckpoint } from '../../src/evolve/trainer.js';
+import { SerialEvaluator } from '../../src/evolve/evaluator.js';
+import { EvalContext } from '../../src/evolve/evaluate.js';
+import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
+
+describe('Trainer', () => {
+  it('resumes from a JSON checkpoint exactly as if never stopped, and its champion replays to its fitness', async () => {
+    const ammo = await loadAmmoNode();
+    const evaluator = new SerialEvaluator(ammo);
+    const config = defaultTrainConfig('walk', { populationSize: 6, seconds: 0.5, seed: 5, generations: 3 });
+    const straight = Trainer.create(config);
+    while (!straight.done) await straight.runGeneration(evaluator);
+
+    const first = Trainer.create(config);
+    await first.runGeneration(evaluator);
+    const saved = JSON.parse(JSON.stringify(first.toCheckpoint())) as TrainerCheckpoint;
+    const resumed = Trainer.fromCheckpoint(saved);
+    while (!resumed.done) await resumed.runGeneration(evaluator);
+
+    expect(resumed.records).toEqual(straight.records);
+    expect(resumed.toCheckpoint()).toEqual(straight.toCheckpoint());
+
+    const champ = straight.champion!;
+    const c = straight.config;
+    const replay = new EvalContext(ammo).evaluate({
+      index: 0, genome: champ.genome, substrate: c.substrate, oscillator: 'sincos', task: c.task, sim: c.sim, seconds: c.seconds, seed: champ.seed,
+    });
+    expect(replay.fitness).toBe(champ.fitness);
+    await evaluator.close();
+  });
+
+  it('rejects a checkpoint from a newer Arachne', () => {
+    const cp = Trainer.create(defaultTrainConfig('stand', { populationSize: 8 })).toCheckpoint();
+    expect(() => Trainer.fromCheckpoint({ ...cp, version: 2 as 1 })).toThrow(/newer/);
+  });
+});
