@@ -10,6 +10,7 @@ const KEYS: { keys: string[]; label: string; controller: string }[] = [
   { keys: ['S', '↓', 'Space'], label: 'stand', controller: 'stand' },
   { keys: ['A', '←'], label: 'turn left', controller: 'turn_left' },
   { keys: ['D', '→'], label: 'turn right', controller: 'turn_right' },
+  { keys: ['R'], label: 'rest pose (built in)', controller: 'rest' },
 ];
 
 export class Hud {
@@ -45,7 +46,7 @@ export class Hud {
   /** Greys out the keys whose controller is not loaded. */
   setControllers(names: readonly string[]): void {
     for (const k of KEYS) {
-      const off = !names.includes(k.controller);
+      const off = k.controller !== 'rest' && !names.includes(k.controller);
       this.keyEls.get(k.controller)!.classList.toggle('off', off);
       this.keyEls.get(`${k.controller}:label`)!.classList.toggle('off', off);
     }
@@ -53,7 +54,7 @@ export class Hud {
 
   frame(f: LiveFrame): void {
     this.activeEl.textContent = f.active === 'rest' ? 'rest pose' : f.active;
-    for (const k of KEYS) this.keyEls.get(k.controller)!.parentElement && this.keyEls.get(k.controller)!.classList.toggle('on', f.active === k.controller);
+    for (const k of KEYS) this.keyEls.get(k.controller)!.classList.toggle('on', f.active === k.controller);
     const last = f.speeds.length ? f.speeds[f.speeds.length - 1] : NaN;
     const fwd = f.forward.length ? f.forward[f.forward.length - 1] : NaN;
     this.rows.time.textContent = `${f.time.toFixed(2)} s`;

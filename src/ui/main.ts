@@ -1,22 +1,81 @@
 /**
  * The page's entry: the 3D view first (so the spider shows at once), then the
- * live worker, then the panels. Everything heavy runs in workers.
+ * live worker, the library, and the panels. Everything heavy runs in workers.
  */
 import './style.css';
+import GUI from 'lil-gui';
 import { View } from './view.js';
 import { LiveClient } from './live-client.js';
 import { Hud } from './hud.js';
+import { Dock } from './dock.js';
+import { GenomeLibrary } from './library/store.js';
+import { LibraryPanel } from './library/panel.js';
+import { decodeShare, sharePayload } from './library/share.js';
+import { ControllerSlots, type Slot, SLOTS } from './controllers.js';
+import { DrivePanel } from './drive/panel.js';
+import { bindDriveKeys } from './drive/keys.js';
+import { playbackFolder } from './panels/playback.js';
+import { errorText, toast } from './toast.js';
+import { installTestHook } from './test-hook.js';
 
 async function main(): Promise<void> {
   let live: LiveClient | null = null;
   const view = new View(document.getElementById('stage-host')!, () => live);
   const hud = new Hud(document.getElementById('hud')!);
+  const dock = new Dock(document.getElementById('dock-tabs')!, document.getElementById('dock-body')!);
+  const drivePanel = dock.add('drive', 'Drive');
+  const trainPanel = dock.add('train', 'Train');
+  const genomesPanel = dock.add('genomes', 'Genomes');
+  const insightPanel = dock.add('insight', 'Insight');
+
   live = await LiveClient.start(1);
-  live.onFrame((f) => hud.frame(f));
-  (window as unknown as { __arachne: unknown }).__arachne = { view, live, ready: true };
+  const library = new GenomeLibrary();
+  await library.init();
+  for (const w of library.warnings) toast(w, 'error');
+  const slots = new ControllerSlots(library, live);
+  const libraryPanel = new LibraryPanel(genomesPanel, library, slots);
+  const drive = new DrivePanel(drivePanel, live);
+  live.onFrame((f) => { hud.frame(f); drive.frame(f); });
+  slots.onChange(() => hud.setControllers(slots.loaded));
+
+  const gui = new GUI({ title: 'Arachne' });
+  playbackFolder(gui, live, view.stage, slots, () => {});
+  const use = (name: string): void => void live!.refresh(live!.api.use(name)).then((s) => drive.renderAuto(s.auto));
+  bindDriveKeys(() => slots.loaded, use);
+
+  // Default controllers: the shipped genome of each task, unless a share link brings one.
+  const defaults: Partial<Record<Slot, string>> = {};
+  for (const slot of SLOTS) {
+    const e = library.entries.find((x) => x.source === 'shipped' && x.task === slot);
+    if (e) defaults[slot] = e.id;
+  }
+  const shared = openShareLink(library);
+  if (shared) Object.assign(defaults, { [shared.task]: shared.id });
+  try {
+    // Start holding the rest pose (it stands at the default gain): the user presses W or S to drive.
+    await slots.assign(defaults, shared ? shared.task : 'rest');
+  } catch (err) {
+    toast(`Could not load the default controllers: ${errorText(err)}`, 'error');
+  }
+  installTestHook({ view, live, library, slots, libraryPanel, drive, trainPanel, insightPanel });
+}
+
+/** A genome in the URL fragment joins the library for this session; a bad link only shows an error. */
+function openShareLink(library: GenomeLibrary): { id: string; task: string } | null {
+  const payload = sharePayload(location.hash);
+  if (payload === null) return null;
+  try {
+    const file = decodeShare(payload);
+    const entry = library.addSession(`shared ${file.task} genome`, 'shared', file);
+    toast(`Opened a shared ${file.task} genome`);
+    return SLOTS.includes(file.task as Slot) ? { id: entry.id, task: file.task } : null;
+  } catch (err) {
+    toast(`This share link cannot be opened: ${errorText(err)}`, 'error');
+    return null;
+  }
 }
 
 main().catch((err) => {
   console.error(err);
-  document.getElementById('hud')!.textContent = `Arachne failed to start: ${err instanceof Error ? err.message : String(err)}`;
+  document.getElementById('hud')!.textContent = `Arachne failed to start: ${errorText(err)}`;
 });

@@ -30,6 +30,8 @@ export interface LiveFrame {
   /** Controller switches that took effect since the previous frame. */
   switches: { time: number; to: string }[];
   time: number;
+  /** Increments whenever the world restarts (reset, new controllers): earlier samples belong to another run. */
+  epoch: number;
   fell: boolean;
   active: string;
   /** Measured stepping rate over the last second of wall time (control ticks per second). */
@@ -40,6 +42,7 @@ export interface LiveStatus {
   controllers: string[];
   active: string;
   task: string | null;
+  auto: boolean;
 }
 
 /** A named controller for the live world: a genome file, validated again here (worker boundary). */
@@ -93,7 +96,7 @@ class LiveSim {
     this.outputs.fill(0);
   }
 
-  load(list: LiveController[], first?: string): void {
+  load(list: LiveController[], first?: string, defaultPhysics = false): void {
     // Build everything before replacing anything: a bad file leaves the running controllers as they were.
     const next = new Map<string, Brain>();
     let sim: Partial<SimParams> | null = null;
@@ -101,16 +104,17 @@ class LiveSim {
       const file = validateGenomeFile(c.file);
       const checked = validateSimParams(file.params.sim);
       if (!checked.ok) throw new Error(`${c.name}: ${checked.errors.join('; ')}`);
-      sim ??= checked.params;
+      sim ??= defaultPhysics ? {} : checked.params;
       const phenome = buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator });
       next.set(c.name, { phenome, oscillator: file.controller.oscillator, task: file.task });
     }
-    if (sim && JSON.stringify(sim) !== JSON.stringify(this.world.params)) {
+    const wanted = validateSimParams(sim ?? {});
+    if (wanted.ok && JSON.stringify(wanted.params) !== JSON.stringify(this.world.params)) {
       this.world.dispose();
-      this.world = new SpiderWorld(this.ammo, sim);
+      this.world = new SpiderWorld(this.ammo, wanted.params);
     }
     this.brains = next;
-    this.current = first && next.has(first) ? first : next.keys().next().value ?? 'rest';
+    this.current = first && (next.has(first) || first === 'rest') ? first : next.keys().next().value ?? 'rest';
     this.reset(this.seed);
   }
 
@@ -178,7 +182,20 @@ function loop(): void {
   setTimeout(loop, WAKE_MS);
 }
 
+/** The paper's experiment: controllers in a loop, switched on simulation time (not wall time). */
+let epoch = 0;
+let auto: { names: string[]; period: number; next: number; index: number } | null = null;
+
+function switchTo(s: LiveSim, name: string): void {
+  if (s.use(name)) pending.switches.push({ time: s.time, to: name });
+}
+
 function tickOnce(s: LiveSim): void {
+  if (auto && s.time >= auto.next) {
+    switchTo(s, auto.names[auto.index % auto.names.length]);
+    auto.index++;
+    auto.next += auto.period;
+  }
   s.tick();
   rateWindow.ticks++;
   pending.times.push(s.time);
@@ -195,6 +212,7 @@ function postFrame(s: LiveSim): void {
     forward: Float32Array.from(pending.forward),
     switches: pending.switches.splice(0),
     time: s.time,
+    epoch,
     fell: s.fell,
     active: s.active,
     ticksPerSecond: rateWindow.rate,
@@ -207,8 +225,17 @@ function postFrame(s: LiveSim): void {
   listener(Comlink.transfer(frame, buffers)).finally(() => { inFlight = false; });
 }
 
+/** A new run: drop samples of the old one, stop the automatic experiment, and mark the start. */
+function restarted(s: LiveSim): void {
+  pending.times.length = pending.speeds.length = pending.forward.length = 0;
+  pending.switches.length = 0;
+  pending.switches.push({ time: s.time, to: s.active });
+  auto = null;
+  epoch++;
+}
+
 function status(s: LiveSim): LiveStatus {
-  return { controllers: s.controllerNames, active: s.active, task: s.task };
+  return { controllers: s.controllerNames, active: s.active, task: s.task, auto: auto !== null };
 }
 
 const api = {
@@ -240,18 +267,26 @@ const api = {
   reset(seed: number): LiveStatus {
     const s = requireSim();
     s.reset(seed);
-    pending.times.length = pending.speeds.length = pending.forward.length = 0;
+    restarted(s);
     return status(s);
   },
   /** Replaces the controllers (genome files by name). Throws, changing nothing, if one does not decode. */
-  load(specs: LiveController[], first?: string): LiveStatus {
+  load(specs: LiveController[], first?: string, defaultPhysics = false): LiveStatus {
     const s = requireSim();
-    s.load(specs, first);
+    s.load(specs, first, defaultPhysics);
+    restarted(s);
     return status(s);
   },
   use(name: string): LiveStatus {
     const s = requireSim();
-    if (s.use(name)) pending.switches.push({ time: s.time, to: name });
+    auto = null;
+    switchTo(s, name);
+    return status(s);
+  },
+  /** Alternates the named controllers every `period` s of sim time, starting now; an empty list stops. */
+  setAuto(names: string[], period = 5): LiveStatus {
+    const s = requireSim();
+    auto = names.length ? { names, period, next: s.time, index: 0 } : null;
     return status(s);
   },
   status(): LiveStatus {

@@ -1,0 +1,50 @@
+/**
+ * Which library genome drives each of the live world's controllers (walk, stand,
+ * turn_left, turn_right). Assigning sends every slot's file to the live worker
+ * at once; if the worker refuses one, the previous assignment stays in force.
+ */
+import type { GenomeLibrary } from './library/store.js';
+import type { LiveClient } from './live-client.js';
+
+export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
+export type Slot = (typeof SLOTS)[number];
+
+export class ControllerSlots {
+  private assigned = new Map<Slot, string>();
+  private readonly listeners = new Set<() => void>();
+  /**
+   * Run with Arachne's default physics instead of the parameters recorded in the genome files. On by
+   * default: the imported 2016 champions fall within 0.5 s under their recorded parameters (motor
+   * gain 1) in this Bullet build, while at the default gain they walk and stop.
+   */
+  defaultPhysics = true;
+
+  constructor(private readonly library: GenomeLibrary, private readonly live: LiveClient) {}
+
+  get(slot: Slot): string | undefined { return this.assigned.get(slot); }
+  get loaded(): Slot[] { return SLOTS.filter((s) => this.assigned.has(s)); }
+  onChange(fn: () => void): void { this.listeners.add(fn); }
+
+  /** Assigns entries to slots (null clears one) and reloads the live world; throws, changing nothing, on failure. */
+  async assign(changes: Partial<Record<Slot, string | null>>, first?: string): Promise<void> {
+    const next = new Map(this.assigned);
+    for (const [slot, id] of Object.entries(changes) as [Slot, string | null][]) {
+      if (id) next.set(slot, id);
+      else next.delete(slot);
+    }
+    const specs = [];
+    for (const slot of SLOTS) {
+      const id = next.get(slot);
+      if (id) specs.push({ name: slot, file: await this.library.file(id) });
+    }
+    const start = first ?? (next.has('stand') ? 'stand' : specs[0]?.name);
+    await this.live.refresh(this.live.api.load(specs, start, this.defaultPhysics));
+    this.assigned = next;
+    for (const fn of this.listeners) fn();
+  }
+
+  /** Reloads the current assignment (e.g. after switching the physics source). */
+  reload(): Promise<void> {
+    return this.assign({});
+  }
+}

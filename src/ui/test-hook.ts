@@ -1,0 +1,61 @@
+/**
+ * window.__arachne: a small, read-mostly handle for the end-to-end tests (and
+ * for curious users in the console). Numbers come from the simulation itself
+ * (sim time, sternum position and speed), never from wall-clock timers.
+ */
+import type { View } from './view.js';
+import type { LiveClient } from './live-client.js';
+import type { GenomeLibrary } from './library/store.js';
+import type { ControllerSlots } from './controllers.js';
+import type { LibraryPanel } from './library/panel.js';
+import type { DrivePanel } from './drive/panel.js';
+import { createSpiderModel } from '../sim/model.js';
+import { POSE_FLOATS } from '../sim/world.js';
+import { serializeGenomeFile } from '../evolve/genome-file.js';
+
+export interface HookParts {
+  view: View;
+  live: LiveClient;
+  library: GenomeLibrary;
+  slots: ControllerSlots;
+  libraryPanel: LibraryPanel;
+  drive: DrivePanel;
+  trainPanel: HTMLElement;
+  insightPanel: HTMLElement;
+}
+
+export interface TestHook {
+  ready: boolean;
+  parts: HookParts;
+  extra: Record<string, unknown>;
+  sim(): { time: number; x: number; z: number; speed: number; active: string; controllers: string[]; fell: boolean } | null;
+  sample(): ReturnType<View['stage']['sample']>;
+  library(): { id: string; name: string; task: string; source: string }[];
+  /** The genome file of an entry, serialised (to compare round trips exactly). */
+  genomeText(id: string): Promise<string>;
+  shareUrl(id: string): Promise<string>;
+}
+
+export function installTestHook(parts: HookParts): TestHook {
+  const sternum = createSpiderModel().sternum * POSE_FLOATS;
+  const hook: TestHook = {
+    ready: true,
+    parts,
+    extra: {},
+    sim() {
+      const f = parts.live.latest;
+      if (!f) return null;
+      return {
+        time: f.time, x: f.poses[sternum], z: f.poses[sternum + 2],
+        speed: f.speeds.length ? f.speeds[f.speeds.length - 1] : 0,
+        active: f.active, controllers: parts.live.status.controllers, fell: f.fell,
+      };
+    },
+    sample: () => parts.view.stage.sample(),
+    library: () => parts.library.entries.map(({ id, name, task, source }) => ({ id, name, task, source })),
+    genomeText: async (id) => serializeGenomeFile(await parts.library.file(id)),
+    shareUrl: (id) => parts.libraryPanel.share(parts.library.get(id)!),
+  };
+  (window as unknown as { __arachne: TestHook }).__arachne = hook;
+  return hook;
+}
