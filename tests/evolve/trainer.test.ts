@@ -3,6 +3,7 @@ import { Trainer, defaultTrainConfig, type TrainerCheckpoint } from '../../src/e
 import { SerialEvaluator } from '../../src/evolve/evaluator.js';
 import { EvalContext } from '../../src/evolve/evaluate.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
+import { createNodePool } from '../../src/workers/node-pool.js';
 
 describe('Trainer', () => {
   it('resumes from a JSON checkpoint exactly as if never stopped, and its champion replays to its fitness', async () => {
@@ -28,6 +29,23 @@ describe('Trainer', () => {
     });
     expect(replay.fitness).toBe(champ.fitness);
     await evaluator.close();
+  });
+
+  it('gives identical statistics with 1 and 2 workers', async () => {
+    const config = defaultTrainConfig('stand', { populationSize: 6, seconds: 0.5, seed: 9, generations: 2 });
+    const serial = new SerialEvaluator(await loadAmmoNode());
+    const pool = createNodePool(2);
+    try {
+      const a = Trainer.create(config);
+      const b = Trainer.create(config);
+      while (!a.done) await a.runGeneration(serial);
+      while (!b.done) await b.runGeneration(pool);
+      expect(b.records).toEqual(a.records);
+      expect(b.champion).toEqual(a.champion);
+    } finally {
+      await pool.close();
+      await serial.close();
+    }
   });
 
   it('rejects a checkpoint from a newer Arachne', () => {
