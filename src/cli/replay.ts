@@ -3,6 +3,7 @@
  * headless and prints task, fitness, distance, fell, fell_at and the final
  * state hash. By default it uses the evaluation seed and episode length the
  * file records, so a champion replays to exactly its recorded fitness.
+ * `--gain G` / `--masses paper|original` override the file's physics (to compare).
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
@@ -21,6 +22,8 @@ export async function run(argv: string[]): Promise<number> {
       seconds: { type: 'string' },
       seed: { type: 'string' },
       task: { type: 'string' },
+      gain: { type: 'string' },
+      masses: { type: 'string' },
       json: { type: 'boolean', default: false },
     },
   });
@@ -29,7 +32,10 @@ export async function run(argv: string[]): Promise<number> {
   const file = readGenomeFile(path);
   const task = values.task ?? file.task;
   if (!isTaskName(task)) throw new Error(`cannot replay task ${task}`);
-  const sim = validateSimParams(file.params.sim);
+  const overrides: Record<string, unknown> = {};
+  if (values.gain !== undefined) overrides.motorGain = Number(values.gain);
+  if (values.masses !== undefined) overrides.massPreset = values.masses;
+  const sim = validateSimParams({ ...file.params.sim, ...overrides });
   if (!sim.ok) throw new Error(`${path}: ${sim.errors.join('; ')}`);
   const seconds = values.seconds !== undefined ? Number(values.seconds) : file.provenance.episodeSeconds ?? 10;
   if (!(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
