@@ -9,6 +9,7 @@
  * Neuron numbering is MultiNEAT's: [0..55 inputs][56..111 outputs][112..167 hidden].
  *
  * Speed (this runs 60 times per simulated second for every genome):
+ * - A pass that changes no activation (to the bit) is a fixed point, and the tick stops there.
  * - Inputs never change during a tick, so each target's input-link partial sum is computed once
  *   per tick instead of once per pass. After the Flush only the inputs are non-zero, so pass 1 is
  *   f(that partial sum), and the last pass computes only the outputs.
@@ -131,6 +132,7 @@ export class SubstrateNetwork {
   private readonly base = new Float64Array(NON_INPUT);
   private readonly sums = new Float64Array(NON_INPUT);
   private readonly act = new Float64Array(NON_INPUT);
+  private readonly next = new Float64Array(NON_INPUT);
 
   constructor(links: LinkArrays, options: SubstrateNetworkOptions) {
     const { sources, targets, weights } = links;
@@ -210,15 +212,26 @@ export class SubstrateNetwork {
     for (let p = 2; p <= P; p++) {
       const last = p === P;
       accumulate(this.recurrent, act, base, sums, 0, last ? SLOT_COUNT : NON_INPUT);
-      this.squash(sums, last);
+      // A pass that changes nothing is a fixed point: every later pass would repeat it exactly.
+      if (!this.squash(sums, last)) break;
     }
     for (let o = 0; o < SLOT_COUNT; o++) outputs[o] = act[o];
   }
 
-  /** act = f(sums) for the outputs, and for the hidden neurons unless `outputsOnly`. */
-  private squash(sums: Float64Array, outputsOnly: boolean): void {
-    applyLayer(this.outputCode, sums, this.act, 0, SLOT_COUNT);
-    if (!outputsOnly) applyLayer(this.hiddenCode, sums, this.act, SLOT_COUNT, NON_INPUT);
+  /** act = f(sums) for the outputs, and the hidden neurons unless `outputsOnly`; false if nothing changed. */
+  private squash(sums: Float64Array, outputsOnly: boolean): boolean {
+    const { act, next } = this;
+    applyLayer(this.outputCode, sums, next, 0, SLOT_COUNT);
+    const n = outputsOnly ? SLOT_COUNT : NON_INPUT;
+    if (!outputsOnly) applyLayer(this.hiddenCode, sums, next, SLOT_COUNT, NON_INPUT);
+    let changed = false;
+    for (let t = 0; t < n; t++) {
+      const y = next[t];
+      const old = act[t];
+      if (y !== old || (y === 0 && 1 / y !== 1 / old)) changed = true;
+      act[t] = y;
+    }
+    return changed;
   }
 }
 

@@ -2,6 +2,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { decode, type DecodeStats } from '../../src/evolve/decoder.js';
 import { CompiledCppn } from '../../src/evolve/cppn.js';
+import { referenceTick } from './reference-network.js';
 import { MultiNeatParseError, parseMultiNeatGenome, parseMultiNeatSubstrate } from '../../src/evolve/multineat.js';
 
 const DIR = '/work/shared/reference/champions/';
@@ -29,6 +30,16 @@ describe('MultiNEAT import of the original champions', () => {
     expect(w.net.linkCount).toBe(9646);
     // No query comes near the cut-off: a semantic slip (passes, input order, bias) would show here.
     expect(w.stats.minMargin).toBeGreaterThan(0.002);
+  });
+
+  it("the decoded walker's tick is MultiNEAT's Activate() loop to the bit", () => {
+    const w = champion('Walking');
+    const out = new Float64Array(56);
+    for (const phase of [0, 1, 2]) {
+      const inputs = Array.from({ length: 56 }, (_, i) => Math.sin(i * 1.3 + phase) * (i < 8 ? 2 : 1));
+      w.net.tick(inputs, out);
+      expect(Array.from(out)).toEqual(referenceTick(w.net.links(), 'signed_sigmoid', 'signed_sigmoid', 8, inputs));
+    }
   });
 
   it('the walker needs all 8 passes: 7 or 9 passes per query decode to other networks', () => {

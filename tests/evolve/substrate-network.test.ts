@@ -1,24 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { activate, ACTIVATION_CODE } from '../../src/evolve/activations.js';
-import type { ActivationName } from '../../src/evolve/genome-types.js';
 import { SubstrateNetwork, type Link } from '../../src/evolve/substrate-network.js';
 import { Rng } from '../../src/core/rng.js';
-
-/** MultiNEAT's NeuralNetwork, written the slow, obvious way: the reference for the fast one. */
-function reference(links: Link[], hidden: ActivationName, output: ActivationName, passes: number, inputs: number[]): number[] {
-  const act = new Array(168).fill(0);
-  const sum = new Array(168).fill(0);
-  for (let i = 0; i < 56; i++) act[i] = inputs[i];
-  for (let p = 0; p < passes; p++) {
-    const signal = links.map(([s, , w]) => act[s] * w);
-    links.forEach(([, t], k) => { sum[t] += signal[k]; });
-    for (let i = 56; i < 168; i++) {
-      act[i] = activate(ACTIVATION_CODE[i < 112 ? output : hidden], sum[i], 1, 0);
-      sum[i] = 0;
-    }
-  }
-  return act.slice(56, 112);
-}
+import { referenceTick as reference } from './reference-network.js';
 
 /** Random links in decoder order (target-major, ascending source), each pair kept with probability p. */
 function randomLinks(rng: Rng, p: number): Link[] {
