@@ -17,6 +17,8 @@ import { bindDriveKeys } from './drive/keys.js';
 import { playbackFolder } from './panels/playback.js';
 import { errorText, toast } from './toast.js';
 import { installTestHook } from './test-hook.js';
+import { TrainPanel } from './train/panel.js';
+import type { GenomeFile } from '../evolve/genome-file.js';
 
 async function main(): Promise<void> {
   let live: LiveClient | null = null;
@@ -40,6 +42,7 @@ async function main(): Promise<void> {
 
   const gui = new GUI({ title: 'Arachne' });
   playbackFolder(gui, live, view.stage, slots, () => {});
+  const train = new TrainPanel(trainPanel, gui, { champion: (file, task) => void showChampion(library, slots, file, task) });
   const use = (name: string): void => void live!.refresh(live!.api.use(name)).then((s) => drive.renderAuto(s.auto));
   bindDriveKeys(() => slots.loaded, use);
 
@@ -57,7 +60,22 @@ async function main(): Promise<void> {
   } catch (err) {
     toast(`Could not load the default controllers: ${errorText(err)}`, 'error');
   }
-  installTestHook({ view, live, library, slots, libraryPanel, drive, trainPanel, insightPanel });
+  installTestHook({ view, live, library, slots, libraryPanel, drive, train, insightPanel });
+}
+
+let championId: string | null = null;
+
+/** The run's newest champion replaces the previous one in the library and plays live in its task's slot. */
+async function showChampion(library: GenomeLibrary, slots: ControllerSlots, file: GenomeFile, task: string): Promise<void> {
+  if (championId) await library.remove(championId);
+  const entry = library.addSession(`champion ${task} (gen ${file.provenance.generation}, fitness ${file.fitness.value.toFixed(2)})`, 'trained', file);
+  championId = entry.id;
+  if (!SLOTS.includes(task as Slot)) return;
+  try {
+    await slots.assign({ [task]: entry.id }, task);
+  } catch (err) {
+    toast(`The champion could not be played: ${errorText(err)}`, 'error');
+  }
 }
 
 /** A genome in the URL fragment joins the library for this session; a bad link only shows an error. */

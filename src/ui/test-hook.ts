@@ -9,6 +9,7 @@ import type { GenomeLibrary } from './library/store.js';
 import type { ControllerSlots } from './controllers.js';
 import type { LibraryPanel } from './library/panel.js';
 import type { DrivePanel } from './drive/panel.js';
+import type { TrainPanel } from './train/panel.js';
 import { createSpiderModel } from '../sim/model.js';
 import { POSE_FLOATS } from '../sim/world.js';
 import { serializeGenomeFile } from '../evolve/genome-file.js';
@@ -20,7 +21,7 @@ export interface HookParts {
   slots: ControllerSlots;
   libraryPanel: LibraryPanel;
   drive: DrivePanel;
-  trainPanel: HTMLElement;
+  train: TrainPanel;
   insightPanel: HTMLElement;
 }
 
@@ -34,6 +35,7 @@ export interface TestHook {
   /** The genome file of an entry, serialised (to compare round trips exactly). */
   genomeText(id: string): Promise<string>;
   shareUrl(id: string): Promise<string>;
+  training(): { state: string; generations: number; charted: number; best: number[] };
 }
 
 export function installTestHook(parts: HookParts): TestHook {
@@ -55,6 +57,12 @@ export function installTestHook(parts: HookParts): TestHook {
     library: () => parts.library.entries.map(({ id, name, task, source }) => ({ id, name, task, source })),
     genomeText: async (id) => serializeGenomeFile(await parts.library.file(id)),
     shareUrl: (id) => parts.libraryPanel.share(parts.library.get(id)!),
+    training: () => ({
+      state: parts.train.session.state,
+      generations: parts.train.generationsDone,
+      charted: parts.train.charts.count,
+      best: parts.train.session.trainer?.records.map((r) => r.best) ?? [],
+    }),
   };
   (window as unknown as { __arachne: TestHook }).__arachne = hook;
   return hook;

@@ -13,10 +13,11 @@
 import * as Comlink from 'comlink';
 import { instantiateAmmo } from '../sim/ammo.js';
 import type { AmmoModule } from '../sim/ammo-types.js';
-import { SpiderWorld, POSE_FLOATS } from '../sim/world.js';
+import { SpiderWorld } from '../sim/world.js';
 import { restPoseActions } from '../sim/rest-pose.js';
 import { validateSimParams, type SimParams } from '../sim/params.js';
-import { GRID_SIZE, JOINT_SLOT, observe, type Oscillator } from '../sim/sensors.js';
+import { JOINT_SLOT } from '../sim/sensors.js';
+import { SpiderDriver, type DriverController } from '../evolve/driver.js';
 import { validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
 import { buildPhenome } from '../evolve/controller.js';
 import type { Phenome } from '../evolve/episode.js';
@@ -51,93 +52,88 @@ export interface LiveController {
   file: GenomeFile;
 }
 
-interface Brain { phenome: Phenome; oscillator: Oscillator; task: string }
+/**
+ * The built-in "rest" controller: it holds every joint at its rest angle and
+ * leaves the other outputs alone, so the walker's feedback memory survives a
+ * visit to it. It is what the page shows before a genome is driven.
+ */
+function restPhenome(targets: Float64Array): Phenome {
+  return { tick: (_inputs, outputs) => outputs.set(targets, JOINT_SLOT) };
+}
 
 /**
- * One world and its named controllers. Switching keeps the previous tick's 56
- * outputs (they are the next tick's feedback inputs), as the paper's switching
- * experiment did; a fall does not stop the world.
+ * One world and its named controllers, through the lead's SpiderDriver:
+ * switching keeps the previous tick's 56 outputs and the oscillator clock (as
+ * the paper's switching experiment did); a fall does not stop the world.
  */
 class LiveSim {
   private world: SpiderWorld;
-  private brains = new Map<string, Brain>();
-  private current = 'rest';
-  private readonly inputs = new Float64Array(GRID_SIZE);
-  private readonly outputs = new Float64Array(GRID_SIZE);
-  private readonly actions = new Float64Array(40);
-  private readonly rest: Float64Array;
+  private driver!: SpiderDriver;
+  private tasks = new Map<string, string>();
 
-  constructor(private readonly ammo: AmmoModule, private seed: number, sim: Partial<SimParams> = {}) {
-    this.world = new SpiderWorld(ammo, sim);
-    this.rest = restPoseActions(this.world.model);
-    this.reset(seed);
+  constructor(private readonly ammo: AmmoModule, private seed: number) {
+    this.world = new SpiderWorld(ammo, {});
+    this.install(new Map());
   }
 
   get controlHz(): number { return this.world.params.controlHz; }
   get time(): number { return this.world.time; }
   get fell(): boolean { return this.world.fell; }
-  get active(): string { return this.current; }
-  get task(): string | null { return this.brains.get(this.current)?.task ?? null; }
-  get controllerNames(): string[] { return [...this.brains.keys()]; }
-  /** Sternum linear speed (m/s). */
-  get speed(): number {
-    const v = this.world.velocities;
-    const b = this.world.model.sternum * 6;
-    return Math.hypot(v[b], v[b + 1], v[b + 2]);
-  }
+  get active(): string { return this.driver.current ?? 'rest'; }
+  get task(): string | null { return this.tasks.get(this.active) ?? null; }
+  get controllerNames(): string[] { return this.driver.names.filter((n) => n !== 'rest'); }
+  /** Horizontal sternum speed, windowed (the driver's measure, as `arachne switch` reports it). */
+  get speed(): number { return this.driver.speed(); }
   /** Sternum velocity along the world forward axis (+z, m/s). */
   get forwardVelocity(): number { return this.world.velocities[this.world.model.sternum * 6 + 2]; }
-  get sternumZ(): number { return this.world.poses[this.world.model.sternum * POSE_FLOATS + 2]; }
 
   reset(seed: number): void {
     this.seed = seed;
-    this.world.reset(seed);
-    this.world.prepare();
-    this.outputs.fill(0);
+    const active = this.active;
+    this.driver.reset(seed);
+    this.driver.use(active);
   }
 
+  /** Builds every controller before replacing any: a bad file leaves the running ones as they were. */
   load(list: LiveController[], first?: string, defaultPhysics = false): void {
-    // Build everything before replacing anything: a bad file leaves the running controllers as they were.
-    const next = new Map<string, Brain>();
+    const next = new Map<string, DriverController>();
+    const tasks = new Map<string, string>();
     let sim: Partial<SimParams> | null = null;
     for (const c of list) {
+      if (c.name === 'rest') throw new Error('"rest" is the built-in rest pose; name the controller otherwise');
       const file = validateGenomeFile(c.file);
       const checked = validateSimParams(file.params.sim);
       if (!checked.ok) throw new Error(`${c.name}: ${checked.errors.join('; ')}`);
       sim ??= defaultPhysics ? {} : checked.params;
-      const phenome = buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator });
-      next.set(c.name, { phenome, oscillator: file.controller.oscillator, task: file.task });
+      next.set(c.name, { phenome: buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator }), oscillator: file.controller.oscillator });
+      tasks.set(c.name, file.task);
     }
     const wanted = validateSimParams(sim ?? {});
     if (wanted.ok && JSON.stringify(wanted.params) !== JSON.stringify(this.world.params)) {
       this.world.dispose();
       this.world = new SpiderWorld(this.ammo, wanted.params);
     }
-    this.brains = next;
-    this.current = first && (next.has(first) || first === 'rest') ? first : next.keys().next().value ?? 'rest';
-    this.reset(this.seed);
+    this.tasks = tasks;
+    this.install(next, first && (next.has(first) || first === 'rest') ? first : next.keys().next().value ?? 'rest');
   }
 
   use(name: string): boolean {
-    if (name === this.current || (!this.brains.has(name) && name !== 'rest')) return false;
-    this.current = name;
+    if (name === this.active || !this.driver.names.includes(name)) return false;
+    this.driver.use(name);
     return true;
   }
 
-  tick(): void {
-    const brain = this.brains.get(this.current);
-    if (!brain) { this.world.step(this.rest); return; }
-    observe(this.world, this.inputs, { oscillator: brain.oscillator, previousOutputs: this.outputs });
-    brain.phenome.tick(this.inputs, this.outputs);
-    for (let j = 0; j < 40; j++) {
-      const o = this.outputs[JOINT_SLOT + j];
-      this.actions[j] = Number.isFinite(o) ? o : 0;
-    }
-    this.world.step(this.actions);
-  }
-
+  tick(): void { this.driver.tick(); }
   frame(): Float32Array { return this.world.frame(); }
   dispose(): void { this.world.dispose(); }
+
+  private install(controllers: Map<string, DriverController>, first = 'rest'): void {
+    const all = new Map(controllers);
+    all.set('rest', { phenome: restPhenome(restPoseActions(this.world.model)), oscillator: 'constant' });
+    this.driver = new SpiderDriver(this.world, all);
+    this.driver.reset(this.seed);
+    this.driver.use(first);
+  }
 }
 
 const SLICE_MS = 12;
