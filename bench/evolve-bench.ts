@@ -5,19 +5,23 @@
  * - decode: 18,816 CPPN queries (Flush + 8 passes each) into the substrate network, per genome;
  * - tick: one control tick of the decoded walker (Flush, 56 inputs, 8 passes, 56 outputs);
  * and, in the same run, PyPI MultiNEAT (bench/multineat_bench.py) building and running the same
- * substrate from the same CPPN, with the ratios. PyPI multineat 0.12 is a later MultiNEAT (it
- * runs as many passes per query as the CPPN is deep, 9 for the walker), so its numbers are for
- * timing only. Without python3 + multineat the comparison is skipped and the output says so.
+ * substrate from the same CPPN, with the ratios, and whether both agree (same links in the same
+ * order, weight and output differences). multineat_bench.py makes 0.12 decode with the original's
+ * 8 passes (see its docstring). Without python3 + multineat + numpy the comparison is skipped and
+ * the output says so.
  *
  * Performance floor (not asserted here; the tests assert correctness): a tick must stay far
  * below MultiNEAT's, since it runs 60 times per simulated second for every genome.
  */
 import { spawnSync } from 'node:child_process';
-import { readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { CompiledCppn } from '../src/evolve/cppn.js';
 import { decode, type DecodeStats } from '../src/evolve/decoder.js';
 import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../src/evolve/multineat.js';
+import type { Link } from '../src/evolve/substrate-network.js';
 
 const CHAMPIONS = '/work/shared/reference/champions/';
 const json = process.argv.includes('--json');
@@ -69,30 +73,41 @@ function benchTick(ticks: number) {
   return { tickUs: median(rounds), links: net.linkCount, layout: net.layout };
 }
 
-interface MultiNeatResult { buildMs: number; tickUs: number; links: number; depth: number; pythonCallUs: number; loadAttempts: number }
-
-/** multineat 0.12 sometimes builds nothing in a whole process (uninitialised memory): retry a few. */
-function benchMultiNeat(name: 'Walking' | 'Standing'): MultiNeatResult | { error: string } {
-  let last: MultiNeatResult | { error: string } = { error: 'not run' };
-  for (let attempt = 0; attempt < 4; attempt++) {
-    last = runMultiNeat(name);
-    if (!('error' in last) || !last.error.includes('no links')) return last;
-  }
-  return last;
+interface MultiNeatResult {
+  buildMs: number; tickUs: number; links: number; pythonCallUs: number;
+  agreement?: { sameLinks: boolean; maxWeightDiff: number | null; maxOutputDiff: number };
 }
 
-function runMultiNeat(name: 'Walking' | 'Standing'): MultiNeatResult | { error: string } {
+function benchMultiNeat(name: 'Walking' | 'Standing'): MultiNeatResult | { error: string } {
   const script = fileURLToPath(new URL('./multineat_bench.py', import.meta.url));
+  const dump = join(mkdtempSync(join(tmpdir(), 'arachne-mn-')), 'dump.json');
   const r = spawnSync('python3', [script, `${CHAMPIONS}${name}Champion.genome`, `${CHAMPIONS}${name}Champion.substrate`,
-    '--builds', '3', '--ticks', '2000'], { encoding: 'utf8', timeout: 120_000 });
+    '--builds', '3', '--ticks', '2000', '--dump', dump], { encoding: 'utf8', timeout: 120_000 });
   if (r.error) return { error: `python3 not runnable: ${r.error.message}` };
   if (r.status !== 0) return { error: `multineat_bench.py failed (pip install multineat numpy?): ${(r.stderr || '').trim().split('\n').pop()}` };
   const line = r.stdout.trim().split('\n').pop() ?? '';
+  let result: MultiNeatResult;
   try {
-    return JSON.parse(line) as MultiNeatResult;
+    result = JSON.parse(line) as MultiNeatResult;
   } catch {
     return { error: `unexpected output: ${line}` };
   }
+  return { ...result, agreement: compare(name, JSON.parse(readFileSync(dump, 'utf8')) as MultiNeatDump) };
+}
+
+interface MultiNeatDump { links: Link[]; inputs: number[]; outputs: number[] }
+
+/** Same links in the same order? Largest weight and output differences for the same inputs. */
+function compare(name: 'Walking' | 'Standing', theirs: MultiNeatDump) {
+  const { genome, substrate } = champion(name);
+  const net = decode(genome, substrate);
+  const ours = net.links();
+  const sameLinks = ours.length === theirs.links.length && ours.every((l, k) => l[0] === theirs.links[k][0] && l[1] === theirs.links[k][1]);
+  const maxWeightDiff = sameLinks ? Math.max(...ours.map((l, k) => Math.abs(l[2] - theirs.links[k][2]))) : null;
+  const out = new Float64Array(56);
+  net.tick(theirs.inputs, out);
+  const maxOutputDiff = Math.max(...theirs.outputs.map((o, k) => Math.abs(o - out[k])));
+  return { sameLinks, maxWeightDiff, maxOutputDiff };
 }
 
 const walkDecode = benchDecode('Walking', 9);
@@ -128,8 +143,12 @@ if (json) {
   ];
   if ('error' in mnWalk || 'error' in mnStand) lines.push(`MultiNEAT: not measured (${'error' in mnWalk ? mnWalk.error : ''})`);
   else {
-    lines.push(`MultiNEAT 0.12  decode walker ${f(mnWalk.buildMs)} ms (${mnWalk.links} links, CPPN depth ${mnWalk.depth} passes), `
-      + `stander ${f(mnStand.buildMs)} ms, tick ${f(mnWalk.tickUs)} us (incl. ~${f(11 * mnWalk.pythonCallUs, 2)} us of Python calls)`);
+    lines.push(`MultiNEAT 0.12  decode walker ${f(mnWalk.buildMs)} ms (${mnWalk.links} links), stander ${f(mnStand.buildMs)} ms `
+      + `(${mnStand.links} links), tick ${f(mnWalk.tickUs)} us (incl. ~${f(11 * mnWalk.pythonCallUs, 2)} us of Python calls)`);
+    for (const [n, r] of [['walker', mnWalk], ['stander', mnStand]] as const) {
+      const a = r.agreement;
+      if (a) lines.push(`agreement ${n.padEnd(7)} same links ${a.sameLinks}, max |dw| ${a.maxWeightDiff?.toExponential(2)}, max |d output| ${a.maxOutputDiff.toExponential(2)}`);
+    }
     lines.push(`speed-up        decode ${result.speedup?.walkerDecode}x / ${result.speedup?.standerDecode}x, tick ${result.speedup?.walkerTick}x`);
   }
   process.stdout.write(`${lines.join('\n')}\n`);

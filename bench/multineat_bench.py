@@ -1,15 +1,20 @@
 """Times PyPI MultiNEAT (0.12) on the champion's substrate, for bench/evolve-bench.ts.
 
-usage: python3 bench/multineat_bench.py GENOME SUBSTRATE [--builds N] [--ticks N]
-Prints one JSON object: build (decode) ms, ticks us, link count.
+usage: python3 bench/multineat_bench.py GENOME SUBSTRATE [--builds N] [--ticks N] [--dump FILE]
+Prints one JSON object: build (decode) ms, tick us, link count. --dump FILE writes every link
+[source, target, weight] and the 56 outputs of one tick, for comparison with Arachne's.
 
-Timing only: PyPI multineat 0.12 is not the MultiNEAT the original used (b1aa1e7). When a CPPN
-has no loops it runs as many passes per query as the CPPN is deep instead of 8, and its genome
-loader leaves the depth uninitialised (0), so this script calls CalculateDepth() first; its link
-set can differ from the original's (9,639 instead of 9,646 links for the walker).
+PyPI multineat 0.12 is a later MultiNEAT than the original's (b1aa1e7): for a CPPN without loops
+it runs as many passes per query as the CPPN is deep instead of 8 (9 for the walker: 9,639
+links), and the depth it uses is left uninitialised when a genome is loaded (often 0: no links).
+Both go away for a CPPN with a loop, which gets the original's fixed 8 passes. So the genome is
+loaded with one extra link, a zero-weight self-loop on its first hidden neuron: it adds +-0 to
+that neuron's sum, which changes no value, and makes this MultiNEAT decode like the original.
 """
 import json
+import os
 import re
+import tempfile
 import statistics
 import sys
 import time
@@ -29,6 +34,14 @@ def value(text, key):
     if not m:
         raise SystemExit(f"{key} missing in substrate file")
     return m.group(1)
+
+
+def with_zero_loop(text):
+    hidden = re.search(r"^Neuron (\d+) 3 ", text, re.M)
+    if not hidden:
+        raise SystemExit("the genome has no hidden neuron to carry the zero-weight loop")
+    n = hidden.group(1)
+    return text.replace("GenomeEnd", f"Link {n} {n} 999999 1 0.00000000\nGenomeEnd", 1)
 
 
 def d2(points):
@@ -66,17 +79,11 @@ def main():
 
     rng = NEAT.RNG()
     rng.Seed(0)
-    # 0.12's loader leaves a depth limit uninitialised: depending on memory, a build may run 0
-    # passes per query and make no link. Reload until a build makes links (timing needs a real one).
-    for attempt in range(1, 51):
-        genome = NEAT.Genome(genome_path)
-        genome.CalculateDepth()
-        probe = NEAT.NeuralNetwork()
-        genome.BuildHyperNEATPhenotype(probe, s, rng)
-        if len(probe.connections) > 0:
-            break
-    else:
-        raise SystemExit("multineat built no links in 50 attempts")
+    looped = with_zero_loop(open(genome_path).read())
+    with tempfile.NamedTemporaryFile("w", suffix=".genome", delete=False) as f:
+        f.write(looped)
+    genome = NEAT.Genome(f.name)
+    os.unlink(f.name)
     net = None
     build_times = []
     for _ in range(builds):
@@ -105,6 +112,18 @@ def main():
     for _ in range(ticks):
         net.NumInputs()
     call_us = (time.perf_counter() - t0) * 1e6 / ticks
+    if "--dump" in args:
+        net.Flush()
+        net.Input(inputs)
+        for _ in range(8):
+            net.Activate()
+        c = net.connections
+        with open(args[args.index("--dump") + 1], "w") as f:
+            json.dump({
+                "links": [[c[i].source_neuron_idx, c[i].target_neuron_idx, c[i].weight] for i in range(len(c))],
+                "inputs": list(inputs),
+                "outputs": list(net.Output()),
+            }, f)
     print(json.dumps({
         "multineat": getattr(NEAT, "__version__", "0.12"),
         "buildMs": build_ms,
@@ -113,7 +132,7 @@ def main():
         "callsPerTick": 11,
         "links": len(net.connections),
         "depth": genome.GetDepth(),
-        "loadAttempts": attempt,
+        "hasLoops": genome.HasLoops(),
     }))
 
 
