@@ -98,3 +98,25 @@ describe('MultiNEAT parsing errors', () => {
     expectError(sub + 'm_bogus 1\n', /unknown substrate key m_bogus/, parse);
   });
 });
+
+describe('agreement with MultiNEAT itself (fixture from PyPI multineat 0.12, run with 8 passes)', () => {
+  const fixture = JSON.parse(readFileSync(new URL('./fixtures/multineat-0.12-champions.json', import.meta.url), 'utf8'));
+  for (const [name, key] of [['Walking', 'walker'], ['Standing', 'stander']] as const) {
+    it(`${key}: the same links in the same order, the same weights and outputs`, () => {
+      const want = fixture[key];
+      const links = champion(name).net.links();
+      expect(links.length).toBe(want.links);
+      let h = 0x811c9dc5;
+      for (const [s, t] of links) for (const v of [s, t]) { h ^= v; h = Math.imul(h, 0x01000193) >>> 0; }
+      expect(h).toBe(want.pairHash);
+      expect(links.reduce((a, l) => a + l[2], 0)).toBeCloseTo(want.weightSum, 9);
+      expect(links.reduce((a, l) => a + Math.abs(l[2]), 0)).toBeCloseTo(want.absWeightSum, 9);
+      expect(links.slice(0, 3).map((l) => l.slice(0, 2))).toEqual(want.first.map((l: number[]) => l.slice(0, 2)));
+      want.first.forEach((l: number[], k: number) => expect(links[k][2]).toBeCloseTo(l[2], 14));
+      const out = new Float64Array(56);
+      champion(name).net.tick(Array.from({ length: 56 }, (_, i) => (i % 7) / 7 - 0.4), out);
+      want.outputs.forEach((o: number, k: number) => expect(out[k]).toBeCloseTo(o, 12));
+    });
+  }
+});
+
