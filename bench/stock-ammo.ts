@@ -52,6 +52,8 @@ export interface StockResult {
   ticks_per_s: number;
   best_ticks_per_s: number;
   rates: number[];
+  /** Ticks per CPU-second of this process, per rep. */
+  cpu_rates: number[];
   sternum_after_prep: number;
   sternum_height: number;
   fell: boolean;
@@ -294,6 +296,7 @@ export async function runStockAmmo(ticks: number, reps: number, params: SimParam
   A.destroy(normal);
   const actions = restPoseActions(model);
   const rates: number[] = [];
+  const cpuRates: number[] = [];
   let afterPrep = 0;
   let height = 0;
   let fell = false;
@@ -301,9 +304,12 @@ export async function runStockAmmo(ticks: number, reps: number, params: SimParam
     const scene = new StockScene(A, shapes, groundShape, params);
     while (!scene.inControl) scene.step(actions);
     afterPrep = scene.sternumHeight();
+    const c0 = process.cpuUsage();
     const t0 = performance.now();
     for (let t = 0; t < ticks; t++) scene.step(actions);
     rates.push(ticks / ((performance.now() - t0) / 1000));
+    const c = process.cpuUsage(c0);
+    cpuRates.push(ticks / ((c.user + c.system) / 1e6));
     height = scene.sternumHeight();
     fell = scene.fell;
     scene.destroy();
@@ -317,6 +323,7 @@ export async function runStockAmmo(ticks: number, reps: number, params: SimParam
     ticks_per_s: sorted[Math.floor(sorted.length / 2)],
     best_ticks_per_s: sorted[sorted.length - 1],
     rates,
+    cpu_rates: cpuRates,
     sternum_after_prep: afterPrep,
     sternum_height: height,
     fell,

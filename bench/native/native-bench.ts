@@ -25,6 +25,8 @@ export interface NativeResult {
   ticks_per_s: number;
   best_ticks_per_s: number;
   rates: number[];
+  /** Ticks per CPU-second of the process, per rep. */
+  cpu_rates: number[];
   sternum_after_prep: number;
   sternum_height: number;
   fell: boolean;

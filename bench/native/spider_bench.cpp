@@ -15,7 +15,8 @@
 // build binds (wasm/arachne_io.h), so both sides do identical per-tick work.
 //
 //   spider_bench MODEL.json TICKS REPS
-// prints one JSON line: best and median control ticks/s over REPS fresh
+// prints one JSON line: best and median control ticks/s (wall clock; also
+// per CPU-second in cpu_rates, steadier on a shared machine) over REPS fresh
 // episodes (each: build, 61 preparation ticks, then TICKS timed control ticks
 // holding the rest pose), the final sternum height, fell, and the state hash.
 #include <btBulletDynamicsCommon.h>
@@ -32,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -353,7 +355,7 @@ int main(int argc, char** argv) {
     std::vector<double> actions;
     for (const Json& v : model["actions"].items) actions.push_back(v.n());
 
-    std::vector<double> rates;
+    std::vector<double> rates, cpuRates;
     double afterPrep = 0, height = 0;
     bool fell = false;
     std::string hash;
@@ -361,10 +363,14 @@ int main(int argc, char** argv) {
       Scene scene(model, shapes, &groundShape, p);
       while (!scene.inControl()) scene.step(actions);
       afterPrep = scene.sternumHeight();
+      timespec c0, c1;
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
       const auto t0 = std::chrono::steady_clock::now();
       for (long t = 0; t < ticks; ++t) scene.step(actions);
       const auto t1 = std::chrono::steady_clock::now();
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
       rates.push_back((double)ticks / std::chrono::duration<double>(t1 - t0).count());
+      cpuRates.push_back((double)ticks / ((double)(c1.tv_sec - c0.tv_sec) + 1e-9 * (double)(c1.tv_nsec - c0.tv_nsec)));
       height = scene.sternumHeight();
       fell = scene.fell();
       hash = scene.hash();
@@ -376,6 +382,8 @@ int main(int argc, char** argv) {
     std::printf("{\"ticks\":%ld,\"reps\":%d,\"ticks_per_s\":%.1f,\"best_ticks_per_s\":%.1f,\"rates\":[", ticks, reps,
                 median, sorted.back());
     for (size_t i = 0; i < rates.size(); ++i) std::printf("%s%.1f", i ? "," : "", rates[i]);
+    std::printf("],\"cpu_rates\":[");
+    for (size_t i = 0; i < cpuRates.size(); ++i) std::printf("%s%.1f", i ? "," : "", cpuRates[i]);
     std::printf("],\"sternum_after_prep\":%.4f,\"sternum_height\":%.4f,\"fell\":%s,\"hash\":\"%s\",\"bt_scalar_bytes\":%d}\n",
                 afterPrep, height, fell ? "true" : "false", hash.c_str(), (int)sizeof(btScalar));
     return 0;

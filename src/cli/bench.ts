@@ -13,7 +13,9 @@
  * that load from other processes falls on all of them alike; each round is a
  * fresh episode (build, the 61 preparation ticks untimed, then N timed ticks).
  * The ratios use the best round of each engine (the least disturbed window);
- * medians are printed too. The load average is printed with the figures.
+ * medians are printed too, and rates per CPU-second of the process (steadier
+ * when other processes share the cores; the targets are about wall time).
+ * The load average is printed with the figures.
  *
  * `arachne bench --evolve ...` delegates to bench/evolve-bench.ts when present.
  */
@@ -32,7 +34,7 @@ const EVOLVE_BENCH = new URL('evolve-bench.ts', BENCH_DIR);
 const WORKER_BOOTSTRAP = new URL('worker-bootstrap.mjs', BENCH_DIR);
 const WORKER_ENTRY = new URL('parallel-worker.ts', BENCH_DIR);
 
-interface Series { rates: number[]; best: number; median: number; height: number; fell: boolean }
+interface Series { rates: number[]; best: number; median: number; cpuBest: number; height: number; fell: boolean }
 
 export async function run(argv: string[]): Promise<number> {
   if (argv.includes('--evolve')) return runEvolve(argv.filter((a) => a !== '--evolve'));
@@ -66,32 +68,43 @@ export async function run(argv: string[]): Promise<number> {
   if (stock) await stock.loadStockAmmo();
   const ammo = await loadAmmoNode();
 
+  // Warm-up (untimed): JIT tiers, caches, the native binary's pages.
+  timeOurs(ammo, 120);
+  if (native) native.runNative(120, 1);
+  if (stock) await stock.runStockAmmo(120, 1);
+
   const ours: number[] = [];
   const nat: number[] = [];
   const stk: number[] = [];
+  const oursCpu: number[] = [];
+  const natCpu: number[] = [];
+  const stkCpu: number[] = [];
   let oursHeight = 0, oursFell = false, natHeight = 0, natFell = false, stkHeight = 0, stkFell = false;
   for (let r = 0; r < rounds; r++) {
     if (native) {
       const n = native.runNative(ticks, 1);
       nat.push(n.ticks_per_s);
+      natCpu.push(n.cpu_rates[0]);
       natHeight = n.sternum_height;
       natFell = n.fell;
     }
     const o = timeOurs(ammo, ticks);
     ours.push(o.rate);
+    oursCpu.push(o.cpuRate);
     oursHeight = o.height;
     oursFell = o.fell;
     if (stock) {
       const s = await stock.runStockAmmo(ticks, 1);
       stk.push(s.ticks_per_s);
+      stkCpu.push(s.cpu_rates[0]);
       stkHeight = s.sternum_height;
       stkFell = s.fell;
     }
     log(`round ${r + 1}/${rounds}: ours ${ours[r].toFixed(0)}` + (native ? `, native ${nat[r].toFixed(0)}` : '') + (stock ? `, stock ammo ${stk[r].toFixed(0)}` : '') + ' ticks/s');
   }
-  const oursS = series(ours, oursHeight, oursFell);
-  const natS = native ? series(nat, natHeight, natFell) : null;
-  const stkS = stock ? series(stk, stkHeight, stkFell) : null;
+  const oursS = series(ours, oursCpu, oursHeight, oursFell);
+  const natS = native ? series(nat, natCpu, natHeight, natFell) : null;
+  const stkS = stock ? series(stk, stkCpu, stkHeight, stkFell) : null;
 
   // Parallel scaling: 1..maxWorkers workers, each round started together.
   const parallel: Record<string, number> = {};
@@ -106,6 +119,8 @@ export async function run(argv: string[]): Promise<number> {
 
   const ratioNative = natS ? oursS.best / natS.best : null;
   const ratioStock = stkS ? oursS.best / stkS.best : null;
+  const ratioNativeCpu = natS ? oursS.cpuBest / natS.cpuBest : null;
+  const ratioStockCpu = stkS ? oursS.cpuBest / stkS.cpuBest : null;
   const speedup = (w: number): number | null => (parallel[String(w)] && parallel['1'] ? parallel[String(w)] / parallel['1'] : null);
   const out = {
     ticks,
@@ -119,6 +134,11 @@ export async function run(argv: string[]): Promise<number> {
     ratio_vs_native: ratioNative === null ? null : round3(ratioNative),
     ratio_vs_stock_ammo: ratioStock === null ? null : round3(ratioStock),
     stock_ammo_vs_native: natS && stkS ? round3(stkS.best / natS.best) : null,
+    cpu_ticks_per_s: round1(oursS.cpuBest),
+    native_cpu_ticks_per_s: natS ? round1(natS.cpuBest) : null,
+    stock_ammo_cpu_ticks_per_s: stkS ? round1(stkS.cpuBest) : null,
+    ratio_vs_native_cpu: ratioNativeCpu === null ? null : round3(ratioNativeCpu),
+    ratio_vs_stock_ammo_cpu: ratioStockCpu === null ? null : round3(ratioStockCpu),
     parallel,
     parallel_speedup: Object.fromEntries(Object.keys(parallel).map((w) => [w, round3(speedup(Number(w)) ?? 0)])),
     sternum_height: { ours: round4(oursS.height), native: natS ? round4(natS.height) : null, stock_ammo: stkS ? round4(stkS.height) : null },
@@ -132,16 +152,17 @@ export async function run(argv: string[]): Promise<number> {
 
   const fmt = (v: number | null | undefined): string => (v === null || v === undefined ? '-' : v.toFixed(0));
   const rows: string[][] = [
-    ['engine', 'best ticks/s', 'median', 'x native', 'sternum y', 'fell'],
-    ['ours (wasm, 1 thread)', fmt(oursS.best), fmt(oursS.median), ratioNative === null ? '-' : ratioNative.toFixed(3), oursS.height.toFixed(4), String(oursS.fell)],
+    ['engine', 'best ticks/s', 'median', 'x native', 'per CPU-s', 'x native', 'sternum y', 'fell'],
+    ['ours (wasm, 1 thread)', fmt(oursS.best), fmt(oursS.median), ratio(oursS.best, natS?.best), fmt(oursS.cpuBest), ratio(oursS.cpuBest, natS?.cpuBest), oursS.height.toFixed(4), String(oursS.fell)],
   ];
-  if (natS) rows.push(['native Bullet 3.24 (g++ -O3)', fmt(natS.best), fmt(natS.median), '1.000', natS.height.toFixed(4), String(natS.fell)]);
-  if (stkS) rows.push(['stock ammo.js (ammojs-typed)', fmt(stkS.best), fmt(stkS.median), natS ? (stkS.best / natS.best).toFixed(3) : '-', stkS.height.toFixed(4), String(stkS.fell)]);
+  if (natS) rows.push(['native Bullet 3.24 (g++ -O3)', fmt(natS.best), fmt(natS.median), '1.000', fmt(natS.cpuBest), '1.000', natS.height.toFixed(4), String(natS.fell)]);
+  if (stkS) rows.push(['stock ammo.js (ammojs-typed)', fmt(stkS.best), fmt(stkS.median), ratio(stkS.best, natS?.best), fmt(stkS.cpuBest), ratio(stkS.cpuBest, natS?.cpuBest), stkS.height.toFixed(4), String(stkS.fell)]);
   const table = [formatTable(rows), '',
     formatTable([['workers', 'total ticks/s', 'speedup', 'per worker'],
       ...Object.entries(parallel).map(([w, v]) => [w, v.toFixed(0), (speedup(Number(w)) ?? 0).toFixed(2), (v / Number(w)).toFixed(0)])]),
     '',
-    `ours vs native: ${ratioNative === null ? '-' : ratioNative.toFixed(3)} (target >= 0.8); ours vs stock ammo: ${ratioStock === null ? '-' : ratioStock.toFixed(3)}; ` +
+    `ours vs native: ${ratio(oursS.best, natS?.best)} wall, ${ratio(oursS.cpuBest, natS?.cpuBest)} per CPU-second (target >= 0.8); ` +
+      `ours vs stock ammo: ${ratio(oursS.best, stkS?.best)} wall, ${ratio(oursS.cpuBest, stkS?.cpuBest)} per CPU-second; ` +
       `${maxWorkers} workers: ${(speedup(maxWorkers) ?? 0).toFixed(2)} x (target >= 1.8 on 2 cores)`,
     `${ticks} timed ticks per round, ${rounds} rounds interleaved; ${availableParallelism()} cores (${out.cpu}); 1-min load ${loadBefore.toFixed(2)} -> ${loadAfter.toFixed(2)}`,
   ].join('\n');
@@ -151,16 +172,18 @@ export async function run(argv: string[]): Promise<number> {
 }
 
 /** One fresh episode of our SpiderWorld on this thread: preparation untimed, then `ticks` timed ticks. */
-function timeOurs(ammo: Awaited<ReturnType<typeof loadAmmoNode>>, ticks: number): { rate: number; height: number; fell: boolean } {
+function timeOurs(ammo: Awaited<ReturnType<typeof loadAmmoNode>>, ticks: number): { rate: number; cpuRate: number; height: number; fell: boolean } {
   const world = new SpiderWorld(ammo);
   try {
     world.reset(0);
     world.prepare();
     const actions = restPoseActions(world.model);
+    const c0 = process.cpuUsage();
     const t0 = performance.now();
     for (let t = 0; t < ticks; t++) world.step(actions);
     const rate = ticks / ((performance.now() - t0) / 1000);
-    return { rate, height: world.poses[world.model.sternum * POSE_FLOATS + 1], fell: world.fell };
+    const c = process.cpuUsage(c0);
+    return { rate, cpuRate: ticks / ((c.user + c.system) / 1e6), height: world.poses[world.model.sternum * POSE_FLOATS + 1], fell: world.fell };
   } finally {
     world.dispose();
   }
@@ -213,9 +236,13 @@ async function runEvolve(argv: string[]): Promise<number> {
   return typeof r === 'number' ? r : 0;
 }
 
-function series(rates: number[], height: number, fell: boolean): Series {
+function series(rates: number[], cpuRates: number[], height: number, fell: boolean): Series {
   const sorted = [...rates].sort((a, b) => a - b);
-  return { rates, best: sorted[sorted.length - 1], median: sorted[Math.floor(sorted.length / 2)], height, fell };
+  return { rates, best: sorted[sorted.length - 1], median: sorted[Math.floor(sorted.length / 2)], cpuBest: Math.max(...cpuRates), height, fell };
+}
+
+function ratio(a: number, b: number | undefined): string {
+  return b ? (a / b).toFixed(3) : '-';
 }
 
 function formatTable(rows: string[][]): string {
