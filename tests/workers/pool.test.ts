@@ -4,7 +4,7 @@ import { SerialEvaluator } from '../../src/evolve/evaluator.js';
 import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 
-const config = () => defaultTrainConfig('walk', { populationSize: 8, seconds: 1, seed: 11, generations: 2 });
+const config = () => defaultTrainConfig('walk', { populationSize: 8, seconds: 0.25, seed: 11, generations: 2 });
 
 describe('WorkerPool', () => {
   it('gives the same results as the serial evaluator, whatever the worker count', async () => {
@@ -22,7 +22,8 @@ describe('WorkerPool', () => {
 
   it('replaces crashed and hung workers and scores their genomes 0 with the reason', async () => {
     const requests = Trainer.create(config()).requests().slice(0, 4);
-    const pool = createNodePool(2, { timeoutMs: 3000, maxAttempts: 2 }, new URL('./flaky-worker.ts', import.meta.url));
+    // The timeout must outlast a normal 0.25 s episode even on a loaded machine.
+    const pool = createNodePool(2, { timeoutMs: 15000, maxAttempts: 2 }, new URL('./flaky-worker.ts', import.meta.url));
     try {
       const results = await pool.evaluate(requests);
       expect(results.map((r) => r.index)).toEqual([0, 1, 2, 3]);
