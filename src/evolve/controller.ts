@@ -6,9 +6,9 @@
 import { decode } from './decoder.js';
 import type { CppnGenome } from './genome-types.js';
 import type { SubstrateSettings } from './substrate.js';
-import type { Phenome } from './episode.js';
+import type { Phenome } from './control-loop.js';
 import type { Oscillator } from '../sim/sensors.js';
-import type { TaskName } from './tasks.js';
+import { baseTask, type TaskName } from './tasks.js';
 
 export interface ControllerSpec {
   genome: CppnGenome;
@@ -18,7 +18,7 @@ export interface ControllerSpec {
 
 /** Walking and turning use the sine/cosine clock and output feedback (Walking08); standing uses constants (Standing0304). */
 export function oscillatorForTask(task: TaskName): Oscillator {
-  return task === 'stand' ? 'constant' : 'sincos';
+  return baseTask(task) === 'stand' ? 'constant' : 'sincos';
 }
 
 export function buildPhenome(spec: ControllerSpec): Phenome {

@@ -1,23 +1,39 @@
 /**
- * One episode: preparation, then `seconds` of control at 60 Hz. Each tick the
- * 56 inputs are built from the world (sensors.observe), the phenome maps them
- * to 56 outputs, outputs 16..55 drive the 40 joints, physics steps, and the
- * task tracker watches the sternum. A fall ends the episode (unless the
- * caller asks to keep going, as the switching experiment does).
+ * One episode: preparation, an optional lead-in, then `seconds` of control at
+ * 60 Hz (ControlLoop ticks), the task tracker watching the sternum after
+ * physics. A fall ends the episode (unless the caller asks to keep going, as
+ * the switching experiment does).
+ *
+ * Lead-in. Another controller drives first for `lead.seconds`, then the
+ * candidate takes over with nothing reset (previous outputs and the oscillator
+ * clock carry on, exactly as SpiderDriver switches). The tracker, the distance
+ * and `fellAt` cover the candidate's part only; `seconds` is the candidate's.
+ * A lead that falls is not the candidate's fault: the episode is run again
+ * from the reset with the lead-in cut to LEAD_FALL_MARGIN s before the lead's
+ * fall (physics is deterministic, so the rerun is the same trajectory, stopped
+ * while still up); the terms record `leadFell` 1 and the `leadSeconds` used.
  */
-import { GRID_SIZE, JOINT_SLOT, eulerAngles, observe, type Oscillator } from '../sim/sensors.js';
+import { eulerAngles, type Oscillator } from '../sim/sensors.js';
 import { POSE_FLOATS, type SpiderWorld } from '../sim/world.js';
 import { createTracker, type TaskName, type TickView } from './tasks.js';
-import type { Fitness } from './fitness.js';
+import { makeFitness, type Fitness } from './fitness.js';
+import { ControlLoop, type Phenome } from './control-loop.js';
 
-/** A controller as a black box (SharpNEAT's phenome): 56 inputs in, 56 outputs out. */
-export interface Phenome {
-  /** One control tick: reads inputs[0..55], writes outputs[0..55]. */
-  tick(inputs: Float64Array, outputs: Float64Array): void;
-}
+export type { Phenome } from './control-loop.js';
+
+/** Seconds before a lead's fall at which a rerun hands over to the candidate. */
+export const LEAD_FALL_MARGIN = 0.5;
 
 export interface ControllerIO {
   oscillator: Oscillator;
+}
+
+/** The controller that drives before the candidate. */
+export interface LeadIn {
+  phenome: Phenome;
+  oscillator: Oscillator;
+  /** Lead-in length (s) after the preparation; rounded to control ticks. */
+  seconds: number;
 }
 
 export interface EpisodeOptions {
@@ -25,55 +41,53 @@ export interface EpisodeOptions {
   seconds: number;
   seed: number;
   io: ControllerIO;
+  lead?: LeadIn;
   /** Keep stepping after a fall (the tracker stops counting at the fall either way). */
   continueAfterFall?: boolean;
-  /** Called after every control tick (for recording traces). */
+  /** Called after every control tick of the candidate (for recording traces). */
   onTick?: (world: SpiderWorld, outputs: Float64Array) => void;
 }
 
 export interface EpisodeResult {
   fitness: Fitness;
   fell: boolean;
-  /** Seconds into the control phase at which it fell, or null. */
+  /** Seconds into the candidate's control phase at which it fell, or null. */
   fellAt: number | null;
-  /** Sternum displacement along the forward axis (z) over the control phase. */
+  /** Sternum displacement along the forward axis (z) over the candidate's control phase. */
   distance: number;
   /** Physics produced a non-finite state: the episode is void (fitness 0). */
   nan: boolean;
+  /** The candidate's control ticks. */
   ticks: number;
   hash: string;
 }
 
 /** Re-usable per-episode buffers and the sternum view, so the tick loop allocates nothing. */
 export class EpisodeRunner {
-  private readonly inputs = new Float64Array(GRID_SIZE);
-  private readonly outputs = new Float64Array(GRID_SIZE);
-  private readonly actions = new Float64Array(40);
+  private readonly loop = new ControlLoop();
   private readonly euler = new Float64Array(3);
 
   run(world: SpiderWorld, phenome: Phenome, opts: EpisodeOptions): EpisodeResult {
-    world.reset(opts.seed);
-    world.prepare();
     const hz = world.params.controlHz;
+    let leadTicks = opts.lead ? Math.max(0, Math.round(opts.lead.seconds * hz)) : 0;
+    let leadFell = 0;
+    const leadFallTick = this.start(world, opts, leadTicks);
+    if (leadFallTick >= 0) {
+      leadFell = 1;
+      leadTicks = Math.max(0, leadFallTick - Math.round(LEAD_FALL_MARGIN * hz));
+      this.start(world, opts, leadTicks);
+    }
     const tracker = createTracker(opts.task, hz);
     const total = Math.round(opts.seconds * hz);
     const s = world.model.sternum * POSE_FLOATS;
     const view: TickView = { x: 0, y: 0, z: 0, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 };
     const z0 = world.poses[s + 2];
-    this.outputs.fill(0);
     let aliveTicks = 0;
     let zAtStop = z0;
-    for (let t = 0; t < total; t++) {
-      observe(world, this.inputs, { oscillator: opts.io.oscillator, previousOutputs: this.outputs });
-      phenome.tick(this.inputs, this.outputs);
-      for (let j = 0; j < 40; j++) {
-        const o = this.outputs[JOINT_SLOT + j];
-        // A phenome that emits NaN gets a neutral command instead of poisoning Bullet.
-        this.actions[j] = Number.isFinite(o) ? o : 0;
-      }
-      world.step(this.actions);
+    for (let t = 0; t < total && !world.nan; t++) {
+      this.loop.tick(world, phenome, opts.io.oscillator);
       if (world.nan) break;
-      opts.onTick?.(world, this.outputs);
+      opts.onTick?.(world, this.loop.outputs);
       if (world.fell && aliveTicks === t) {
         // The tracker saw up to the fall; the episode stops unless asked to go on.
         if (!opts.continueAfterFall) break;
@@ -86,16 +100,35 @@ export class EpisodeRunner {
       tracker.tick(view);
     }
     const alive = aliveTicks / hz;
-    const fitness = world.nan ? tracker.finish(0, opts.seconds) : tracker.finish(alive, opts.seconds);
+    let fitness = world.nan ? tracker.finish(0, opts.seconds) : tracker.finish(alive, opts.seconds);
+    if (opts.lead) fitness = makeFitness(fitness.value, { ...fitness.terms, leadSeconds: leadTicks / hz, leadFell });
     return {
       fitness: world.nan ? { value: 0, terms: { ...fitness.terms, nan: 1 } } : fitness,
       fell: world.fell,
-      fellAt: world.fell ? world.fellAtTick / hz : null,
+      fellAt: world.fell ? (world.fellAtTick - leadTicks) / hz : null,
       distance: zAtStop - z0,
       nan: world.nan,
-      ticks: world.controlTicks,
+      ticks: world.controlTicks - leadTicks,
       hash: world.nan ? 'nan' : world.hash(),
     };
+  }
+
+  /**
+   * Reset, preparation and `leadTicks` ticks of the lead. Returns the lead's
+   * fall tick (control ticks at the fall) if it fell, else -1.
+   */
+  private start(world: SpiderWorld, opts: EpisodeOptions, leadTicks: number): number {
+    world.reset(opts.seed);
+    world.prepare();
+    this.loop.reset();
+    const lead = opts.lead;
+    if (!lead) return -1;
+    for (let t = 0; t < leadTicks; t++) {
+      this.loop.tick(world, lead.phenome, lead.oscillator);
+      if (world.nan) return -1; // void: the candidate's part is skipped and the episode scores 0
+      if (world.fell) return world.fellAtTick;
+    }
+    return -1;
   }
 
   private fillView(world: SpiderWorld, v: TickView, s: number): void {

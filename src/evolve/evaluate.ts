@@ -3,6 +3,9 @@
  * browser worker): request in, result out. A request carries everything the
  * result depends on, including its seed, so the result never depends on which
  * worker ran it or in what order.
+ *
+ * With `lead`, another controller drives first (lead.ts, episode.ts); its
+ * decoded network is cached per context, since a generation shares one lead.
  */
 import type { AmmoModule } from '../sim/ammo-types.js';
 import type { Oscillator } from '../sim/sensors.js';
@@ -11,8 +14,10 @@ import { SpiderWorld } from '../sim/world.js';
 import type { CppnGenome } from './genome-types.js';
 import type { SubstrateSettings } from './substrate.js';
 import { EpisodeRunner } from './episode.js';
+import type { Phenome } from './control-loop.js';
 import { buildPhenome } from './controller.js';
 import type { TaskName } from './tasks.js';
+import type { LeadRequest } from './lead.js';
 
 export interface EvalRequest {
   /** Genome index within its generation (results are matched by it). */
@@ -25,6 +30,8 @@ export interface EvalRequest {
   /** Control-phase length (s), after the preparation. */
   seconds: number;
   seed: number;
+  /** Another controller that drives for lead.seconds first; the candidate takes over without a reset. */
+  lead?: LeadRequest;
 }
 
 export interface EvalResult {
@@ -45,6 +52,8 @@ export interface EvalResult {
 export class EvalContext {
   private readonly worlds = new Map<string, SpiderWorld>();
   private readonly runner = new EpisodeRunner();
+  /** Decoded lead networks by (genome, substrate); a tick is stateless (flush first), so re-use is exact. */
+  private readonly leads = new Map<string, Phenome>();
 
   constructor(private readonly ammo: AmmoModule) {}
 
@@ -52,7 +61,8 @@ export class EvalContext {
     try {
       const world = this.worldFor(req.sim);
       const phenome = buildPhenome(req);
-      const r = this.runner.run(world, phenome, { task: req.task, seconds: req.seconds, seed: req.seed, io: req });
+      const lead = req.lead ? { phenome: this.leadPhenome(req.lead), oscillator: req.lead.oscillator, seconds: req.lead.seconds } : undefined;
+      const r = this.runner.run(world, phenome, { task: req.task, seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
       return {
         index: req.index,
         fitness: r.nan ? 0 : r.fitness.value,
@@ -72,6 +82,21 @@ export class EvalContext {
   dispose(): void {
     for (const w of this.worlds.values()) w.dispose();
     this.worlds.clear();
+  }
+
+  private leadPhenome(lead: LeadRequest): Phenome {
+    const key = JSON.stringify([lead.genome, lead.substrate]);
+    let p = this.leads.get(key);
+    if (!p) {
+      try {
+        p = buildPhenome(lead);
+      } catch (err) {
+        throw new Error(`lead: ${err instanceof Error ? err.message : String(err)}`);
+      }
+      if (this.leads.size >= 4) this.leads.clear();
+      this.leads.set(key, p);
+    }
+    return p;
   }
 
   private worldFor(sim: Partial<SimParams>): SpiderWorld {

@@ -3,6 +3,10 @@
  * (section 3.3): walk -> stand, the time until the speed first falls below 1
  * and below 0.1; stand -> walk, until it first rises above 0.5 and above 1.5.
  * A threshold never reached before the next switch counts as not reached.
+ *
+ * Speed is the horizontal sternum speed over a short window of positions
+ * (SpeedMeter), the same in the switching experiment and in the tasks that
+ * reward a fast response (tasks.ts: stand_after_walk, walk_after_stand).
  */
 export interface SpeedSample {
   /** Seconds since the experiment began. */
@@ -24,6 +28,57 @@ export const RESPONSE_THRESHOLDS: Record<string, { below?: number; above?: numbe
   'stand->walk': [{ above: 0.5 }, { above: 1.5 }],
 };
 
+/** The paper's mean response times (s), section 3.3, keyed like meanResponseTimes. */
+export const PAPER_RESPONSE_TIMES: Readonly<Record<string, number>> = {
+  'walk->stand below 1': 0.41,
+  'walk->stand below 0.1': 1.54,
+  'stand->walk above 0.5': 0.09,
+  'stand->walk above 1.5': 0.65,
+};
+
+/** Ticks over which speed is measured from sternum positions (1/6 s at 60 Hz). */
+export const SPEED_WINDOW_TICKS = 10;
+
+/** Horizontal (x, z) sternum speed over the last SPEED_WINDOW_TICKS ticks, from a ring of positions. */
+export class SpeedMeter {
+  private readonly ring = new Float64Array(2 * (SPEED_WINDOW_TICKS + 1));
+  private count = 0;
+  private head = 0;
+
+  reset(): void {
+    this.count = 0;
+    this.head = 0;
+  }
+
+  push(x: number, z: number): void {
+    const len = this.ring.length / 2;
+    this.ring[2 * this.head] = x;
+    this.ring[2 * this.head + 1] = z;
+    this.head = (this.head + 1) % len;
+    this.count++;
+  }
+
+  /** True once a whole window of positions has been seen. */
+  get full(): boolean { return this.count > SPEED_WINDOW_TICKS; }
+
+  /** Units/s at `hz` ticks per second; over fewer ticks while the window fills, 0 before two positions. */
+  speed(hz: number): number {
+    if (this.count < 2) return 0;
+    const n = Math.min(this.count, SPEED_WINDOW_TICKS + 1);
+    const len = this.ring.length / 2;
+    const newest = (this.head - 1 + len) % len;
+    const oldest = (this.head - n + len) % len;
+    const dx = this.ring[2 * newest] - this.ring[2 * oldest];
+    const dz = this.ring[2 * newest + 1] - this.ring[2 * oldest + 1];
+    return (Math.hypot(dx, dz) * hz) / (n - 1);
+  }
+}
+
+/** Whether `speed` has crossed threshold `th`. */
+export function crossed(th: { below?: number; above?: number }, speed: number): boolean {
+  return (th.below !== undefined && speed < th.below) || (th.above !== undefined && speed > th.above);
+}
+
 export function thresholdLabel(t: { below?: number; above?: number }): string {
   return t.below !== undefined ? `below ${t.below}` : `above ${t.above}`;
 }
@@ -40,8 +95,7 @@ export function switchResponses(trace: readonly SpeedSample[]): SwitchResponse[]
     for (const th of thresholds) {
       let hit: number | null = null;
       for (let k = i; k < trace.length && trace[k].mode === trace[i].mode; k++) {
-        const s = trace[k].speed;
-        if ((th.below !== undefined && s < th.below) || (th.above !== undefined && s > th.above)) {
+        if (crossed(th, trace[k].speed)) {
           hit = trace[k].t - at;
           break;
         }

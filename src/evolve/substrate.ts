@@ -29,6 +29,7 @@
  * mid + o * halfRange of that joint's effective limits.
  */
 import type { ActivationName } from './genome-types.js';
+import { baseTask, isTaskName } from './tasks.js';
 
 export const GRID_COLUMNS = 8;
 export const GRID_ROWS = 7;
@@ -148,7 +149,7 @@ export function standSubstrate(): SubstrateSettings {
 
 /** The original's substrate for a task; tasks other than standing use the walking one. */
 export function substrateForTask(task: string): SubstrateSettings {
-  return task === 'stand' ? standSubstrate() : walkSubstrate();
+  return isTaskName(task) && baseTask(task) === 'stand' ? standSubstrate() : walkSubstrate();
 }
 
 /** The number of CPPN queries these flags cause (18,816 for ALL_LINKS). */

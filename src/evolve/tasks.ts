@@ -14,12 +14,32 @@
  *
  * Turn left / right. Heading change in the commanded direction per window
  * (capped the same way), while upright; translation is not penalised.
+ *
+ * Stand after walk / walk after stand (the tandem of the paper's section 3.3).
+ * Evaluated after a lead-in by the other controller (EvalRequest.lead), from
+ * wherever it left the spider. The stand (walk) fitness, plus a response
+ * credit for each of the paper's thresholds after a switch: speed below 1 and
+ * below 0.1 (above 0.5 and above 1.5). A threshold reached t s after the
+ * handover earns RESPONSE_CREDIT / (1 + t / paper's time), so matching the
+ * paper earns half; never reached earns 0; the sum is scaled by the fraction of
+ * the episode survived, so falling over to stop is not a fast stop. Speed is
+ * measured as `arachne switch` measures it (SpeedMeter), over the candidate's
+ * own ticks only: no response counts before a whole window (1/6 s) is seen.
  */
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
+import { PAPER_RESPONSE_TIMES, RESPONSE_THRESHOLDS, SpeedMeter, crossed, thresholdLabel } from './response.js';
 
-export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
+export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand'] as const;
 export type TaskName = (typeof TASKS)[number];
+export type BaseTask = 'walk' | 'stand' | 'turn_left' | 'turn_right';
+
+/** The controller kind a task trains (its substrate, oscillator and NEAT preset): the *_after_* tasks train a stander / walker. */
+export function baseTask(task: TaskName): BaseTask {
+  if (task === 'stand_after_walk') return 'stand';
+  if (task === 'walk_after_stand') return 'walk';
+  return task;
+}
 
 export function isTaskName(s: unknown): s is TaskName {
   return typeof s === 'string' && (TASKS as readonly string[]).includes(s);
@@ -35,6 +55,8 @@ export const WALK_WINDOW_CAP = 2;
 export const SURVIVAL_CREDIT = 0.1;
 /** Radians of heading credit a 1 s window can earn at most. */
 export const TURN_WINDOW_CAP = 1.5;
+/** Credit per response threshold reached at once (half of it at the paper's time). */
+export const RESPONSE_CREDIT = 1;
 
 /** What a task sees each control tick. */
 export interface TickView {
@@ -60,6 +82,52 @@ export function createTracker(task: TaskName, hz: number): TaskTracker {
     case 'stand': return new StandTracker(hz);
     case 'turn_left': return new TurnTracker(hz, +1);
     case 'turn_right': return new TurnTracker(hz, -1);
+    case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand');
+    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz), hz, 'stand->walk');
+  }
+}
+
+/** Term name of a response time: 'below 0.1' -> 'toBelow0_1'. Seconds after the handover, -1 when not reached. */
+export function responseTerm(label: string): string {
+  const [kind, value] = label.split(' ');
+  return `to${kind[0].toUpperCase()}${kind.slice(1)}${value.replace('.', '_')}`;
+}
+
+/** Wraps a task's tracker with the response credit (see the header). */
+class ResponseTracker implements TaskTracker {
+  private readonly meter = new SpeedMeter();
+  private readonly thresholds: { below?: number; above?: number }[];
+  private readonly labels: string[];
+  private readonly times: (number | null)[];
+  private ticks = 0;
+  constructor(private readonly inner: TaskTracker, private readonly hz: number, private readonly key: 'walk->stand' | 'stand->walk') {
+    this.thresholds = RESPONSE_THRESHOLDS[key];
+    this.labels = this.thresholds.map(thresholdLabel);
+    this.times = this.thresholds.map(() => null);
+  }
+  tick(v: TickView): void {
+    this.inner.tick(v);
+    this.ticks++;
+    this.meter.push(v.x, v.z);
+    if (!this.meter.full) return;
+    const speed = this.meter.speed(this.hz);
+    for (let i = 0; i < this.thresholds.length; i++) {
+      // Counted like switchResponses: the first tick after the handover is 0 s.
+      if (this.times[i] === null && crossed(this.thresholds[i], speed)) this.times[i] = (this.ticks - 1) / this.hz;
+    }
+  }
+  finish(alive: number, seconds: number): Fitness {
+    const base = this.inner.finish(alive, seconds);
+    const survived = seconds > 0 ? Math.min(1, alive / seconds) : 0;
+    const terms: Record<string, number> = { ...base.terms, base: base.value };
+    let credit = 0;
+    for (let i = 0; i < this.labels.length; i++) {
+      const t = this.times[i];
+      if (t !== null) credit += RESPONSE_CREDIT / (1 + t / PAPER_RESPONSE_TIMES[`${this.key} ${this.labels[i]}`]);
+      terms[responseTerm(this.labels[i])] = t ?? -1;
+    }
+    terms.response = credit * survived;
+    return makeFitness(base.value + credit * survived, terms);
   }
 }
 

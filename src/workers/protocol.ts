@@ -3,7 +3,8 @@
  * on both sides: a worker never trusts what arrives, nor the pool what comes back.
  *
  *   pool -> worker  { v: 1, type: 'init', wasmModule? }      (browser: compiled Bullet)
- *                   { v: 1, type: 'evaluate', job, request }
+ *                   { v: 1, type: 'evaluate', job, request }  (request.lead optional: genome,
+ *                                                              substrate, oscillator, seconds)
  *   worker -> pool  { v: 1, type: 'ready' }
  *                   { v: 1, type: 'result', job, result }
  *                   { v: 1, type: 'error', job, message }   (job -1: the worker itself failed)
@@ -13,27 +14,38 @@ import { TASKS } from '../evolve/tasks.js';
 import type { EvalRequest, EvalResult } from '../evolve/evaluate.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import type { CppnGenome } from '../evolve/genome-types.js';
+import { MAX_LEAD_SECONDS } from '../evolve/lead.js';
 
 export const PROTOCOL_VERSION = 1;
 
 const finite = v.pipe(v.number(), v.finite());
 const record = v.record(v.string(), finite);
 
+const GenomeShape = v.object({ nodes: v.pipe(v.array(v.any()), v.maxLength(5000)), connections: v.pipe(v.array(v.any()), v.maxLength(50000)) });
+const SubstrateShape = v.object({
+  maxWeight: finite,
+  hiddenActivation: v.string(),
+  outputActivation: v.string(),
+  links: v.record(v.string(), v.boolean()),
+  passesPerTick: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(64)),
+});
+const OscillatorShape = v.picklist(['sincos', 'constant']);
+
 const RequestSchema = v.object({
   index: v.pipe(v.number(), v.integer(), v.minValue(0)),
-  genome: v.object({ nodes: v.pipe(v.array(v.any()), v.maxLength(5000)), connections: v.pipe(v.array(v.any()), v.maxLength(50000)) }),
-  substrate: v.object({
-    maxWeight: finite,
-    hiddenActivation: v.string(),
-    outputActivation: v.string(),
-    links: v.record(v.string(), v.boolean()),
-    passesPerTick: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(64)),
-  }),
-  oscillator: v.picklist(['sincos', 'constant']),
+  genome: GenomeShape,
+  substrate: SubstrateShape,
+  oscillator: OscillatorShape,
   task: v.picklist(TASKS),
   sim: v.record(v.string(), v.union([finite, v.string()])),
   seconds: v.pipe(v.number(), v.minValue(0), v.maxValue(3600)),
   seed: v.pipe(v.number(), v.integer()),
+  lead: v.optional(v.object({
+    genome: GenomeShape,
+    substrate: SubstrateShape,
+    oscillator: OscillatorShape,
+    seconds: v.pipe(finite, v.minValue(0), v.maxValue(MAX_LEAD_SECONDS)),
+  })),
 });
 
 const ResultSchema = v.object({
@@ -78,6 +90,9 @@ export function parseToWorker(msg: unknown): ToWorkerMessage {
   if (m.type === 'evaluate') {
     const problems = genomeProblems(m.request.genome as CppnGenome);
     if (problems.length) throw new Error(`bad genome in request ${m.request.index}: ${problems.slice(0, 3).join('; ')}`);
+    const lead = m.request.lead;
+    const leadProblems = lead ? genomeProblems(lead.genome as CppnGenome) : [];
+    if (leadProblems.length) throw new Error(`bad lead genome in request ${m.request.index}: ${leadProblems.slice(0, 3).join('; ')}`);
   }
   return m;
 }

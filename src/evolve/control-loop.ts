@@ -1,0 +1,50 @@
+/**
+ * The one control tick every runner shares (EpisodeRunner, SpiderDriver): the
+ * 56 inputs are built from the world (sensors.observe) with the previous
+ * tick's outputs, the phenome maps them to 56 outputs, outputs 16..55 drive
+ * the 40 joints, physics steps.
+ *
+ * The outputs persist between ticks and across a change of phenome: that is
+ * the paper's switch (Controller.cpp), where nothing is reset, so the walker's
+ * feedback slots and the oscillator clock (the world's control ticks) carry on.
+ */
+import { GRID_SIZE, JOINT_SLOT, observe, type Oscillator } from '../sim/sensors.js';
+import type { SpiderWorld } from '../sim/world.js';
+
+/** A controller as a black box (SharpNEAT's phenome): 56 inputs in, 56 outputs out. */
+export interface Phenome {
+  /** One control tick: reads inputs[0..55], writes outputs[0..55]. */
+  tick(inputs: Float64Array, outputs: Float64Array): void;
+}
+
+export class ControlLoop {
+  // Re-usable buffers: a tick allocates nothing.
+  private readonly inputs = new Float64Array(GRID_SIZE);
+  /** The last tick's 56 outputs (zeros after reset). */
+  readonly outputs = new Float64Array(GRID_SIZE);
+  private readonly actions = new Float64Array(40);
+
+  /** A fresh episode: no previous outputs. */
+  reset(): void {
+    this.outputs.fill(0);
+  }
+
+  /** One control tick of `phenome` on `world` (which must be past its preparation). */
+  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator): void {
+    observe(world, this.inputs, { oscillator, previousOutputs: this.outputs });
+    phenome.tick(this.inputs, this.outputs);
+    for (let j = 0; j < 40; j++) {
+      const o = this.outputs[JOINT_SLOT + j];
+      // A phenome that emits NaN gets a neutral command instead of poisoning Bullet.
+      this.actions[j] = Number.isFinite(o) ? o : 0;
+    }
+    world.step(this.actions);
+  }
+
+  /** One tick with every actuated joint commanded to its rest angle (no controller selected). */
+  holdStill(world: SpiderWorld): void {
+    const m = world.model;
+    for (let j = 0; j < 40; j++) this.actions[j] = (m.restRad[m.actuated[j]] - m.jointMid[j]) / m.jointHalf[j];
+    world.step(this.actions);
+  }
+}
