@@ -4,7 +4,9 @@
  * Each DIR holds an arachne-ammo.js + arachne-ammo.wasm pair (wasm/dist, or the
  * output of a build.sh run with other flags). Rounds are interleaved across the
  * builds; each round is a fresh SpiderWorld episode (preparation untimed, then
- * N timed control ticks holding the rest pose). Prints best and median ticks/s,
+ * N timed control ticks holding the rest pose). Prints best and median ticks
+ * per CPU-second of the process (steady when other processes share the cores)
+ * and best wall-clock ticks/s,
  * the sternum height and the state hash per build (a flag that changes the
  * physics shows there), and the ratio of each build's best to the first's.
  */
@@ -21,16 +23,18 @@ async function loadBuild(dir: string): Promise<AmmoModule> {
   return mod.default({ wasmBinary: readFileSync(resolve(dir, 'arachne-ammo.wasm')), print: () => {}, printErr: () => {} });
 }
 
-function episode(ammo: AmmoModule, ticks: number): { rate: number; height: number; hash: string } {
+function episode(ammo: AmmoModule, ticks: number): { rate: number; cpuRate: number; height: number; hash: string } {
   const w = new SpiderWorld(ammo);
   try {
     w.reset(0);
     w.prepare();
     const a = restPoseActions(w.model);
+    const c0 = process.cpuUsage();
     const t0 = performance.now();
     for (let t = 0; t < ticks; t++) w.step(a);
     const rate = ticks / ((performance.now() - t0) / 1000);
-    return { rate, height: w.poses[w.model.sternum * POSE_FLOATS + 1], hash: w.hash() };
+    const c = process.cpuUsage(c0);
+    return { rate, cpuRate: ticks / ((c.user + c.system) / 1e6), height: w.poses[w.model.sternum * POSE_FLOATS + 1], hash: w.hash() };
   } finally {
     w.dispose();
   }
@@ -50,16 +54,20 @@ const rounds = Number(values.rounds);
 const builds = await Promise.all(positionals.map(loadBuild));
 for (const b of builds) episode(b, 120); // warm-up: let the engine tier the code up
 const rates = builds.map(() => [] as number[]);
+const cpu = builds.map(() => [] as number[]);
 const last = builds.map(() => ({ height: 0, hash: '' }));
 for (let r = 0; r < rounds; r++) {
   builds.forEach((b, i) => {
     const e = episode(b, ticks);
     rates[i].push(e.rate);
+    cpu[i].push(e.cpuRate);
     last[i] = e;
   });
 }
 const best = rates.map((r) => Math.max(...r));
+const cpuBest = cpu.map((r) => Math.max(...r));
+const median = (r: number[]): number => [...r].sort((a, b) => a - b)[Math.floor(r.length / 2)];
 positionals.forEach((dir, i) => {
-  const sorted = [...rates[i]].sort((a, b) => a - b);
-  process.stdout.write(`${dir}\tbest ${best[i].toFixed(0)}\tmedian ${sorted[Math.floor(sorted.length / 2)].toFixed(0)}\tx first ${(best[i] / best[0]).toFixed(3)}\tsternum ${last[i].height.toFixed(4)}\thash ${last[i].hash}\n`);
+  process.stdout.write(`${dir}\tper CPU-s best ${cpuBest[i].toFixed(0)} median ${median(cpu[i]).toFixed(0)} (x first ${(cpuBest[i] / cpuBest[0]).toFixed(3)})` +
+    `\twall best ${best[i].toFixed(0)} (x first ${(best[i] / best[0]).toFixed(3)})\tsternum ${last[i].height.toFixed(4)}\thash ${last[i].hash}\n`);
 });

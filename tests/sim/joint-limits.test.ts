@@ -155,8 +155,8 @@ describe('joint limits', () => {
         w.prepare();
         const a = restPoseActions(m);
         const h = m.actuated[j];
-        // +1 for 0.75 s, then -1 for 1 s, in one episode.
-        for (const [dir, ticks] of [[1, 45], [-1, 60]] as const) {
+        // +1 for 0.5 s, then -1 for 0.75 s, in one episode.
+        for (const [dir, ticks] of [[1, 30], [-1, 45]] as const) {
           a[j] = dir;
           const limit = dir > 0 ? m.jointUpper[j] : m.jointLower[j];
           let hit = false;
