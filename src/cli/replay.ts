@@ -4,6 +4,12 @@
  * state hash. By default it uses the evaluation seed and episode length the
  * file records, so a champion replays to exactly its recorded fitness.
  * `--gain G` / `--masses paper|original` override the file's physics (to compare).
+ *
+ * A champion trained with a lead-in embeds its lead (genome file field `lead`), and replay runs
+ * it for the recorded lead-in seconds before handing over, so the fitness is reproduced with no
+ * extra flag. `--lead FILE` puts another lead controller in front (any genome file);
+ * `--lead-seconds S` changes the lead-in (default: the recorded one, else drawn from the seed in
+ * 2-5 s); `--no-lead` runs the candidate alone from the prepared pose.
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
@@ -13,6 +19,8 @@ import { buildPhenome } from '../evolve/controller.js';
 import { isTaskName } from '../evolve/tasks.js';
 import { validateSimParams } from '../sim/params.js';
 import { readGenomeFile } from './genome-io.js';
+import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS, drawLeadSeconds } from '../evolve/lead.js';
+import type { LeadIn } from '../evolve/episode.js';
 
 export async function run(argv: string[]): Promise<number> {
   const { values, positionals } = parseArgs({
@@ -24,6 +32,9 @@ export async function run(argv: string[]): Promise<number> {
       task: { type: 'string' },
       gain: { type: 'string' },
       masses: { type: 'string' },
+      lead: { type: 'string' },
+      'lead-seconds': { type: 'string' },
+      'no-lead': { type: 'boolean', default: false },
       json: { type: 'boolean', default: false },
     },
   });
@@ -40,12 +51,26 @@ export async function run(argv: string[]): Promise<number> {
   const seconds = values.seconds !== undefined ? Number(values.seconds) : file.provenance.episodeSeconds ?? 10;
   if (!(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
   const seed = values.seed !== undefined ? Number(values.seed) : file.provenance.evalSeed ?? 0;
+  if (values['no-lead'] && (values.lead !== undefined || values['lead-seconds'] !== undefined)) throw new Error('--no-lead contradicts --lead / --lead-seconds');
+  const leadFile = values.lead !== undefined ? readGenomeFile(values.lead) : undefined;
+  const leadSpec = values['no-lead'] ? undefined
+    : leadFile ? { genome: leadFile.cppn.genome, substrate: leadFile.substrate, oscillator: leadFile.controller.oscillator }
+      : file.lead ? { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator }
+        : undefined;
+  let leadSeconds = 0;
+  if (leadSpec) {
+    leadSeconds = values['lead-seconds'] !== undefined ? Number(values['lead-seconds'])
+      : values.seed === undefined && file.lead ? file.lead.seconds
+        : drawLeadSeconds(seed, file.lead?.secondsRange ?? DEFAULT_LEAD_SECONDS);
+    if (!(leadSeconds >= 0 && leadSeconds <= MAX_LEAD_SECONDS)) throw new Error(`--lead-seconds must be in [0, ${MAX_LEAD_SECONDS}]`);
+  } else if (values['lead-seconds'] !== undefined) throw new Error(`--lead-seconds: ${path} records no lead; pass --lead FILE`);
   const ammo = await loadAmmoNode();
   const world = new SpiderWorld(ammo, sim.params);
   try {
     const phenome = buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator });
+    const lead: LeadIn | undefined = leadSpec ? { phenome: buildPhenome(leadSpec), oscillator: leadSpec.oscillator, seconds: leadSeconds } : undefined;
     const t0 = performance.now();
-    const r = new EpisodeRunner().run(world, phenome, { task, seconds, seed, io: { oscillator: file.controller.oscillator } });
+    const r = new EpisodeRunner().run(world, phenome, { task, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}) });
     const elapsed = (performance.now() - t0) / 1000;
     const out = {
       task,
@@ -57,13 +82,14 @@ export async function run(argv: string[]): Promise<number> {
       fell_at: r.fellAt,
       seconds,
       seed,
+      ...(lead ? { lead: leadFile ? values.lead : 'recorded', lead_seconds: r.fitness.terms.leadSeconds, lead_fell: r.fitness.terms.leadFell === 1 } : {}),
       nan: r.nan,
       hash: r.hash,
       wall_seconds: Math.round(elapsed * 1000) / 1000,
     };
     if (values.json) process.stdout.write(JSON.stringify(out) + '\n');
     else process.stdout.write(`${task}: fitness ${out.fitness.toFixed(4)} (recorded ${out.recorded_fitness.toFixed(4)}), distance ${out.distance.toFixed(3)}, ` +
-      `fell ${out.fell ? `at ${out.fell_at?.toFixed(2)} s` : 'no'}, hash ${out.hash}\n`);
+      `fell ${out.fell ? `at ${out.fell_at?.toFixed(2)} s` : 'no'}${lead ? `, after a ${r.fitness.terms.leadSeconds.toFixed(3)} s lead-in` : ''}, hash ${out.hash}\n`);
     return 0;
   } finally {
     world.dispose();

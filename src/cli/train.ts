@@ -1,6 +1,13 @@
 /**
- * `arachne train --task stand|walk|turn_left|turn_right --population 150 --generations 300
- *   --workers N --seed S --out DIR [--seconds 10] [--resume]`
+ * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand
+ *   --population 150 --generations 300 --workers N --seed S --out DIR [--seconds 10] [--resume]
+ *   [--lead FILE [--lead-seconds 2,5]]`
+ *
+ * --lead FILE: every evaluation starts after FILE's controller has driven the spider for a
+ * lead-in drawn per evaluation from --lead-seconds (lo,hi; one number for a fixed length); the
+ * candidate takes over without a reset. The lead runs in this run's physics (the sim params
+ * of FILE are not used; a warning says when they differ). The checkpoint records the lead's
+ * contents, so --resume needs no --lead; champion.json embeds it, so `arachne replay` needs none.
  *
  * After every generation: DIR/stats.csv and DIR/stats.json (per-generation
  * statistics), DIR/champion.json (the best genome so far, a genome file) and
@@ -15,11 +22,13 @@ import { join } from 'node:path';
 import { availableParallelism } from 'node:os';
 import cliProgress from 'cli-progress';
 import { Trainer, defaultTrainConfig, type GenerationRecord, type TrainerCheckpoint } from '../evolve/trainer.js';
-import { isTaskName } from '../evolve/tasks.js';
+import { TASKS, baseTask, isTaskName } from '../evolve/tasks.js';
+import { DEFAULT_LEAD_SECONDS, leadRangeProblems } from '../evolve/lead.js';
+import { validateSimParams } from '../sim/params.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/evaluator.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
-import { championFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
+import { championFile, readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
 
 interface TimedRecord extends GenerationRecord {
   seconds: number;
@@ -40,6 +49,8 @@ export async function run(argv: string[]): Promise<number> {
       seconds: { type: 'string', default: '10' },
       out: { type: 'string' },
       resume: { type: 'boolean', default: false },
+      lead: { type: 'string' },
+      'lead-seconds': { type: 'string' },
       /** No progress bar (for logs); the per-generation lines still print. */
       quiet: { type: 'boolean', default: false },
     },
@@ -57,15 +68,31 @@ export async function run(argv: string[]): Promise<number> {
     if (existsSync(statsPath)) timed = (JSON.parse(readFileSync(statsPath, 'utf8')) as TimedRecord[]).slice(0, trainer.records.length);
     const generations = argv.includes('--generations') ? intArg('generations', values.generations, 1, 1e6) : trainer.config.generations;
     if (generations !== trainer.config.generations) trainer.config.generations = generations;
+    if (values.lead !== undefined || values['lead-seconds'] !== undefined) log('--resume: ignoring --lead / --lead-seconds; the checkpoint records its lead');
     log(`resuming ${trainer.config.task} from generation ${trainer.generation} of ${trainer.config.generations}`);
   } else {
-    if (!isTaskName(values.task)) throw new Error(`--task must be one of stand, walk, turn_left, turn_right (got ${values.task})`);
-    const config = defaultTrainConfig(values.task, {
+    if (!isTaskName(values.task)) throw new Error(`--task must be one of ${TASKS.join(', ')} (got ${values.task})`);
+    const task = values.task;
+    if (values['lead-seconds'] !== undefined && values.lead === undefined) throw new Error('--lead-seconds needs --lead FILE');
+    const leadFile = values.lead !== undefined ? readGenomeFile(values.lead) : undefined;
+    const config = defaultTrainConfig(task, {
       seed: intArg('seed', values.seed, 0, 0xffffffff),
       generations: intArg('generations', values.generations, 1, 1e6),
       seconds: numArg('seconds', values.seconds, 0.1, 600),
       populationSize: intArg('population', values.population, 4, 10000),
+      ...(leadFile ? { lead: { file: leadFile, seconds: leadSecondsArg(values['lead-seconds']), path: values.lead } } : {}),
     });
+    if (leadFile) {
+      const own = validateSimParams(config.sim);
+      const theirs = validateSimParams(leadFile.params.sim);
+      if (own.ok && theirs.ok && JSON.stringify(own.params) !== JSON.stringify(theirs.params)) {
+        log(`warning: ${values.lead} records different sim params; the lead runs in this run's physics`);
+      }
+      const want = baseTask(task) === 'stand' ? 'walk' : baseTask(task) === 'walk' ? 'stand' : null;
+      if (want && isTaskName(leadFile.task) && baseTask(leadFile.task) !== want) log(`warning: --lead is a ${leadFile.task} controller; ${task} usually follows a ${want} controller`);
+    } else if (task === 'stand_after_walk' || task === 'walk_after_stand') {
+      log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
+    }
     if (existsSync(checkpointPath)) throw new Error(`${checkpointPath} exists: pass --resume to continue that run, or choose another --out`);
     trainer = Trainer.create(config);
   }
@@ -122,6 +149,16 @@ function intArg(name: string, s: string | undefined, lo: number, hi: number): nu
   const n = Number(s);
   if (!Number.isInteger(n) || n < lo || n > hi) throw new Error(`--${name} must be an integer in [${lo}, ${hi}] (got ${s})`);
   return n;
+}
+
+/** "lo,hi" or one number (a fixed lead-in). */
+function leadSecondsArg(s: string | undefined): [number, number] {
+  if (s === undefined) return [DEFAULT_LEAD_SECONDS[0], DEFAULT_LEAD_SECONDS[1]];
+  const parts = s.split(',').map((p) => Number(p.trim()));
+  const range: [number, number] = parts.length === 1 ? [parts[0], parts[0]] : [parts[0], parts[1]];
+  const problems = parts.length > 2 ? ['expected lo,hi'] : leadRangeProblems(range);
+  if (problems.length) throw new Error(`--lead-seconds ${s}: ${problems.join('; ')}`);
+  return range;
 }
 
 function numArg(name: string, s: string | undefined, lo: number, hi: number): number {

@@ -12,6 +12,9 @@
  *   params      { sim, neat }: the parameter trees used (validated strictly by their own modules)
  *   fitness     { value (finite, >= 0, maximised), terms (named numbers, for display) }
  *   provenance  { seed, generation, arachneVersion, wasmBuild, createdAt, source, ... }
+ *   lead        optional: the controller that drove first in the evaluation that measured
+ *               `fitness` (genome, substrate, controller, its provenance, the lead-in seconds
+ *               and the range they were drawn from), so a replay can reproduce the fitness
  *
  * Loading never evaluates anything from the file, rejects `__proto__` / `constructor` /
  * `prototype` keys anywhere, and reports the first problem with the path of the field.
@@ -98,6 +101,12 @@ function checkSemantics(file: GenomeFile): void {
   }
   const diff = firstDifference(fromNetwork, g);
   if (diff) throw new GenomeFileError(`cppn.network`, `disagrees with cppn.genome at ${diff}`);
+  if (file.lead) {
+    const leadProblems = genomeProblems(file.lead.genome as CppnGenome);
+    if (leadProblems.length > 0) throw new GenomeFileError('lead.genome', leadProblems.slice(0, 5).join('; '));
+    const [lo, hi] = file.lead.secondsRange;
+    if (lo > hi) throw new GenomeFileError('lead.secondsRange', `lo ${lo} > hi ${hi}`);
+  }
   const slots = file.controller.feedbackSlots;
   if (new Set(slots).size !== slots.length) throw new GenomeFileError('controller.feedbackSlots', 'slots repeat');
 }

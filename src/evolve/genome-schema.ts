@@ -106,6 +106,46 @@ export const ControllerSchema = v.strictObject({
 const ParamValue = v.union([finite, v.boolean(), shortString, v.pipe(v.record(key, finite), v.maxEntries(64))]);
 const ParamRecord = v.pipe(v.record(key, ParamValue), v.maxEntries(L.recordEntries));
 
+/** Where a controller came from (the file's own, and a lead's, in `lead.provenance`). */
+export const ProvenanceSchema = v.strictObject({
+  /** Run seed; null when unknown (the original seeded MultiNEAT with time(0)). */
+  seed: v.nullable(count(0xffffffff)),
+  generation: v.nullable(count(1e9)),
+  arachneVersion: shortString,
+  wasmBuild: shortString,
+  createdAt: v.pipe(v.string(), v.isoTimestamp('expected an ISO 8601 timestamp')),
+  source: v.picklist(['arachne', 'multineat-import']),
+  /** MultiNEAT genome id of an imported genome. */
+  multineatGenomeId: v.optional(id),
+  /** Seed of the evaluation that measured `fitness`: replaying with it reproduces the value exactly. */
+  evalSeed: v.optional(count(0xffffffff)),
+  /** Control-phase seconds of that evaluation. */
+  episodeSeconds: v.optional(v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(3600))),
+  notes: v.optional(v.pipe(v.string(), v.maxLength(2000))),
+});
+
+const leadSeconds = v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(600));
+
+/**
+ * Optional (version 1 files without it stay valid): the controller that drove before this one in
+ * the evaluation that measured `fitness` (EvalRequest.lead), so a replay can reproduce it.
+ */
+export const LeadSchema = v.strictObject({
+  /** The lead's own task and fitness, as its file recorded them. */
+  task: v.picklist(GENOME_TASKS as string[], `unknown task (known: ${GENOME_TASKS.join(', ')})`),
+  genome: CppnGenomeSchema,
+  substrate: SubstrateSchema,
+  controller: ControllerSchema,
+  fitness: v.pipe(v.number(), v.finite(), v.minValue(0)),
+  provenance: ProvenanceSchema,
+  /** The file it was read from, when trained with `--lead FILE`. */
+  path: v.optional(shortString),
+  /** Lead-in seconds of the evaluation that measured `fitness`. */
+  seconds: leadSeconds,
+  /** The range lead-in seconds were drawn from during training. */
+  secondsRange: v.tuple([leadSeconds, leadSeconds]),
+});
+
 export const GenomeFileSchema = v.strictObject({
   format: v.literal(GENOME_FORMAT),
   version: v.literal(GENOME_VERSION),
@@ -118,20 +158,6 @@ export const GenomeFileSchema = v.strictObject({
     value: v.pipe(v.number(), v.finite(), v.minValue(0)),
     terms: v.pipe(v.record(key, finite), v.maxEntries(L.recordEntries)),
   }),
-  provenance: v.strictObject({
-    /** Run seed; null when unknown (the original seeded MultiNEAT with time(0)). */
-    seed: v.nullable(count(0xffffffff)),
-    generation: v.nullable(count(1e9)),
-    arachneVersion: shortString,
-    wasmBuild: shortString,
-    createdAt: v.pipe(v.string(), v.isoTimestamp('expected an ISO 8601 timestamp')),
-    source: v.picklist(['arachne', 'multineat-import']),
-    /** MultiNEAT genome id of an imported genome. */
-    multineatGenomeId: v.optional(id),
-    /** Seed of the evaluation that measured `fitness`: replaying with it reproduces the value exactly. */
-    evalSeed: v.optional(count(0xffffffff)),
-    /** Control-phase seconds of that evaluation. */
-    episodeSeconds: v.optional(v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(3600))),
-    notes: v.optional(v.pipe(v.string(), v.maxLength(2000))),
-  }),
+  provenance: ProvenanceSchema,
+  lead: v.optional(LeadSchema),
 });

@@ -6,6 +6,11 @@
  * it continues exactly as if the run had never stopped.
  *
  * No clocks here: timing (evaluations per second) is measured by the caller.
+ *
+ * With `lead` (a genome file and a seconds range), every evaluation starts
+ * after a lead-in by that controller (lead.ts): its length drawn from the
+ * evaluation seed, so it is part of the request and the checkpoint, and the
+ * champion records the one its fitness was measured with.
  */
 import { Rng, deriveSeed } from '../core/rng.js';
 import type { SimParams } from '../sim/params.js';
@@ -15,7 +20,9 @@ import type { Evaluator } from './evaluator.js';
 import type { EvalRequest, EvalResult } from './evaluate.js';
 import { substrateForTask, type SubstrateSettings } from './substrate.js';
 import { oscillatorForTask } from './controller.js';
-import type { TaskName } from './tasks.js';
+import { baseTask, type TaskName } from './tasks.js';
+import { drawLeadSeconds, leadRangeProblems, type LeadRequest } from './lead.js';
+import { validateGenomeFile, type GenomeFile } from './genome-file.js';
 
 export const CHECKPOINT_FORMAT = 'arachne-training-checkpoint';
 export const CHECKPOINT_VERSION = 1;
@@ -29,6 +36,17 @@ export interface TrainConfig {
   neat: NeatParams;
   sim: Partial<SimParams>;
   substrate: SubstrateSettings;
+  /** A lead-in before every evaluation; absent: the candidate starts from the prepared pose. */
+  lead?: LeadConfig;
+}
+
+export interface LeadConfig {
+  /** The lead controller's genome file (its contents: the checkpoint is self-contained). */
+  file: GenomeFile;
+  /** Lead-in seconds are drawn per evaluation, uniform in [lo, hi). */
+  seconds: [number, number];
+  /** Where the file was read from (provenance only). */
+  path?: string;
 }
 
 /** Deterministic per-generation statistics (no timing: the caller adds that). */
@@ -54,6 +72,8 @@ export interface Champion {
   /** The seed its recorded fitness was measured with: replaying with it reproduces the fitness. */
   seed: number;
   index: number;
+  /** Lead-in seconds of that evaluation (runs with a lead). */
+  leadSeconds?: number;
 }
 
 export interface TrainerCheckpoint {
@@ -67,7 +87,7 @@ export interface TrainerCheckpoint {
 
 /** The task's defaults: the original's NEAT preset and substrate, population 150, 10 s episodes. */
 export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<TrainConfig, 'task'>> & { populationSize?: number } = {}): TrainConfig {
-  const preset = task === 'stand' ? STANDING_PRESET : WALKING_PRESET;
+  const preset = baseTask(task) === 'stand' ? STANDING_PRESET : WALKING_PRESET;
   const { populationSize, ...rest } = overrides;
   const sizeOverrides: Partial<NeatParams> = {};
   if (populationSize !== undefined) {
@@ -88,7 +108,22 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     neat,
     sim: rest.sim ?? {},
     substrate: rest.substrate ?? substrateForTask(task),
+    ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
   };
+}
+
+/** Validates a lead (file and range) at the boundary: from the CLI, the page or a checkpoint. */
+export function checkedLead(lead: LeadConfig): LeadConfig {
+  const problems = leadRangeProblems(lead.seconds);
+  if (problems.length) throw new Error(problems.join('; '));
+  const file = validateGenomeFile(lead.file);
+  return { file, seconds: [lead.seconds[0], lead.seconds[1]], ...(lead.path !== undefined ? { path: lead.path } : {}) };
+}
+
+/** The lead part of the request with seed `seed`. */
+export function leadRequest(lead: LeadConfig, seed: number): LeadRequest {
+  const f = lead.file;
+  return { genome: f.cppn.genome as CppnGenome, substrate: f.substrate, oscillator: f.controller.oscillator, seconds: drawLeadSeconds(seed, lead.seconds) };
 }
 
 export class Trainer {
@@ -107,7 +142,8 @@ export class Trainer {
   static fromCheckpoint(json: TrainerCheckpoint): Trainer {
     if (!json || json.format !== CHECKPOINT_FORMAT) throw new Error('not an Arachne training checkpoint');
     if (json.version > CHECKPOINT_VERSION) throw new Error(`checkpoint version ${json.version} is newer than this Arachne supports (${CHECKPOINT_VERSION})`);
-    return new Trainer(json.config, Population.fromJSON(json.population), [...json.records], json.champion);
+    const config = json.config.lead ? { ...json.config, lead: checkedLead(json.config.lead) } : json.config;
+    return new Trainer(config, Population.fromJSON(json.population), [...json.records], json.champion);
   }
 
   /** Index of the generation the next runGeneration() evaluates. */
@@ -120,10 +156,13 @@ export class Trainer {
     const c = this.config;
     const gen = this.generation;
     const oscillator = oscillatorForTask(c.task);
-    return this.population.ask().map((genome, index) => ({
-      index, genome, substrate: c.substrate, oscillator, task: c.task, sim: c.sim, seconds: c.seconds,
-      seed: deriveSeed(c.seed, gen, index),
-    }));
+    return this.population.ask().map((genome, index) => {
+      const seed = deriveSeed(c.seed, gen, index);
+      return {
+        index, genome, substrate: c.substrate, oscillator, task: c.task, sim: c.sim, seconds: c.seconds, seed,
+        ...(c.lead ? { lead: leadRequest(c.lead, seed) } : {}),
+      };
+    });
   }
 
   async runGeneration(evaluator: Evaluator, onResult?: (r: EvalResult, done: number, total: number) => void): Promise<GenerationRecord> {
@@ -146,6 +185,7 @@ export class Trainer {
       this.championValue = {
         genome: requests[stats.bestIndex].genome, fitness: best.fitness, terms: best.terms,
         generation: gen, seed: requests[stats.bestIndex].seed, index: stats.bestIndex,
+        ...(requests[stats.bestIndex].lead ? { leadSeconds: requests[stats.bestIndex].lead!.seconds } : {}),
       };
     }
     const record: GenerationRecord = {
