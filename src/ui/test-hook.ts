@@ -35,11 +35,20 @@ export interface TestHook {
   /** The genome file of an entry, serialised (to compare round trips exactly). */
   genomeText(id: string): Promise<string>;
   shareUrl(id: string): Promise<string>;
+  /** Every tick's (sim time, speed, forward velocity) since the page started (the last 20k). */
+  trace(from?: number): { t: number[]; speed: number[]; forward: number[] };
   training(): { state: string; generations: number; charted: number; best: number[] };
 }
 
 export function installTestHook(parts: HookParts): TestHook {
   const sternum = createSpiderModel().sternum * POSE_FLOATS;
+  const log = { t: [] as number[], speed: [] as number[], forward: [] as number[] };
+  let epoch = -1;
+  parts.live.onFrame((f) => {
+    if (f.epoch !== epoch) { epoch = f.epoch; log.t.length = log.speed.length = log.forward.length = 0; }
+    for (let i = 0; i < f.times.length; i++) { log.t.push(f.times[i]); log.speed.push(f.speeds[i]); log.forward.push(f.forward[i]); }
+    if (log.t.length > 30000) { log.t.splice(0, 10000); log.speed.splice(0, 10000); log.forward.splice(0, 10000); }
+  });
   const hook: TestHook = {
     ready: true,
     parts,
@@ -57,6 +66,11 @@ export function installTestHook(parts: HookParts): TestHook {
     library: () => parts.library.entries.map(({ id, name, task, source }) => ({ id, name, task, source })),
     genomeText: async (id) => serializeGenomeFile(await parts.library.file(id)),
     shareUrl: (id) => parts.libraryPanel.share(parts.library.get(id)!),
+    trace(from = -Infinity) {
+      const i = log.t.findIndex((t) => t >= from);
+      const k = i < 0 ? log.t.length : i;
+      return { t: log.t.slice(k), speed: log.speed.slice(k), forward: log.forward.slice(k) };
+    },
     training: () => ({
       state: parts.train.session.state,
       generations: parts.train.generationsDone,

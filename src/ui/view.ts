@@ -24,10 +24,21 @@ export class View {
     this.sternum = model.sternum;
     const s = model.bodies[this.sternum].origin;
     this.stage.track(s[0], s[1], s[2]);
-    requestAnimationFrame(this.draw);
+    // Compile the shaders off the main thread where the browser can (KHR_parallel_shader_compile),
+    // then start drawing; a software rasteriser otherwise blocks the page for seconds here.
+    this.stage.renderer.compileAsync(this.stage.scene, this.stage.camera)
+      .catch(() => {})
+      .finally(() => requestAnimationFrame(this.draw));
   }
 
-  private readonly draw = (): void => {
+  /** Minimum ms between frames: unlimited on a GPU, ~7 fps in software (a frame costs ~90 ms there) so the page stays responsive. */
+  private get frameGap(): number { return this.stage.lowQuality ? 140 : 0; }
+  private lastDraw = 0;
+
+  private readonly draw = (now: number): void => {
+    requestAnimationFrame(this.draw);
+    if (now - this.lastDraw < this.frameGap) return;
+    this.lastDraw = now;
     const f = this.live()?.latest ?? null;
     if (f && f !== this.shown) {
       this.shown = f;
@@ -37,6 +48,5 @@ export class View {
     }
     this.stage.render();
     this.frames++;
-    requestAnimationFrame(this.draw);
   };
 }

@@ -14,6 +14,7 @@ export class LibraryPanel {
   private readonly list = document.createElement('ul');
   private readonly slotsEl = document.createElement('div');
   readonly upload = document.createElement('input');
+  private readonly shareBox = document.createElement('input');
   /** The last share link made (shown, copied when the clipboard allows). */
   lastShareUrl = '';
 
@@ -32,7 +33,11 @@ export class LibraryPanel {
     head.className = 'cols';
     head.append(uploadBtn, span('muted', 'or drop a genome file anywhere on the page'));
     const left = document.createElement('div');
-    left.append(head, this.list, this.upload);
+    this.shareBox.readOnly = true;
+    this.shareBox.hidden = true;
+    this.shareBox.id = 'share-link';
+    this.shareBox.style.width = '100%';
+    left.append(head, this.list, this.shareBox, this.upload);
     const right = document.createElement('div');
     right.append(span('muted', 'Controllers in the live world'), this.slotsEl);
     const cols = document.createElement('div');
@@ -63,11 +68,15 @@ export class LibraryPanel {
   async share(entry: LibraryEntry): Promise<string> {
     const url = shareUrl(await this.library.file(entry.id));
     this.lastShareUrl = url;
+    this.shareBox.value = url;
+    this.shareBox.hidden = false;
+    this.shareBox.select();
     try {
       await navigator.clipboard.writeText(url);
-      toast(`Share link copied (${url.length} characters)`);
+      toast(`Share link for ${entry.name} copied (${url.length} characters)`);
     } catch {
-      prompt('Share link for this genome:', url);
+      // No clipboard permission (e.g. an insecure origin): the link stays selected in the box.
+      toast(`Share link for ${entry.name} is in the box below the list; copy it from there`);
     }
     return url;
   }

@@ -10,6 +10,56 @@ import { RoomEnvironment } from 'three/addons/environments/RoomEnvironment.js';
 
 export type CameraMode = 'orbit' | 'follow';
 
+const GROUND_SIZE = 400; // m
+const TILE_M = 5; // one texture tile: 5 x 5 m, 1 m lines, a bolder line every 5 m
+
+/**
+ * The grid is painted into the ground's texture rather than drawn as GL lines:
+ * 1-pixel lines vanish on some rasterisers and alias badly at grazing angles,
+ * while a mipmapped, anisotropically filtered texture stays clean to the horizon.
+ */
+function gridTexture(renderer: THREE.WebGLRenderer): THREE.CanvasTexture {
+  const px = 512;
+  const c = document.createElement('canvas');
+  c.width = c.height = px;
+  const g = c.getContext('2d')!;
+  g.fillStyle = '#3a4149';
+  g.fillRect(0, 0, px, px);
+  const cell = px / TILE_M;
+  g.strokeStyle = '#58616b';
+  g.lineWidth = 3;
+  for (let i = 1; i < TILE_M; i++) {
+    g.beginPath(); g.moveTo(i * cell, 0); g.lineTo(i * cell, px); g.moveTo(0, i * cell); g.lineTo(px, i * cell); g.stroke();
+  }
+  g.strokeStyle = '#7a848e';
+  g.lineWidth = 6;
+  g.strokeRect(0, 0, px, px);
+  const t = new THREE.CanvasTexture(c);
+  t.wrapS = t.wrapT = THREE.RepeatWrapping;
+  t.repeat.set(GROUND_SIZE / TILE_M, GROUND_SIZE / TILE_M);
+  t.anisotropy = renderer.capabilities.getMaxAnisotropy();
+  t.colorSpace = THREE.SRGBColorSpace;
+  return t;
+}
+
+/**
+ * A software rasteriser (SwiftShader, llvmpipe: no GPU, or a headless test
+ * browser) needs ~0.4 s per frame at full quality, which would starve the page's
+ * main thread. There the stage drops MSAA and uses a smaller shadow map.
+ */
+export function softwareRenderer(): boolean {
+  try {
+    const gl = document.createElement('canvas').getContext('webgl2');
+    if (!gl) return true;
+    const info = gl.getExtension('WEBGL_debug_renderer_info');
+    const name = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
+    gl.getExtension('WEBGL_lose_context')?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software|basic render/i.test(name);
+  } catch {
+    return true;
+  }
+}
+
 export class Stage {
   readonly renderer: THREE.WebGLRenderer;
   readonly scene = new THREE.Scene();
@@ -17,13 +67,17 @@ export class Stage {
   readonly controls: OrbitControls;
   cameraMode: CameraMode = 'follow';
   private readonly sun = new THREE.DirectionalLight(0xffffff, 2.2);
-  private readonly grid: THREE.GridHelper;
   private readonly followed = new THREE.Vector3(0, 1, 0);
   private readonly delta = new THREE.Vector3();
 
+  /** True when rendering in software at reduced quality. */
+  readonly lowQuality: boolean;
+
   constructor(private readonly host: HTMLElement) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, powerPreference: 'high-performance' });
-    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
+    const q = new URLSearchParams(location.search).get('quality'); // ?quality=low|high overrides the guess
+    this.lowQuality = q === 'low' || (q !== 'high' && softwareRenderer());
+    this.renderer = new THREE.WebGLRenderer({ antialias: !this.lowQuality, powerPreference: 'high-performance' });
+    this.renderer.setPixelRatio(this.lowQuality ? 0.5 : Math.min(window.devicePixelRatio, 2));
     this.renderer.shadowMap.enabled = true;
     this.renderer.shadowMap.type = THREE.PCFShadowMap;
     this.renderer.toneMapping = THREE.ACESFilmicToneMapping;
@@ -33,14 +87,18 @@ export class Stage {
     const bg = new THREE.Color(0x1b2027);
     this.scene.background = bg;
     this.scene.fog = new THREE.Fog(bg, 30, 90);
-    const pmrem = new THREE.PMREMGenerator(this.renderer);
-    this.scene.environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
-    pmrem.dispose();
+    if (!this.lowQuality) {
+      // Reflections for the metal parts; prefiltering the room costs seconds in software, so not there.
+      const pmrem = new THREE.PMREMGenerator(this.renderer);
+      this.scene.environment = pmrem.fromScene(new RoomEnvironment(), 0.04).texture;
+      pmrem.dispose();
+    }
 
-    this.scene.add(new THREE.HemisphereLight(0xcfd8e6, 0x30343a, 0.6));
+    this.scene.add(new THREE.HemisphereLight(0xcfd8e6, 0x30343a, this.lowQuality ? 2.2 : 0.6));
     this.sun.position.set(8, 16, 6);
     this.sun.castShadow = true;
-    this.sun.shadow.mapSize.set(2048, 2048);
+    const shadowSize = this.lowQuality ? 512 : 2048;
+    this.sun.shadow.mapSize.set(shadowSize, shadowSize);
     const c = this.sun.shadow.camera;
     c.left = -10; c.right = 10; c.top = 10; c.bottom = -10; c.near = 1; c.far = 50;
     this.sun.shadow.bias = -0.0005;
@@ -48,17 +106,12 @@ export class Stage {
     this.scene.add(this.sun, this.sun.target);
 
     const ground = new THREE.Mesh(
-      new THREE.PlaneGeometry(400, 400),
-      new THREE.MeshStandardMaterial({ color: 0x3a4149, metalness: 0.0, roughness: 0.95, envMapIntensity: 0.35 }),
+      new THREE.PlaneGeometry(GROUND_SIZE, GROUND_SIZE),
+      new THREE.MeshStandardMaterial({ map: gridTexture(this.renderer), metalness: 0, roughness: 0.95, envMapIntensity: 0.35 }),
     );
     ground.rotation.x = -Math.PI / 2;
     ground.receiveShadow = true;
     this.scene.add(ground);
-    this.grid = new THREE.GridHelper(400, 400, 0x8a939c, 0x5a636c);
-    this.grid.position.y = 0.002; // just above the ground: no z-fighting
-    (this.grid.material as THREE.Material).transparent = true;
-    (this.grid.material as THREE.Material).opacity = 0.55;
-    this.scene.add(this.grid);
 
     // Behind and above the spider, looking forward (+z) from its left-rear quarter.
     this.camera.position.set(7, 6, -10);

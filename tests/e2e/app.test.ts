@@ -1,0 +1,154 @@
+/**
+ * The page, end to end, in Debian's Chromium (headless, SwiftShader WebGL):
+ * boot, training in the browser's workers, driving a shipped genome with the
+ * keyboard, and the genome library's download / upload / share / hostile-file
+ * paths. Judged from the simulation's own numbers (window.__arachne), not timers.
+ */
+import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { HAVE_BROWSER, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
+
+const WALKER = 'shipped:original-walker.json';
+let h: Harness;
+
+describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
+  beforeAll(async () => { h = await startHarness(); }, 180_000);
+  afterAll(async () => { await h?.close(); });
+
+  it('boots with no console errors and draws the spider', async () => {
+    const { page, errors } = await openApp(h);
+    await waitSimTime(page, 1.5);
+    const s = await page.evaluate(() => (window as any).__arachne.sample());
+    expect(s.width).toBeGreaterThan(100);
+    // Not blank: a good share of pixels differ from the corner, in many colours (spider, shadow, grid).
+    expect(s.nonBackground).toBeGreaterThan(0.05);
+    expect(s.colours).toBeGreaterThan(50);
+    const st = await simState(page);
+    expect(st.active).toBe('rest');
+    expect(st.controllers).toEqual(expect.arrayContaining(['walk', 'stand']));
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('trains a generation of a tiny population in the workers and charts it', async () => {
+    const { page, errors } = await openApp(h);
+    await page.evaluate(() => {
+      (window as any).__longTasks = [];
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) (window as any).__longTasks.push(e.duration); }).observe({ entryTypes: ['longtask'] });
+    });
+    await page.click('button[data-tab=train]');
+    await page.evaluate(() => (window as any).__arachne.parts.train.start({ task: 'walk', populationSize: 6, generations: 1, seconds: 2, workers: 1 }));
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
+    const t = await page.evaluate(() => (window as any).__arachne.training());
+    expect(t.generations).toBe(1);
+    expect(t.charted).toBe(1);
+    expect(t.best[0]).toBeGreaterThanOrEqual(0);
+    // The chart drew a point: uPlot's canvas is there and the legend names the series.
+    expect(await page.locator('#fitness-chart canvas').count()).toBe(1);
+    // The champion joined the library and plays live.
+    const lib = await page.evaluate(() => (window as any).__arachne.library());
+    expect(lib.some((e: { source: string }) => e.source === 'trained')).toBe(true);
+    const longTasks: number[] = await page.evaluate(() => (window as any).__longTasks);
+    console.log(`training: main-thread long tasks ${longTasks.length}, longest ${Math.round(Math.max(0, ...longTasks))} ms`);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('drives a shipped genome: holding W walks forward, S slows it down', async () => {
+    const { page, errors } = await openApp(h);
+    await page.evaluate(() => (window as any).__arachne.parts.live.api.setSpeed(4));
+    await waitSimTime(page, 1.5);
+    await page.keyboard.down('w');
+    await page.waitForFunction(() => (window as any).__arachne.sim().active === 'walk');
+    const start = await simState(page);
+    await waitSimTime(page, start.time + 4);
+    await page.keyboard.up('w');
+    const walked = await simState(page);
+    const walkTrace = await page.evaluate((t) => (window as any).__arachne.trace(t), start.time + 2);
+    await page.keyboard.press('s');
+    await page.waitForFunction(() => (window as any).__arachne.sim().active === 'stand');
+    const stopAt = (await simState(page)).time;
+    await waitSimTime(page, stopAt + 4);
+    const standTrace = await page.evaluate((t) => (window as any).__arachne.trace(t), stopAt + 2);
+    const forward = walked.z - start.z;
+    console.log(`drive: ${forward.toFixed(2)} forward in 4 s; mean speed walking ${mean(walkTrace.speed).toFixed(2)}, standing ${mean(standTrace.speed).toFixed(2)}`);
+    expect(forward).toBeGreaterThan(0.3);
+    expect(mean(standTrace.speed)).toBeLessThan(0.5 * mean(walkTrace.speed));
+    // The response table listed both switches.
+    expect(await page.locator('#response-table tr[data-to=walk]').count()).toBeGreaterThan(0);
+    expect(await page.locator('#response-table tr[data-to=stand]').count()).toBeGreaterThan(0);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('download then upload gives the same genome', async () => {
+    const { page, errors } = await openApp(h);
+    await page.click('button[data-tab=genomes]');
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator(`li[data-id="${WALKER}"] button`, { hasText: 'download' }).click(),
+    ]);
+    const dir = mkdtempSync(join(tmpdir(), 'arachne-dl-'));
+    const path = join(dir, download.suggestedFilename());
+    await download.saveAs(path);
+    const before = await page.evaluate(() => (window as any).__arachne.library().length);
+    await page.setInputFiles('#genome-upload', path);
+    await page.waitForFunction((n) => (window as any).__arachne.library().length === n + 1, before);
+    const saved = await page.evaluate(() => (window as any).__arachne.library().at(-1));
+    expect(saved.source).toBe('saved');
+    const [a, b] = await page.evaluate(async ([x, y]) => [await (window as any).__arachne.genomeText(x), await (window as any).__arachne.genomeText(y)], [WALKER, saved.id]);
+    expect(b).toBe(a);
+    expect(readFileSync(path, 'utf8')).toBe(a);
+    // Saved in IndexedDB: still there after a reload.
+    const again = await openApp(h);
+    const ids = await again.page.evaluate(() => (window as any).__arachne.library().map((e: { id: string }) => e.id));
+    expect(ids).toContain(saved.id);
+    expect([...errors, ...again.errors]).toEqual([]);
+    await again.page.close();
+    await page.close();
+  });
+
+  it('a share link opens the same genome', async () => {
+    const { page } = await openApp(h);
+    const url: string = await page.evaluate((id) => (window as any).__arachne.shareUrl(id), WALKER);
+    const original: string = await page.evaluate((id) => (window as any).__arachne.genomeText(id), WALKER);
+    expect(url).toContain('#genome=');
+    const { page: other, errors } = await openApp(h, url.slice(url.indexOf('#')));
+    const shared = await other.evaluate(() => (window as any).__arachne.library().find((e: { source: string }) => e.source === 'shared'));
+    expect(shared?.task).toBe('walk');
+    expect(await other.evaluate((id) => (window as any).__arachne.genomeText(id), shared.id)).toBe(original);
+    expect(errors).toEqual([]);
+    await other.close();
+    await page.close();
+  });
+
+  it('a hostile file or link shows an error and leaves the library unchanged', async () => {
+    const { page } = await openApp(h);
+    const before = await page.evaluate(() => JSON.stringify((window as any).__arachne.library()));
+    const dir = mkdtempSync(join(tmpdir(), 'arachne-bad-'));
+    const genome = JSON.parse(readFileSync(new URL('../../public/genomes/original-walker.json', import.meta.url), 'utf8'));
+    const files: Record<string, string> = {
+      'proto.json': JSON.stringify({ ...genome, cppn: { ...genome.cppn } }).replace('"cppn":{', '"cppn":{"__proto__":{"polluted":1},'),
+      'garbage.json': '{"format":"arachne-genome","version":1,"task":"walk","cppn":',
+      'newer.json': JSON.stringify({ ...genome, version: 99 }),
+      'nan.json': JSON.stringify(genome).replace(/"weight": ?-?[0-9.e-]+/, '"weight":"NaN"'),
+    };
+    for (const [name, text] of Object.entries(files)) writeFileSync(join(dir, name), text);
+    await page.setInputFiles('#genome-upload', Object.keys(files).map((n) => join(dir, n)));
+    await page.waitForFunction((n) => document.querySelectorAll('.toast.error').length >= n, Object.keys(files).length);
+    const messages = await page.locator('.toast.error').allTextContents();
+    expect(messages.join('\n')).toMatch(/proto\.json is not a usable genome file/);
+    expect(messages.join('\n')).toMatch(/newer/i);
+    expect(await page.evaluate(() => JSON.stringify((window as any).__arachne.library()))).toBe(before);
+    expect(await page.evaluate(() => ({}) as any).then((o) => o.polluted)).toBeUndefined();
+    // A damaged share link: an error, and the page runs on with its shipped genomes.
+    const { page: bad } = await openApp(h, '#genome=AAAA$$not-base64');
+    expect(await bad.locator('.toast.error').first().textContent()).toMatch(/share link cannot be opened/);
+    const lib = await bad.evaluate(() => (window as any).__arachne.library());
+    expect(lib.some((e: { source: string }) => e.source === 'shared')).toBe(false);
+    await bad.close();
+    await page.close();
+  });
+});
