@@ -124,7 +124,7 @@ describe('genome file: malformed corpus', () => {
     const b = raw(); b.provenance.createdAt = 'yesterday';
     rejects(b, 'provenance.createdAt', /ISO 8601/);
     const c = raw(); c.task = 'fly';
-    rejects(c, 'task', /unknown task \(known: walk, stand, turn_left, turn_right\)/);
+    rejects(c, 'task', /unknown task \(known: walk, stand, turn_left, turn_right, stand_after_walk, walk_after_stand\)/);
     const d = raw(); d.params.neat.deep = { a: { b: 1 } };
     rejects(d, 'params.neat.deep', /Invalid type/);
   });
@@ -140,5 +140,21 @@ describe('genome file: malformed corpus', () => {
     rejects(d, 'controller.feedbackSlots', /repeat/);
     const e = raw(); e.cppn.network.nodes[3].bias = 0.5;
     rejects(e, 'cppn.network.nodes.3.bias', /bias must be 0/);
+  });
+
+  it('an optional lead (the controller that drove first) round-trips, and its genome is checked', () => {
+    const f = validFile();
+    const lead = {
+      task: 'stand', genome: f.cppn.genome, substrate: f.substrate, controller: { feedbackSlots: [], oscillator: 'constant' as const },
+      fitness: 1.5, provenance: f.provenance, path: 'public/genomes/original-stander.json', seconds: 3.25, secondsRange: [2, 5] as [number, number],
+    };
+    const withLead = { ...raw(), task: 'walk_after_stand', lead };
+    const parsed = parseGenomeFile(JSON.stringify(withLead));
+    expect(parsed.lead).toEqual(lead);
+    expect(parseGenomeFile(serializeGenomeFile(parsed))).toEqual(parsed);
+    const bad = JSON.parse(JSON.stringify(withLead)); bad.lead.genome.connections[1].innovation = bad.lead.genome.connections[0].innovation;
+    rejects(bad, 'lead.genome', /duplicate innovation/);
+    const range = JSON.parse(JSON.stringify(withLead)); range.lead.secondsRange = [5, 2];
+    rejects(range, 'lead.secondsRange', /lo 5 > hi 2/);
   });
 });

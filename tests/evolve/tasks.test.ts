@@ -58,3 +58,52 @@ describe('response times', () => {
     expect(m['walk->stand below 1'].reached).toBe(1);
   });
 });
+
+describe('response tasks (after a switch)', () => {
+  /** A sternum moving along z at speed(t) units/s, sampled at 60 Hz. */
+  function drive(task: 'stand_after_walk' | 'walk_after_stand', speed: (t: number) => number, seconds = 3) {
+    const tracker = createTracker(task, 60);
+    let z = 0;
+    for (let k = 0; k < seconds * 60; k++) {
+      z += speed(k / 60) / 60;
+      tracker.tick(view(z));
+    }
+    return tracker.finish(seconds, seconds);
+  }
+
+  it('stand_after_walk: the stand fitness plus credit for slowing below 1 and 0.1 quickly', () => {
+    const fast = drive('stand_after_walk', (t) => Math.max(0, 2 - 4 * t)); // stops in 0.5 s
+    const slow = drive('stand_after_walk', (t) => Math.max(0, 2 - t)); // stops in 2 s
+    const never = drive('stand_after_walk', () => 2);
+    expect(fast.terms.toBelow1).toBeGreaterThan(0.2);
+    expect(fast.terms.toBelow1).toBeLessThan(0.4);
+    expect(fast.terms.toBelow0_1).toBeGreaterThan(fast.terms.toBelow1);
+    expect(slow.terms.toBelow0_1).toBeGreaterThan(fast.terms.toBelow0_1);
+    expect(fast.terms.response).toBeGreaterThan(slow.terms.response);
+    expect(fast.value).toBeCloseTo(fast.terms.base + fast.terms.response, 12);
+    expect(never.terms.toBelow1).toBe(-1);
+    expect(never.terms.response).toBe(0);
+    expect(never.value).toBe(never.terms.base);
+    for (const f of [fast, slow, never]) expect(Number.isFinite(f.value) && f.value >= 0).toBe(true);
+  });
+
+  it('walk_after_stand: the walk fitness plus credit for reaching 0.5 and 1.5 quickly; no credit before a whole speed window', () => {
+    const quick = drive('walk_after_stand', () => 2);
+    const late = drive('walk_after_stand', (t) => (t < 1 ? 0 : 2));
+    // Speed counts once 10 ticks of the candidate's own positions are in: 10 / 60 s at the earliest.
+    expect(quick.terms.toAbove0_5).toBeCloseTo(10 / 60, 12);
+    expect(late.terms.toAbove0_5).toBeGreaterThan(1);
+    expect(quick.terms.response).toBeGreaterThan(late.terms.response);
+    expect(quick.value).toBeCloseTo(quick.terms.base + quick.terms.response, 12);
+  });
+
+  it('scales the response credit by the fraction survived', () => {
+    const t = createTracker('stand_after_walk', 60);
+    for (let k = 0; k < 60; k++) t.tick(view(0));
+    const full = t.finish(1, 1);
+    const t2 = createTracker('stand_after_walk', 60);
+    for (let k = 0; k < 60; k++) t2.tick(view(0));
+    const half = t2.finish(1, 2);
+    expect(half.terms.response).toBeCloseTo(full.terms.response / 2, 12);
+  });
+});
