@@ -63,6 +63,15 @@ export class SpeedMeter {
 
   /** Units/s at `hz` ticks per second; over fewer ticks while the window fills, 0 before two positions. */
   speed(hz: number): number {
+    return this.measure(hz, false);
+  }
+
+  /** Like speed(), along +z (the spider's forward) only, and 0 when going backward. */
+  forwardSpeed(hz: number): number {
+    return this.measure(hz, true);
+  }
+
+  private measure(hz: number, forward: boolean): number {
     if (this.count < 2) return 0;
     const n = Math.min(this.count, SPEED_WINDOW_TICKS + 1);
     const len = this.ring.length / 2;
@@ -70,7 +79,7 @@ export class SpeedMeter {
     const oldest = (this.head - n + len) % len;
     const dx = this.ring[2 * newest] - this.ring[2 * oldest];
     const dz = this.ring[2 * newest + 1] - this.ring[2 * oldest + 1];
-    return (Math.hypot(dx, dz) * hz) / (n - 1);
+    return ((forward ? Math.max(0, dz) : Math.hypot(dx, dz)) * hz) / (n - 1);
   }
 }
 

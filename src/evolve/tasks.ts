@@ -25,6 +25,8 @@
  * the episode survived, so falling over to stop is not a fast stop. Speed is
  * measured as `arachne switch` measures it (SpeedMeter), over the candidate's
  * own ticks only: no response counts before a whole window (1/6 s) is seen.
+ * Starting to walk counts forward speed only (+z), so lunging backward or
+ * sideways earns no response credit; stopping counts any horizontal motion.
  */
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
@@ -110,7 +112,7 @@ class ResponseTracker implements TaskTracker {
     this.ticks++;
     this.meter.push(v.x, v.z);
     if (!this.meter.full) return;
-    const speed = this.meter.speed(this.hz);
+    const speed = this.key === 'stand->walk' ? this.meter.forwardSpeed(this.hz) : this.meter.speed(this.hz);
     for (let i = 0; i < this.thresholds.length; i++) {
       // Counted like switchResponses: the first tick after the handover is 0 s.
       if (this.times[i] === null && crossed(this.thresholds[i], speed)) this.times[i] = (this.ticks - 1) / this.hz;

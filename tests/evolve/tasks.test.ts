@@ -90,6 +90,9 @@ describe('response tasks (after a switch)', () => {
   it('walk_after_stand: the walk fitness plus credit for reaching 0.5 and 1.5 quickly; no credit before a whole speed window', () => {
     const quick = drive('walk_after_stand', () => 2);
     const late = drive('walk_after_stand', (t) => (t < 1 ? 0 : 2));
+    const backward = drive('walk_after_stand', () => -2);
+    expect(backward.terms.toAbove0_5).toBe(-1);
+    expect(backward.terms.response).toBe(0);
     // Speed counts once 10 ticks of the candidate's own positions are in: 10 / 60 s at the earliest.
     expect(quick.terms.toAbove0_5).toBeCloseTo(10 / 60, 12);
     expect(late.terms.toAbove0_5).toBeGreaterThan(1);
