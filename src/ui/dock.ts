@@ -1,6 +1,7 @@
 /** The dock under the 3D view: a row of tabs, each owning one panel element. */
 export class Dock {
   private readonly tabs = new Map<string, { button: HTMLButtonElement; panel: HTMLElement }>();
+  private readonly shown = new Map<string, () => void>();
 
   constructor(private readonly nav: HTMLElement, private readonly body: HTMLElement) {}
 
@@ -26,5 +27,11 @@ export class Dock {
       t.panel.hidden = k !== id;
       t.button.setAttribute('aria-selected', String(k === id));
     }
+    this.shown.get(id)?.();
+  }
+
+  /** Runs `fn` whenever tab `id` is shown (e.g. to draw canvases that have no size while hidden). */
+  onShow(id: string, fn: () => void): void {
+    this.shown.set(id, fn);
   }
 }

@@ -18,6 +18,7 @@ import { playbackFolder } from './panels/playback.js';
 import { errorText, toast } from './toast.js';
 import { installTestHook } from './test-hook.js';
 import { TrainPanel } from './train/panel.js';
+import { InsightPanel } from './insight/panel.js';
 import type { GenomeFile } from '../evolve/genome-file.js';
 
 async function main(): Promise<void> {
@@ -37,6 +38,8 @@ async function main(): Promise<void> {
   const slots = new ControllerSlots(library, live);
   const libraryPanel = new LibraryPanel(genomesPanel, library, slots);
   const drive = new DrivePanel(drivePanel, live);
+  const insight = new InsightPanel(insightPanel, library, live, slots);
+  dock.onShow('insight', () => insight.refresh());
   live.onFrame((f) => { hud.frame(f); drive.frame(f); });
   slots.onChange(() => hud.setControllers(slots.loaded));
 
@@ -60,7 +63,7 @@ async function main(): Promise<void> {
   } catch (err) {
     toast(`Could not load the default controllers: ${errorText(err)}`, 'error');
   }
-  installTestHook({ view, live, library, slots, libraryPanel, drive, train, insightPanel });
+  installTestHook({ view, live, library, slots, libraryPanel, drive, train, insight });
 }
 
 let championId: string | null = null;

@@ -10,6 +10,7 @@ import type { ControllerSlots } from './controllers.js';
 import type { LibraryPanel } from './library/panel.js';
 import type { DrivePanel } from './drive/panel.js';
 import type { TrainPanel } from './train/panel.js';
+import type { InsightPanel } from './insight/panel.js';
 import { createSpiderModel } from '../sim/model.js';
 import { POSE_FLOATS } from '../sim/world.js';
 import { serializeGenomeFile } from '../evolve/genome-file.js';
@@ -22,7 +23,7 @@ export interface HookParts {
   libraryPanel: LibraryPanel;
   drive: DrivePanel;
   train: TrainPanel;
-  insightPanel: HTMLElement;
+  insight: InsightPanel;
 }
 
 export interface TestHook {

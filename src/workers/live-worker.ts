@@ -20,6 +20,7 @@ import { JOINT_SLOT } from '../sim/sensors.js';
 import { SpiderDriver, type DriverController } from '../evolve/driver.js';
 import { validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
 import { buildPhenome } from '../evolve/controller.js';
+import { decode } from '../evolve/decoder.js';
 import type { Phenome } from '../evolve/episode.js';
 
 export interface LiveFrame {
@@ -284,6 +285,13 @@ const api = {
     const s = requireSim();
     auto = names.length ? { names, period, next: s.time, index: 0 } : null;
     return status(s);
+  },
+  /** The substrate network a genome file decodes to (for drawing); decoding is kept off the page's thread. */
+  network(raw: GenomeFile): { sources: Int32Array; targets: Int32Array; weights: Float64Array } {
+    const file = validateGenomeFile(raw);
+    const net = decode(file.cppn.genome, file.substrate);
+    const links = net.linkArrays();
+    return Comlink.transfer(links, [links.sources.buffer, links.targets.buffer, links.weights.buffer] as ArrayBuffer[]);
   },
   status(): LiveStatus {
     return status(requireSim());

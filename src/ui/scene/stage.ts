@@ -107,7 +107,7 @@ export class Stage {
 
     const ground = new THREE.Mesh(
       new THREE.PlaneGeometry(GROUND_SIZE, GROUND_SIZE),
-      new THREE.MeshStandardMaterial({ map: gridTexture(this.renderer), metalness: 0, roughness: 0.95, envMapIntensity: 0.35 }),
+      new THREE.MeshStandardMaterial({ map: gridTexture(this.renderer), metalness: 0, roughness: 0.95, envMapIntensity: 0.12 }),
     );
     ground.rotation.x = -Math.PI / 2;
     ground.receiveShadow = true;
