@@ -13,8 +13,8 @@ import { errorText } from '../toast.js';
 
 export class InsightPanel {
   private readonly select = document.createElement('select');
-  private readonly cppn = canvas('cppn-canvas', 380, 240);
-  private readonly substrate = canvas('substrate-canvas', 620, 240);
+  private readonly cppn = canvas('cppn-canvas', 330, 240);
+  private readonly substrate = canvas('substrate-canvas', 600, 240);
   private readonly terms = document.createElement('table');
   private readonly note = document.createElement('p');
   private shown = '';
@@ -27,6 +27,7 @@ export class InsightPanel {
     this.note.className = 'muted';
     this.select.addEventListener('change', () => void this.show(this.select.value));
     const side = document.createElement('div');
+    side.style.width = '250px';
     side.append(this.select, this.terms, this.note);
     const cols = document.createElement('div');
     cols.className = 'cols';

@@ -20,19 +20,22 @@ export function drawSubstrate(canvas: HTMLCanvasElement, links: LinkArrays, maxW
   g.scale(dpr, dpr);
   g.clearRect(0, 0, W, H);
   // Oblique projection: x across each layer, layers spread left to right by z, y up, a slight shear for depth.
-  const layerW = W / 3.6;
+  const left = 44; // room for the row names
+  const layerW = (W - left) / 3;
+  const cx = left + (W - left) / 2;
   const proj = (neuron: number): [number, number] => {
     const [x, y] = slotXY(neuron % SLOT_COUNT);
     const z = LAYER_Z(neuron);
-    return [W / 2 + z * (layerW * 1.15) + x * layerW * 0.45 + y * 10, H / 2 + 14 - y * (H * 0.36)];
+    return [cx + z * layerW + x * layerW * 0.36 + y * 8, H / 2 + 8 - y * (H * 0.36)];
   };
   const n = links.sources.length;
-  g.lineWidth = 0.8;
+  g.lineWidth = 0.6;
   for (let k = 0; k < n; k++) {
     const s = links.sources[k];
     const t = links.targets[k];
     const w = links.weights[k];
-    const a = Math.min(1, Math.abs(w) / maxWeight) * 0.5 + 0.04;
+    // Faint by default: dense champions have ~10,000 links; only strong ones should stand out.
+    const a = Math.min(1, Math.abs(w) / maxWeight) * 0.3 + 0.015;
     g.strokeStyle = w >= 0 ? `rgba(255,122,26,${a})` : `rgba(90,176,255,${a})`;
     const [x1, y1] = proj(s);
     const [x2, y2] = proj(t);
@@ -50,7 +53,7 @@ export function drawSubstrate(canvas: HTMLCanvasElement, links: LinkArrays, maxW
   g.font = '11px system-ui';
   g.textAlign = 'center';
   for (const [label, z] of [['inputs (z = -1)', -1], ['hidden (z = 0)', 0], ['outputs (z = +1)', 1]] as const) {
-    g.fillText(label, W / 2 + z * layerW * 1.15, H - 6);
+    g.fillText(label, cx + z * layerW, H - 6);
   }
   g.textAlign = 'left';
   g.fillText(`${title}: ${n} links`, 6, 13);

@@ -93,13 +93,13 @@ export class LibraryPanel {
     this.list.replaceChildren(...this.library.entries.map((e) => this.row(e)));
     this.slotsEl.replaceChildren(...SLOTS.map((slot) => {
       const row = document.createElement('div');
-      row.className = 'cols';
+      row.className = 'slot-row';
       const select = document.createElement('select');
       select.dataset.slot = slot;
       select.append(new Option('(none)', ''));
       for (const e of this.library.entries) select.append(new Option(`${e.name} [${e.task}]`, e.id, false, this.slots.get(slot) === e.id));
       select.addEventListener('change', () => void this.use(slot, select.value || null));
-      row.append(span('', slot.padEnd(10)), select);
+      row.append(span('', slot), select);
       return row;
     }));
   }
