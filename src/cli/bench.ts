@@ -17,7 +17,8 @@
  * when other processes share the cores; the targets are about wall time).
  * The load average is printed with the figures.
  *
- * `arachne bench --evolve ...` delegates to bench/evolve-bench.ts when present.
+ * `arachne bench --evolve ...` delegates to bench/evolve-bench.ts when present
+ * (its exported run function if it has one, else the module runs as a script).
  */
 import { existsSync } from 'node:fs';
 import { availableParallelism, loadavg, cpus } from 'node:os';
@@ -228,10 +229,9 @@ async function runEvolve(argv: string[]): Promise<number> {
   const mod = (await import(pathToFileURL(fileURLToPath(EVOLVE_BENCH)).href)) as Record<string, unknown>;
   const fn = [mod.run, mod.runEvolveBench, mod.evolveBench, mod.default, ...Object.values(mod)].find((f) => typeof f === 'function') as
     ((argv: string[]) => unknown) | undefined;
-  if (!fn) {
-    process.stderr.write('arachne bench --evolve: bench/evolve-bench.ts exports no function\n');
-    return 2;
-  }
+  // A module without an exported function is a script: importing it ran it
+  // (it reads its options from process.argv, which still holds ours).
+  if (!fn) return typeof process.exitCode === 'number' ? process.exitCode : 0;
   const r = await fn(argv);
   return typeof r === 'number' ? r : 0;
 }
