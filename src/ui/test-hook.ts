@@ -56,7 +56,8 @@ export function installTestHook(parts: HookParts): TestHook {
     extra: {},
     sim() {
       const f = parts.live.latest;
-      if (!f) return null;
+      // Until a frame of the current run arrives, the numbers would describe the world before a reset.
+      if (!f || f.epoch !== parts.live.status.epoch) return null;
       return {
         time: f.time, x: f.poses[sternum], z: f.poses[sternum + 2],
         speed: f.speeds.length ? f.speeds[f.speeds.length - 1] : 0,

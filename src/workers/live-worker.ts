@@ -45,6 +45,8 @@ export interface LiveStatus {
   active: string;
   task: string | null;
   auto: boolean;
+  /** The world's run counter; frames of an older epoch belong to the world before a reset or reload. */
+  epoch: number;
 }
 
 /** A named controller for the live world: a genome file, validated again here (worker boundary). */
@@ -232,7 +234,7 @@ function restarted(s: LiveSim): void {
 }
 
 function status(s: LiveSim): LiveStatus {
-  return { controllers: s.controllerNames, active: s.active, task: s.task, auto: auto !== null };
+  return { controllers: s.controllerNames, active: s.active, task: s.task, auto: auto !== null, epoch };
 }
 
 const api = {

@@ -1,7 +1,7 @@
 /**
  * The page, end to end, in Debian's Chromium (headless, SwiftShader WebGL):
- * boot, training in the browser's workers, driving a shipped genome with the
- * keyboard, and the genome library's download / upload / share / hostile-file
+ * boot, driving a shipped genome with the keyboard (and the automatic
+ * experiment), the insight drawings, and the genome library's download / upload / share / hostile-file
  * paths. Judged from the simulation's own numbers (window.__arachne), not timers.
  */
 import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
@@ -32,30 +32,6 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
     await page.close();
   });
 
-  it('trains a generation of a tiny population in the workers and charts it', async () => {
-    const { page, errors } = await openApp(h);
-    await page.evaluate(() => {
-      (window as any).__longTasks = [];
-      new PerformanceObserver((l) => { for (const e of l.getEntries()) (window as any).__longTasks.push(e.duration); }).observe({ entryTypes: ['longtask'] });
-    });
-    await page.click('button[data-tab=train]');
-    await page.evaluate(() => (window as any).__arachne.parts.train.start({ task: 'walk', populationSize: 6, generations: 1, seconds: 2, workers: 1 }));
-    await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
-    const t = await page.evaluate(() => (window as any).__arachne.training());
-    expect(t.generations).toBe(1);
-    expect(t.charted).toBe(1);
-    expect(t.best[0]).toBeGreaterThanOrEqual(0);
-    // The chart drew a point: uPlot's canvas is there and the legend names the series.
-    expect(await page.locator('#fitness-chart canvas').count()).toBe(1);
-    // The champion joined the library and plays live.
-    const lib = await page.evaluate(() => (window as any).__arachne.library());
-    expect(lib.some((e: { source: string }) => e.source === 'trained')).toBe(true);
-    const longTasks: number[] = await page.evaluate(() => (window as any).__longTasks);
-    console.log(`training: main-thread long tasks ${longTasks.length}, longest ${Math.round(Math.max(0, ...longTasks))} ms`);
-    expect(errors).toEqual([]);
-    await page.close();
-  });
-
   it('drives a shipped genome: holding W walks forward, S slows it down', async () => {
     const { page, errors } = await openApp(h);
     await page.evaluate(() => (window as any).__arachne.parts.live.api.setSpeed(4));
@@ -79,6 +55,38 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
     // The response table listed both switches.
     expect(await page.locator('#response-table tr[data-to=walk]').count()).toBeGreaterThan(0);
     expect(await page.locator('#response-table tr[data-to=stand]').count()).toBeGreaterThan(0);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('runs the automatic experiment: walk and stand alternate every 5 s of sim time', async () => {
+    const { page, errors } = await openApp(h);
+    await page.evaluate(() => (window as any).__arachne.parts.live.api.setSpeed(8));
+    await waitSimTime(page, 1.5);
+    const t0 = (await simState(page)).time;
+    await page.click('button[data-action=auto]');
+    // Three switches (walk, stand, walk) span 10 s of sim time; at 8x that is about 1.5 s of wall time.
+    await page.waitForFunction((t) => (window as any).__arachne.parts.drive.meter.records.filter((r: any) => r.at >= t).length >= 3, t0, { timeout: 60_000 });
+    const recs = await page.evaluate(() => (window as any).__arachne.parts.drive.meter.records.map((r: any) => ({ at: r.at, to: r.to, th: r.thresholds })));
+    const auto = recs.filter((r: { at: number }) => r.at >= t0 - 1e-6);
+    expect(auto.map((r: { to: string }) => r.to).slice(0, 3)).toEqual(['walk', 'stand', 'walk']);
+    expect(auto[1].at - auto[0].at).toBeCloseTo(5, 1);
+    expect(auto[2].at - auto[1].at).toBeCloseTo(5, 1);
+    // Stand after walking: the thresholds are the paper's (< 1, < 0.1); walking from stand: (> 0.5, > 1.5).
+    expect(auto[1].th.map((t: { value: number }) => t.value)).toEqual([1, 0.1]);
+    expect(auto[2].th.map((t: { value: number }) => t.value)).toEqual([0.5, 1.5]);
+    expect(await page.locator('#response-table tbody tr').count()).toBeGreaterThanOrEqual(3);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('draws the CPPN and the decoded substrate network of a genome', async () => {
+    const { page, errors } = await openApp(h);
+    await page.click('button[data-tab=insight]');
+    await page.waitForFunction(() => (window as any).__arachne.parts.insight.drawnLinks > 0, null, { timeout: 30_000 });
+    const links = await page.evaluate(() => (window as any).__arachne.parts.insight.drawnLinks);
+    expect(links).toBeGreaterThan(100);
+    expect(await page.locator('#fitness-terms').textContent()).toMatch(/fitness \(walk\)/);
     expect(errors).toEqual([]);
     await page.close();
   });

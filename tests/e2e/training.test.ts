@@ -1,0 +1,73 @@
+/**
+ * Training in the page, end to end: a tiny population evaluated in the
+ * browser's workers and charted; the checkpoint in IndexedDB resuming a run
+ * after a reload exactly where it stopped; stop terminating a run at once.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { HAVE_BROWSER, openApp, startHarness, type Harness } from './harness.js';
+
+let h: Harness;
+
+const TINY = { task: 'walk', populationSize: 6, seconds: 2, workers: 1 };
+
+describe.skipIf(!HAVE_BROWSER)('training in Chromium', () => {
+  beforeAll(async () => { h = await startHarness(); }, 180_000);
+  afterAll(async () => { await h?.close(); });
+
+  it('trains a generation of a tiny population in the workers and charts it', async () => {
+    const { page, errors } = await openApp(h);
+    await page.evaluate(() => {
+      (window as any).__longTasks = [];
+      new PerformanceObserver((l) => { for (const e of l.getEntries()) (window as any).__longTasks.push(e.duration); }).observe({ entryTypes: ['longtask'] });
+    });
+    await page.click('button[data-tab=train]');
+    await page.evaluate((s) => (window as any).__arachne.parts.train.start({ ...s, generations: 1 }), TINY);
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
+    const t = await page.evaluate(() => (window as any).__arachne.training());
+    expect(t.generations).toBe(1);
+    expect(t.charted).toBe(1);
+    expect(t.best[0]).toBeGreaterThanOrEqual(0);
+    expect(await page.locator('#fitness-chart canvas').count()).toBe(1);
+    expect(await page.locator('[data-bar=run]').textContent()).toMatch(/1\/1 generations/);
+    // The champion joined the library and plays live.
+    const lib = await page.evaluate(() => (window as any).__arachne.library());
+    expect(lib.some((e: { source: string }) => e.source === 'trained')).toBe(true);
+    const longTasks: number[] = await page.evaluate(() => (window as any).__longTasks);
+    console.log(`training: main-thread long tasks ${longTasks.length}, longest ${Math.round(Math.max(0, ...longTasks))} ms`);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('resumes a run from its IndexedDB checkpoint after a reload', async () => {
+    const { page, errors } = await openApp(h);
+    // Not awaited in the page: start() resolves only when the run ends.
+    await page.evaluate((s) => { void (window as any).__arachne.parts.train.start({ ...s, generations: 2 }); }, TINY);
+    await page.waitForFunction(() => (window as any).__arachne.training().generations >= 1, null, { timeout: 120_000, polling: 100 });
+    const first = await page.evaluate(() => (window as any).__arachne.training().best[0]);
+    await page.reload();
+    await page.waitForFunction(() => (window as any).__arachne?.ready, null, { timeout: 60_000 });
+    await page.click('button[data-tab=train]');
+    const resume = page.locator('button[data-action=resume-saved]');
+    await resume.waitFor({ timeout: 30_000 });
+    expect(await page.locator('#panel-train').textContent()).toMatch(/saved at generation 1 of 2/);
+    await resume.click();
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
+    const t = await page.evaluate(() => (window as any).__arachne.training());
+    expect(t.best.length).toBe(2);
+    expect(t.best[0]).toBe(first); // the record of generation 0 came back from the checkpoint unchanged
+    expect(t.charted).toBe(2);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
+  it('stop ends a run at once and the buttons follow the state', async () => {
+    const { page, errors } = await openApp(h);
+    await page.evaluate((s) => { void (window as any).__arachne.parts.train.start({ ...s, generations: 50 }); }, TINY);
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'running');
+    await page.evaluate(() => (window as any).__arachne.parts.train.session.stop());
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'stopped');
+    expect(await page.locator('#train-state').getAttribute('data-state')).toBe('stopped');
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
