@@ -74,7 +74,7 @@ class LiveSim {
   private driver!: SpiderDriver;
   private tasks = new Map<string, string>();
 
-  constructor(private readonly ammo: AmmoModule, private seed: number) {
+  constructor(private readonly ammo: AmmoModule, public seed: number) {
     this.world = new SpiderWorld(ammo, {});
     this.install(new Map());
   }
@@ -82,6 +82,8 @@ class LiveSim {
   get controlHz(): number { return this.world.params.controlHz; }
   get time(): number { return this.world.time; }
   get fell(): boolean { return this.world.fell; }
+  /** The physics produced a non-finite state; the run is void and must restart. */
+  get nan(): boolean { return this.world.nan; }
   get active(): string { return this.driver.current ?? 'rest'; }
   get task(): string | null { return this.tasks.get(this.active) ?? null; }
   get controllerNames(): string[] { return this.driver.names.filter((n) => n !== 'rest'); }
@@ -196,6 +198,13 @@ function tickOnce(s: LiveSim): void {
     auto.next += auto.period;
   }
   s.tick();
+  if (s.nan) {
+    // A blown-up world cannot be drawn or measured: start the run again rather than show NaNs.
+    console.warn('live world produced a non-finite state; restarting it');
+    s.reset(s.seed);
+    restarted(s);
+    return;
+  }
   rateWindow.ticks++;
   pending.times.push(s.time);
   pending.speeds.push(s.speed);

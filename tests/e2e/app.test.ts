@@ -34,19 +34,26 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
 
   it('drives a shipped genome: holding W walks forward, S slows it down', async () => {
     const { page, errors } = await openApp(h);
-    await page.evaluate(() => (window as any).__arachne.parts.live.api.setSpeed(4));
-    await waitSimTime(page, 1.5);
-    await page.keyboard.down('w');
-    await page.waitForFunction(() => (window as any).__arachne.sim().active === 'walk');
+    // Deterministic: paused, a fresh world through its 61 preparation ticks, then W at the first control
+    // tick (as an episode starts), and exactly 240 ticks (4 s) stepped by the worker; then S and 240 more.
+    const api = 'window.__arachne.parts.live.api';
+    await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(1)); await ${api}.step(61); })()`);
+    const prepEnd = 61 / 60;
+    await page.waitForFunction((t) => Math.abs(((window as any).__arachne.sim()?.time ?? 0) - t) < 1e-6, prepEnd);
     const start = await simState(page);
-    await waitSimTime(page, start.time + 4);
+    await page.keyboard.down('w');
+    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.active === 'walk');
+    await page.evaluate(`${api}.step(240)`);
+    await waitSimTime(page, prepEnd + 4 - 1e-6);
     await page.keyboard.up('w');
     const walked = await simState(page);
-    const walkTrace = await page.evaluate((t) => (window as any).__arachne.trace(t), start.time + 2);
+    expect(walked.active).toBe('walk');
+    const walkTrace = await page.evaluate((t) => (window as any).__arachne.trace(t), prepEnd + 2);
     await page.keyboard.press('s');
-    await page.waitForFunction(() => (window as any).__arachne.sim().active === 'stand');
-    const stopAt = (await simState(page)).time;
-    await waitSimTime(page, stopAt + 4);
+    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.active === 'stand');
+    await page.evaluate(`${api}.step(240)`);
+    const stopAt = prepEnd + 4;
+    await waitSimTime(page, stopAt + 4 - 1e-6);
     const standTrace = await page.evaluate((t) => (window as any).__arachne.trace(t), stopAt + 2);
     const forward = walked.z - start.z;
     console.log(`drive: ${forward.toFixed(2)} forward in 4 s; mean speed walking ${mean(walkTrace.speed).toFixed(2)}, standing ${mean(standTrace.speed).toFixed(2)}`);
@@ -151,6 +158,18 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
     expect(messages.join('\n')).toMatch(/newer/i);
     expect(await page.evaluate(() => JSON.stringify((window as any).__arachne.library()))).toBe(before);
     expect(await page.evaluate(() => ({}) as any).then((o) => o.polluted)).toBeUndefined();
+    // Drag and drop goes through the same door: a bad file is refused, a good one is added.
+    const drop = (name: string, text: string) => page.evaluate(([n, t]) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([t], n, { type: 'application/json' }));
+      window.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }, [name, text]);
+    const errorsBefore = await page.locator('.toast.error').count();
+    await drop('dropped-bad.json', files['garbage.json']);
+    await page.waitForFunction((n) => document.querySelectorAll('.toast.error').length > n, errorsBefore);
+    expect(await page.evaluate(() => JSON.stringify((window as any).__arachne.library()))).toBe(before);
+    await drop('dropped-good.json', JSON.stringify(genome));
+    await page.waitForFunction((n) => (window as any).__arachne.library().length === n + 1, JSON.parse(before).length);
     // A damaged share link: an error, and the page runs on with its shipped genomes.
     const { page: bad } = await openApp(h, '#genome=AAAA$$not-base64');
     expect(await bad.locator('.toast.error').first().textContent()).toMatch(/share link cannot be opened/);

@@ -23,7 +23,7 @@ export interface ChampionSink {
 export class TrainPanel {
   readonly session: TrainingSession;
   readonly charts: TrainingCharts;
-  readonly settings: TrainSettings = { task: 'walk', populationSize: 150, generations: 300, seconds: 10, seed: 1, workers: defaultWorkerCount(), motorGain: 16 };
+  readonly settings: TrainSettings = { task: 'walk', populationSize: 150, generations: 300, seconds: 10, seed: 1, workers: defaultWorkerCount(), motorGain: 16, massPreset: 'paper' };
   private readonly genBar = new ProgressBar('generation');
   private readonly runBar = new ProgressBar('run');
   private readonly stateEl = document.createElement('div');
@@ -59,6 +59,7 @@ export class TrainPanel {
     f.add(s, 'workers', 1, Math.max(1, navigator.hardwareConcurrency || 2), 1).name('workers');
     f.add(s, 'seed', 0, 0xffffffff, 1).name('seed');
     f.add(s, 'motorGain', 0.5, 64, 0.5).name('motor gain (1/s)');
+    f.add(s, 'massPreset', ['paper', 'original']).name('masses');
     const actions = {
       start: () => void this.start(),
       pause: () => this.session.pause(),

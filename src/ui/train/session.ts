@@ -25,6 +25,8 @@ export interface TrainSettings {
   workers: number;
   /** Joint motor gain (1/s), the physics parameter that matters most. */
   motorGain: number;
+  /** Body masses: the paper's or the original code's. */
+  massPreset: 'paper' | 'original';
 }
 
 export interface Progress {
@@ -56,7 +58,7 @@ export class TrainingSession {
   constructor(private readonly events: SessionEvents) {}
 
   static config(s: TrainSettings): TrainConfig {
-    return defaultTrainConfig(s.task, { populationSize: s.populationSize, generations: s.generations, seconds: s.seconds, seed: s.seed, sim: { motorGain: s.motorGain } });
+    return defaultTrainConfig(s.task, { populationSize: s.populationSize, generations: s.generations, seconds: s.seconds, seed: s.seed, sim: { motorGain: s.motorGain, massPreset: s.massPreset } });
   }
 
   get busy(): boolean { return this.state === 'running' || this.state === 'pausing' || this.state === 'paused'; }
