@@ -21,6 +21,8 @@ import { SpiderDriver, type DriverController } from '../evolve/driver.js';
 import { validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
 import { buildPhenome } from '../evolve/controller.js';
 import { decode } from '../evolve/decoder.js';
+import { EvalContext, type EvalResult } from '../evolve/evaluate.js';
+import type { TaskName } from '../evolve/tasks.js';
 import type { Phenome } from '../evolve/episode.js';
 
 export interface LiveFrame {
@@ -303,6 +305,24 @@ const api = {
     const net = decode(file.cppn.genome, file.substrate);
     const links = net.linkArrays();
     return Comlink.transfer(links, [links.sources.buffer, links.targets.buffer, links.weights.buffer] as ArrayBuffer[]);
+  },
+  /**
+   * Scores a genome file on its task as training would (fresh world, `seconds` of control, the given
+   * seed), for the Insight tab's fitness terms. Runs here, between live ticks, never on the page.
+   */
+  evaluate(raw: GenomeFile, seconds: number, seed: number, defaultPhysics: boolean): EvalResult {
+    const file = validateGenomeFile(raw);
+    const simParams = validateSimParams(defaultPhysics ? {} : file.params.sim);
+    if (!simParams.ok) throw new Error(simParams.errors.join('; '));
+    const ctx = new EvalContext(ammo!);
+    try {
+      return ctx.evaluate({
+        index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
+        task: file.task as TaskName, sim: simParams.params, seconds, seed,
+      });
+    } finally {
+      ctx.dispose();
+    }
   },
   status(): LiveStatus {
     return status(requireSim());

@@ -8,6 +8,7 @@ import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { deflateSync, strToU8 } from 'fflate';
 import { HAVE_BROWSER, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
 
 const WALKER = 'shipped:original-walker.json';
@@ -94,6 +95,10 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
     const links = await page.evaluate(() => (window as any).__arachne.parts.insight.drawnLinks);
     expect(links).toBeGreaterThan(100);
     expect(await page.locator('#fitness-terms').textContent()).toMatch(/fitness \(walk\)/);
+    // The imported genome records no terms; evaluating it (in the live worker) breaks them out.
+    await page.click('button[data-action=evaluate]');
+    await page.waitForFunction(() => /lifespan/.test(document.getElementById('fitness-terms')?.textContent ?? ''), null, { timeout: 30_000 });
+    expect(await page.locator('#fitness-terms').textContent()).toMatch(/progress/);
     expect(errors).toEqual([]);
     await page.close();
   });
@@ -176,6 +181,12 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
     const lib = await bad.evaluate(() => (window as any).__arachne.library());
     expect(lib.some((e: { source: string }) => e.source === 'shared')).toBe(false);
     await bad.close();
+    // A well-formed link whose genome is hostile is refused by the same validation as a file.
+    const evil = Buffer.from(deflateSync(strToU8(files['proto.json']))).toString('base64url');
+    const { page: bad2 } = await openApp(h, `#genome=${evil}`);
+    expect(await bad2.locator('.toast.error').first().textContent()).toMatch(/share link cannot be opened: genome file: .*__proto__/);
+    expect((await bad2.evaluate(() => (window as any).__arachne.library())).some((e: { source: string }) => e.source === 'shared')).toBe(false);
+    await bad2.close();
     await page.close();
   });
 });

@@ -17,6 +17,7 @@ export class InsightPanel {
   private readonly substrate = canvas('substrate-canvas', 600, 240);
   private readonly terms = document.createElement('table');
   private readonly note = document.createElement('p');
+  private readonly evalBtn = document.createElement('button');
   private shown = '';
   /** Links drawn in the last substrate picture (the tests read it). */
   drawnLinks = -1;
@@ -28,7 +29,11 @@ export class InsightPanel {
     this.select.addEventListener('change', () => void this.show(this.select.value));
     const side = document.createElement('div');
     side.style.width = '250px';
-    side.append(this.select, this.terms, this.note);
+    this.evalBtn.className = 'small';
+    this.evalBtn.textContent = 'evaluate now (10 s episode, seed 1)';
+    this.evalBtn.dataset.action = 'evaluate';
+    this.evalBtn.addEventListener('click', () => void this.evaluate());
+    side.append(this.select, this.terms, this.note, this.evalBtn);
     const cols = document.createElement('div');
     cols.className = 'cols';
     cols.append(side, this.cppn, this.substrate);
@@ -50,8 +55,7 @@ export class InsightPanel {
     try {
       const file = await this.library.file(id);
       drawCppn(this.cppn, file.cppn.genome, 'CPPN');
-      const rows = Object.entries(file.fitness.terms).map(([k, v]) => `<tr><td>${k}</td><td>${v.toFixed(3)}</td></tr>`).join('');
-      this.terms.innerHTML = `<thead><tr><th>fitness (${file.task})</th><th>${file.fitness.value.toFixed(3)}</th></tr></thead><tbody>${rows}</tbody>`;
+      this.showTerms(file.task, file.fitness.value, file.fitness.terms);
       this.note.textContent = Object.keys(file.fitness.terms).length ? `generation ${file.provenance.generation ?? '?'}, seed ${file.provenance.seed ?? '?'}` : 'no fitness recorded (imported, not evaluated by Arachne)';
       const links = await this.live.api.network(file);
       if (this.shown !== id) return; // another genome was picked meanwhile
@@ -60,6 +64,29 @@ export class InsightPanel {
     } catch (err) {
       this.note.textContent = `cannot draw this genome: ${errorText(err)}`;
     }
+  }
+
+  /** Scores the shown genome now (in the live worker), with the physics the live world uses. */
+  async evaluate(): Promise<void> {
+    const id = this.shown;
+    if (!id) return;
+    this.evalBtn.disabled = true;
+    try {
+      const file = await this.library.file(id);
+      const r = await this.live.api.evaluate(file, 10, 1, this.slots.defaultPhysics);
+      if (this.shown !== id) return;
+      this.showTerms(file.task, r.fitness, r.terms);
+      this.note.textContent = r.error ?? `evaluated now: 10 s, seed 1${r.fell ? `, fell at ${r.fellAt?.toFixed(2)} s` : ''}`;
+    } catch (err) {
+      this.note.textContent = `evaluation failed: ${errorText(err)}`;
+    } finally {
+      this.evalBtn.disabled = false;
+    }
+  }
+
+  private showTerms(task: string, value: number, terms: Readonly<Record<string, number>>): void {
+    const rows = Object.entries(terms).map(([k, v]) => `<tr><td>${k}</td><td>${v.toFixed(3)}</td></tr>`).join('');
+    this.terms.innerHTML = `<thead><tr><th>fitness (${task})</th><th>${value.toFixed(3)}</th></tr></thead><tbody>${rows}</tbody>`;
   }
 
   private options(): void {
