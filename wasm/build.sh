@@ -30,8 +30,17 @@ fi
 # Bullet's SSE path, which emscripten lowers to wasm SIMD. btScalar.h turns SSE
 # on only for MSVC and Apple x86, hence the explicit defines. Measured: the one
 # flag set that moves speed (0.60 -> ~0.79 x native); -flto/-O2 change nothing.
+# -mllvm -inline-threshold=4000 (LLVM's -O3 default is 250) inlines far more of
+# Bullet's small functions within each file: measured +3.7..5.7% ticks per
+# CPU-second on the arachnoid (bench/compare-builds.ts, interleaved rounds),
+# bit-identical physics (same state hashes: IEEE semantics are kept, no
+# contraction), .wasm 434 -> ~590 KB; 10000 gains nothing more. Tried and not
+# kept (see bench notes): -ffast-math (19% slower), -fno-vectorize/-fno-slp-
+# vectorize (no change), wasm-opt -O4 (no change), -mbulk-memory
+# -mnontrapping-fptoint (+0..1.6%, within noise).
 CFLAGS=(-O3 -msimd128 -msse -msse2 -include emmintrin.h
   -DBT_USE_SSE -DBT_USE_SSE_IN_API -DBT_USE_SIMD_VECTOR3 -DBT_NO_PROFILE=1
+  -mllvm -inline-threshold=4000
   -fno-exceptions -fno-rtti -ffp-contract=off -I"$src/src")
 
 [ "${ARACHNE_WASM_REUSE_OBJ:-0}" = 1 ] || rm -rf "$obj"
