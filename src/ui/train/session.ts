@@ -54,6 +54,7 @@ export class TrainingSession {
   private abort: (() => void) | null = null;
   private resumeWaiter: (() => void) | null = null;
   private genSeconds: number[] = [];
+  private saveWarned = false;
 
   constructor(private readonly events: SessionEvents) {}
 
@@ -68,7 +69,7 @@ export class TrainingSession {
     this.trainer = Trainer.create(TrainingSession.config(settings));
     this.workers = settings.workers;
     this.genSeconds = [];
-    await clearRun();
+    await clearRun().catch(() => {});
     return this.run();
   }
 
@@ -111,7 +112,7 @@ export class TrainingSession {
         const record = await Promise.race([gen, stopped]);
         if (record === 'stopped') break;
         this.genSeconds.push((performance.now() - t0) / 1000);
-        await saveRun({ checkpoint: trainer.toCheckpoint(), workers: this.workers, savedAt: new Date().toISOString() });
+        await this.checkpoint(trainer);
         this.events.generation(record, trainer);
         if (this.state === 'pausing') {
           this.setState('paused');
@@ -126,6 +127,16 @@ export class TrainingSession {
       await this.pool?.close();
       this.pool = null;
       this.abort = null;
+    }
+  }
+
+  /** Saves the checkpoint; without IndexedDB (e.g. private browsing) training goes on, unsaved, with one warning. */
+  private async checkpoint(trainer: Trainer): Promise<void> {
+    try {
+      await saveRun({ checkpoint: trainer.toCheckpoint(), workers: this.workers, savedAt: new Date().toISOString() });
+    } catch (err) {
+      if (!this.saveWarned) this.events.state(this.state, `checkpoints cannot be saved (${err instanceof Error ? err.message : String(err)}); a reload will lose this run`);
+      this.saveWarned = true;
     }
   }
 
