@@ -4,7 +4,7 @@
  * experiment), the insight drawings, and the genome library's download / upload / share / hostile-file
  * paths. Judged from the simulation's own numbers (window.__arachne), not timers.
  */
-import { readFileSync, writeFileSync, mkdtempSync } from 'node:fs';
+import { readFileSync, writeFileSync, mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -126,6 +126,7 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
     const ids = await again.page.evaluate(() => (window as any).__arachne.library().map((e: { id: string }) => e.id));
     expect(ids).toContain(saved.id);
     expect([...errors, ...again.errors]).toEqual([]);
+    rmSync(dir, { recursive: true, force: true });
     await again.page.close();
     await page.close();
   });
@@ -188,5 +189,6 @@ describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
     expect((await bad2.evaluate(() => (window as any).__arachne.library())).some((e: { source: string }) => e.source === 'shared')).toBe(false);
     await bad2.close();
     await page.close();
+    rmSync(dir, { recursive: true, force: true });
   });
 });

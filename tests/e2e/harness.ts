@@ -3,6 +3,7 @@
  * Chromium per test file; each page collects its console errors and uncaught
  * exceptions so every test can assert there were none.
  */
+import { rmSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { buildOnce, serve } from './server.js';
 import { findChromium, launchBrowser, type LaunchedBrowser } from './browser.js';
@@ -19,7 +20,16 @@ export async function startHarness(): Promise<Harness> {
   const root = await buildOnce();
   const server = await serve(root);
   const browser = await launchBrowser();
-  return { url: server.url, browser, async close() { await browser.close(); await server.close(); } };
+  return {
+    url: server.url,
+    browser,
+    async close() {
+      await browser.close();
+      await server.close();
+      // The build lives in a temp dir made for this process (unless ARACHNE_E2E_DIST points at a kept one).
+      if (!process.env.ARACHNE_E2E_DIST) rmSync(root, { recursive: true, force: true });
+    },
+  };
 }
 
 export interface OpenedPage {
