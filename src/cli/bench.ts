@@ -70,7 +70,7 @@ export async function run(argv: string[]): Promise<number> {
   const ammo = await loadAmmoNode();
 
   // Warm-up (untimed): JIT tiers, caches, the native binary's pages.
-  timeOurs(ammo, 120);
+  timeOurs(ammo, 240);
   if (native) native.runNative(120, 1);
   if (stock) await stock.runStockAmmo(120, 1);
 
@@ -109,12 +109,20 @@ export async function run(argv: string[]): Promise<number> {
 
   // Parallel scaling: 1..maxWorkers workers, each round started together.
   const parallel: Record<string, number> = {};
+  const parallelCpu: Record<string, number | null> = {};
+  const parallelCores: Record<string, number | null> = {};
   const parallelRounds = Math.max(2, Math.min(3, rounds));
   for (let w = 1; w <= maxWorkers; w++) {
-    let best = 0;
-    for (let r = 0; r < parallelRounds; r++) best = Math.max(best, await timeWorkers(w, ticks));
-    parallel[String(w)] = round1(best);
-    log(`${w} worker(s): ${best.toFixed(0)} ticks/s total`);
+    let best: WorkersResult | null = null;
+    for (let r = 0; r < parallelRounds; r++) {
+      const res = await timeWorkers(w, ticks);
+      if (!best || res.total > best.total) best = res;
+    }
+    parallel[String(w)] = round1(best!.total);
+    parallelCpu[String(w)] = best!.perCpuSecond === null ? null : round1(best!.perCpuSecond);
+    parallelCores[String(w)] = best!.coresObtained === null ? null : round3(best!.coresObtained);
+    log(`${w} worker(s): ${best!.total.toFixed(0)} ticks/s total` +
+      (best!.coresObtained === null ? '' : ` on ${best!.coresObtained.toFixed(2)} cores' worth of CPU time, ${best!.perCpuSecond!.toFixed(0)} ticks per CPU-second per worker`));
   }
   const loadAfter = loadavg()[0];
 
@@ -141,6 +149,10 @@ export async function run(argv: string[]): Promise<number> {
     ratio_vs_native_cpu: ratioNativeCpu === null ? null : round3(ratioNativeCpu),
     ratio_vs_stock_ammo_cpu: ratioStockCpu === null ? null : round3(ratioStockCpu),
     parallel,
+    /** Per worker, ticks per CPU-second of its own thread (flat = no contention inside the process). */
+    parallel_cpu_ticks_per_s: parallelCpu,
+    /** CPU time the workers got during the run / wall time: the cores actually obtained from the machine. */
+    parallel_cores_obtained: parallelCores,
     parallel_speedup: Object.fromEntries(Object.keys(parallel).map((w) => [w, round3(speedup(Number(w)) ?? 0)])),
     sternum_height: { ours: round4(oursS.height), native: natS ? round4(natS.height) : null, stock_ammo: stkS ? round4(stkS.height) : null },
     fell: { ours: oursS.fell, native: natS?.fell ?? null, stock_ammo: stkS?.fell ?? null },
@@ -159,8 +171,9 @@ export async function run(argv: string[]): Promise<number> {
   if (natS) rows.push(['native Bullet 3.24 (g++ -O3)', fmt(natS.best), fmt(natS.median), '1.000', fmt(natS.cpuBest), '1.000', natS.height.toFixed(4), String(natS.fell)]);
   if (stkS) rows.push(['stock ammo.js (ammojs-typed)', fmt(stkS.best), fmt(stkS.median), ratio(stkS.best, natS?.best), fmt(stkS.cpuBest), ratio(stkS.cpuBest, natS?.cpuBest), stkS.height.toFixed(4), String(stkS.fell)]);
   const table = [formatTable(rows), '',
-    formatTable([['workers', 'total ticks/s', 'speedup', 'per worker'],
-      ...Object.entries(parallel).map(([w, v]) => [w, v.toFixed(0), (speedup(Number(w)) ?? 0).toFixed(2), (v / Number(w)).toFixed(0)])]),
+    formatTable([['workers', 'total ticks/s', 'speedup', 'per worker', 'cores obtained', 'per CPU-s per worker'],
+      ...Object.entries(parallel).map(([w, v]) => [w, v.toFixed(0), (speedup(Number(w)) ?? 0).toFixed(2), (v / Number(w)).toFixed(0),
+        parallelCores[w] === null ? '-' : parallelCores[w]!.toFixed(2), parallelCpu[w] === null ? '-' : parallelCpu[w]!.toFixed(0)])]),
     '',
     `ours vs native: ${ratio(oursS.best, natS?.best)} wall, ${ratio(oursS.cpuBest, natS?.cpuBest)} per CPU-second (target >= 0.8); ` +
       `ours vs stock ammo: ${ratio(oursS.best, stkS?.best)} wall, ${ratio(oursS.cpuBest, stkS?.cpuBest)} per CPU-second; ` +
@@ -190,18 +203,33 @@ function timeOurs(ammo: Awaited<ReturnType<typeof loadAmmoNode>>, ticks: number)
   }
 }
 
-/** `n` workers, each prepared, then released together; total ticks over the wall time from first start to last end. */
-async function timeWorkers(n: number, ticks: number): Promise<number> {
+interface WorkersResult {
+  /** Total ticks over the wall time from the first start to the last end. */
+  total: number;
+  /** Mean over workers of ticks per CPU-second of the worker's own thread. */
+  perCpuSecond: number | null;
+  /** Sum of the workers' CPU time over the wall time. */
+  coresObtained: number | null;
+}
+
+/** `n` workers, each warmed up and prepared, then released together. */
+async function timeWorkers(n: number, ticks: number): Promise<WorkersResult> {
   const workers = Array.from({ length: n }, () => new Worker(WORKER_BOOTSTRAP, { workerData: { entry: WORKER_ENTRY.href, ticks } }));
   try {
     const ready = workers.map((w) => waitFor(w, 'ready'));
     await Promise.all(ready);
     const done = workers.map((w) => waitFor(w, 'done'));
     for (const w of workers) w.postMessage({ type: 'go' });
-    const results = (await Promise.all(done)) as { start: number; end: number; fell: boolean }[];
+    const results = (await Promise.all(done)) as { start: number; end: number; cpuNs: number | null; fell: boolean }[];
     const start = Math.min(...results.map((r) => r.start));
     const end = Math.max(...results.map((r) => r.end));
-    return (n * ticks) / ((end - start) / 1000);
+    const wall = (end - start) / 1000;
+    const cpu = results.every((r) => r.cpuNs !== null && r.cpuNs > 0) ? results.map((r) => r.cpuNs! / 1e9) : null;
+    return {
+      total: (n * ticks) / wall,
+      perCpuSecond: cpu ? cpu.reduce((acc, c) => acc + ticks / c, 0) / n : null,
+      coresObtained: cpu ? cpu.reduce((a, b) => a + b, 0) / wall : null,
+    };
   } finally {
     await Promise.all(workers.map((w) => w.terminate()));
   }
