@@ -9,12 +9,12 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { deflateSync, strToU8 } from 'fflate';
-import { HAVE_BROWSER, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
+import { RUN_E2E, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
 
 const WALKER = 'shipped:original-walker.json';
 let h: Harness;
 
-describe.skipIf(!HAVE_BROWSER)('the page in Chromium', () => {
+describe.runIf(RUN_E2E)('the page in Chromium', () => {
   beforeAll(async () => { h = await startHarness(); }, 180_000);
   afterAll(async () => { await h?.close(); });
 

@@ -14,9 +14,17 @@ export interface Harness {
   close(): Promise<void>;
 }
 
+/**
+ * Whether to run the browser tests. With no Chromium they fail loudly (a clean CI machine must not
+ * pass by skipping them), unless ARACHNE_SKIP_E2E=1 asks to leave them out.
+ */
+export const SKIP_E2E = process.env.ARACHNE_SKIP_E2E === '1';
 export const HAVE_BROWSER = findChromium() !== null;
+export const RUN_E2E = !SKIP_E2E;
+export const NO_BROWSER_MESSAGE = 'no Chrome/Chromium found for the e2e tests: install chromium (Debian: apt-get install chromium), set ARACHNE_CHROMIUM=/path/to/chrome, or set ARACHNE_SKIP_E2E=1 to skip them';
 
 export async function startHarness(): Promise<Harness> {
+  if (!HAVE_BROWSER) throw new Error(NO_BROWSER_MESSAGE);
   const root = await buildOnce();
   const server = await serve(root);
   const browser = await launchBrowser();

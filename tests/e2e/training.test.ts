@@ -4,13 +4,13 @@
  * after a reload exactly where it stopped; stop terminating a run at once.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { HAVE_BROWSER, openApp, startHarness, type Harness } from './harness.js';
+import { RUN_E2E, openApp, startHarness, type Harness } from './harness.js';
 
 let h: Harness;
 
 const TINY = { task: 'walk', populationSize: 6, seconds: 2, workers: 1 };
 
-describe.skipIf(!HAVE_BROWSER)('training in Chromium', () => {
+describe.runIf(RUN_E2E)('training in Chromium', () => {
   beforeAll(async () => { h = await startHarness(); }, 180_000);
   afterAll(async () => { await h?.close(); });
 
