@@ -28,7 +28,8 @@ import { validateSimParams } from '../sim/params.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/evaluator.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
-import { championFile, readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
+import { readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
+import { championFile } from '../evolve/champion-file.js';
 
 interface TimedRecord extends GenerationRecord {
   seconds: number;
@@ -138,7 +139,7 @@ function writeOutputs(out: string, trainer: Trainer, timed: TimedRecord[]): void
   writeFileAtomic(join(out, 'stats.json'), JSON.stringify(timed, null, 1));
   const rows = timed.map((r) => CSV_COLUMNS.map((c) => String(r[c])).join(','));
   writeFileAtomic(join(out, 'stats.csv'), [CSV_COLUMNS.join(','), ...rows].join('\n') + '\n');
-  if (trainer.champion) writeGenomeFile(join(out, 'champion.json'), championFile(trainer.config, trainer.champion));
+  if (trainer.champion) writeGenomeFile(join(out, 'champion.json'), championFile(trainer.config, trainer.champion, new Date().toISOString()));
 }
 
 function log(msg: string): void {

@@ -43,6 +43,11 @@ interface Batch {
   done: number;
   onResult?: (r: EvalResult, done: number) => void;
   resolve: (r: EvalResult[]) => void;
+  reject: (e: Error) => void;
+}
+
+export class BatchCancelledError extends Error {
+  override name = 'BatchCancelledError';
 }
 
 export class WorkerPool implements Evaluator {
@@ -65,13 +70,32 @@ export class WorkerPool implements Evaluator {
     if (this.closed) return Promise.reject(new Error('WorkerPool is closed'));
     if (this.batch) return Promise.reject(new Error('WorkerPool: one batch at a time'));
     if (requests.length === 0) return Promise.resolve([]);
-    return new Promise((resolve) => {
+    return new Promise((resolve, reject) => {
       this.batch = {
         requests, results: new Array(requests.length), attempts: new Array(requests.length).fill(0),
-        queue: requests.map((_, i) => i), done: 0, onResult, resolve,
+        queue: requests.map((_, i) => i), done: 0, onResult, resolve, reject,
       };
       for (const slot of this.slots) this.dispatch(slot);
     });
+  }
+
+  /**
+   * Abandons the current batch: its promise rejects with BatchCancelledError,
+   * busy workers are replaced (their answers would arrive late), idle ones stay.
+   */
+  cancel(): void {
+    const b = this.batch;
+    if (!b) return;
+    this.batch = null;
+    for (const slot of this.slots) {
+      if (slot.job === null) continue;
+      if (slot.timer) clearTimeout(slot.timer);
+      slot.timer = null;
+      slot.job = null;
+      slot.worker.terminate();
+      if (!this.closed) this.startSlot(slot);
+    }
+    b.reject(new BatchCancelledError('evaluation batch cancelled'));
   }
 
   async close(): Promise<void> {

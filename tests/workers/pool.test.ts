@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { createNodePool } from '../../src/workers/node-pool.js';
+import { BatchCancelledError } from '../../src/workers/pool.js';
 import { SerialEvaluator } from '../../src/evolve/evaluator.js';
 import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
@@ -23,7 +24,7 @@ describe('WorkerPool', () => {
   it('replaces crashed and hung workers and scores their genomes 0 with the reason', async () => {
     const requests = Trainer.create(config()).requests().slice(0, 4);
     // The timeout must outlast a normal 0.25 s episode even on a loaded machine.
-    const pool = createNodePool(2, { timeoutMs: 15000, maxAttempts: 2 }, new URL('./flaky-worker.ts', import.meta.url));
+    const pool = createNodePool(2, { timeoutMs: 8000, maxAttempts: 2 }, new URL('./flaky-worker.ts', import.meta.url));
     try {
       const results = await pool.evaluate(requests);
       expect(results.map((r) => r.index)).toEqual([0, 1, 2, 3]);
@@ -37,6 +38,21 @@ describe('WorkerPool', () => {
       // The pool still works after the replacements.
       const again = await pool.evaluate([requests[0]]);
       expect(again[0]).toEqual(results[0]);
+    } finally {
+      await pool.close();
+    }
+  });
+
+  it('cancels a batch at once and stays usable', async () => {
+    const requests = Trainer.create(config()).requests();
+    const pool = createNodePool(2);
+    try {
+      const pending = pool.evaluate(requests);
+      pool.cancel();
+      await expect(pending).rejects.toBeInstanceOf(BatchCancelledError);
+      const after = await pool.evaluate(requests.slice(0, 2));
+      expect(after.map((r) => r.index)).toEqual([0, 1]);
+      expect(after.every((r) => r.error === undefined)).toBe(true);
     } finally {
       await pool.close();
     }
