@@ -1,5 +1,6 @@
 /**
- * `arachne bench [--ticks N] [--rounds R] [--json]`: control ticks per second
+ * `arachne bench [--ticks N] [--rounds R] [--parallel-rounds P] [--max-workers W]
+ *   [--no-native] [--no-stock] [--json]`: control ticks per second
  * (one tick = observe + act + two substeps of 1/120 s) of the arachnoid holding
  * its rest pose, measured in one run for
  *   - ours: SpiderWorld on the project's Bullet 3.24 wasm build, one thread;
@@ -44,6 +45,7 @@ export async function run(argv: string[]): Promise<number> {
     options: {
       ticks: { type: 'string', default: '1200' },
       rounds: { type: 'string', default: '5' },
+      'parallel-rounds': { type: 'string', default: '3' },
       'max-workers': { type: 'string' },
       json: { type: 'boolean', default: false },
       'no-native': { type: 'boolean', default: false },
@@ -111,7 +113,8 @@ export async function run(argv: string[]): Promise<number> {
   const parallel: Record<string, number> = {};
   const parallelCpu: Record<string, number | null> = {};
   const parallelCores: Record<string, number | null> = {};
-  const parallelRounds = Math.max(2, Math.min(3, rounds));
+  const parallelRounds = Number(values['parallel-rounds']);
+  if (!(Number.isInteger(parallelRounds) && parallelRounds > 0 && parallelRounds <= 100)) throw new Error('--parallel-rounds must be an integer in [1, 100]');
   for (let w = 1; w <= maxWorkers; w++) {
     let best: WorkersResult | null = null;
     for (let r = 0; r < parallelRounds; r++) {
