@@ -77,7 +77,7 @@ export function installTestHook(parts: HookParts): TestHook {
       state: parts.train.session.state,
       generations: parts.train.generationsDone,
       charted: parts.train.charts.count,
-      best: parts.train.session.trainer?.records.map((r) => r.best) ?? [],
+      best: parts.train.session.records.map((r) => r.best),
     }),
   };
   (window as unknown as { __arachne: TestHook }).__arachne = hook;

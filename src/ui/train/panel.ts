@@ -6,18 +6,17 @@
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
 import { TASKS, type TaskName } from '../../evolve/tasks.js';
-import type { Trainer, GenerationRecord } from '../../evolve/trainer.js';
 import { TrainingCharts } from './charts.js';
-import { TrainingSession, type Progress, type RunState, type TrainSettings } from './session.js';
+import { TrainingSession, type GenerationReport, type Progress, type RunState, type TrainSettings } from './session.js';
 import { defaultWorkerCount } from './pool.js';
-import { clearRun, loadRun } from './checkpoints.js';
-import { championFile } from './champion.js';
+import { clearRun, loadRun } from '../../workers/train-store.js';
+import type { GenomeFile } from '../../evolve/genome-file.js';
 import { ProgressBar, formatDuration } from './progress.js';
 import { errorText, toast } from '../toast.js';
 
 export interface ChampionSink {
   /** A new best genome: list it and, if wanted, drive it live. */
-  champion(file: ReturnType<typeof championFile>, task: TaskName): void;
+  champion(file: GenomeFile, task: TaskName): void;
 }
 
 export class TrainPanel {
@@ -29,7 +28,6 @@ export class TrainPanel {
   private readonly stateEl = document.createElement('div');
   private readonly resumeBox = document.createElement('div');
   private readonly buttons: Record<string, Controller> = {};
-  private lastChampion = -1;
   /** Generations completed in this page (the tests read it). */
   generationsDone = 0;
 
@@ -37,7 +35,7 @@ export class TrainPanel {
     this.session = new TrainingSession({
       state: (s, msg) => this.onState(s, msg),
       progress: (p) => this.onProgress(p),
-      generation: (r, t) => this.onGeneration(r, t),
+      generation: (g) => this.onGeneration(g),
     });
     this.stateEl.id = 'train-state';
     const left = document.createElement('div');
@@ -74,7 +72,6 @@ export class TrainPanel {
   async start(overrides: Partial<TrainSettings> = {}): Promise<void> {
     Object.assign(this.settings, overrides);
     this.charts.clear();
-    this.lastChampion = -1;
     try {
       await this.session.start({ ...this.settings });
     } catch (err) {
@@ -116,7 +113,7 @@ export class TrainPanel {
     this.buttons.resume?.enable(s === 'paused' || s === 'pausing');
     this.buttons.stop?.enable(busy);
     if (s === 'done') {
-      const n = this.session.trainer?.config.generations ?? 0;
+      const n = this.session.generations;
       this.runBar.set(1, `run: ${n}/${n} generations done`, NaN);
     }
     if (s === 'failed') toast(`Training failed: ${message}`, 'error');
@@ -129,14 +126,12 @@ export class TrainPanel {
     this.runBar.set(runDone, `run: ${p.generation}/${p.generations} generations${rate}`, formatDuration(p.runEta));
   }
 
-  private onGeneration(r: GenerationRecord, trainer: Trainer): void {
-    this.charts.add(r);
+  private onGeneration(g: GenerationReport): void {
+    this.charts.add(g.record);
     this.generationsDone++;
-    const champ = trainer.champion;
-    if (champ && champ.fitness > this.lastChampion) {
-      this.lastChampion = champ.fitness;
+    if (g.champion) {
       try {
-        this.sink.champion(championFile(trainer.config, champ), trainer.config.task);
+        this.sink.champion(g.champion, g.task as TaskName);
       } catch (err) {
         toast(`Champion could not be kept: ${errorText(err)}`, 'error');
       }

@@ -1,19 +1,22 @@
 /**
- * One training run in the page: the lead's Trainer (NEAT ask/tell, cheap) on
- * the main thread, every evaluation in the worker pool. After each generation
- * the checkpoint goes to IndexedDB, so a reload can resume exactly there.
+ * One training run in the page, as a thin proxy: the Trainer, its pool of
+ * evaluation workers and the IndexedDB checkpoints all live in a training
+ * worker (src/workers/train-worker.ts), so NEAT breeding and checkpoint
+ * serialisation never block the main thread. This class only relays commands
+ * and the worker's reports.
  *
  * Pause takes effect at the end of the running generation (a half-evaluated
- * generation cannot be checkpointed); stop is immediate: the workers are
+ * generation cannot be checkpointed); stop is immediate: the worker is
  * terminated and the run can later resume from the last checkpoint.
  */
-import { Trainer, defaultTrainConfig, type GenerationRecord, type TrainConfig } from '../../evolve/trainer.js';
+import { defaultTrainConfig, type GenerationRecord, type TrainConfig } from '../../evolve/trainer.js';
 import type { TaskName } from '../../evolve/tasks.js';
-import type { WorkerPool } from '../../workers/pool.js';
-import { createBrowserPool } from './pool.js';
-import { clearRun, saveRun, type SavedRun } from './checkpoints.js';
+import type { GenomeFile } from '../../evolve/genome-file.js';
+import { clearRun, type SavedRun } from '../../workers/train-store.js';
+import type { FromTrainWorker, Progress, RunState, ToTrainWorker } from '../../workers/train-protocol.js';
+import { ammoModule } from '../wasm.js';
 
-export type RunState = 'idle' | 'running' | 'pausing' | 'paused' | 'stopped' | 'done' | 'failed';
+export type { Progress, RunState } from '../../workers/train-protocol.js';
 
 export interface TrainSettings {
   task: TaskName;
@@ -29,32 +32,27 @@ export interface TrainSettings {
   massPreset: 'paper' | 'original';
 }
 
-export interface Progress {
-  generation: number;
+export interface GenerationReport {
+  record: GenerationRecord;
+  /** A genome file when this generation brought a new champion, else null. */
+  champion: GenomeFile | null;
   generations: number;
-  evaluated: number;
-  populationSize: number;
-  /** Seconds left in this generation and in the run (NaN until measurable). */
-  generationEta: number;
-  runEta: number;
-  evalsPerSecond: number;
+  task: string;
 }
 
 export interface SessionEvents {
   state(s: RunState, message?: string): void;
   progress(p: Progress): void;
-  generation(r: GenerationRecord, trainer: Trainer): void;
+  generation(r: GenerationReport): void;
 }
 
 export class TrainingSession {
   state: RunState = 'idle';
-  trainer: Trainer | null = null;
   workers = 1;
-  private pool: WorkerPool | null = null;
-  private abort: (() => void) | null = null;
-  private resumeWaiter: (() => void) | null = null;
-  private genSeconds: number[] = [];
-  private saveWarned = false;
+  /** Every generation's record in this run (a resumed run's earlier ones included). */
+  readonly records: GenerationRecord[] = [];
+  generations = 0;
+  private worker: Worker | null = null;
 
   constructor(private readonly events: SessionEvents) {}
 
@@ -66,90 +64,70 @@ export class TrainingSession {
 
   async start(settings: TrainSettings): Promise<void> {
     if (this.busy) throw new Error('a training run is already going; stop it first');
-    this.trainer = Trainer.create(TrainingSession.config(settings));
-    this.workers = settings.workers;
-    this.genSeconds = [];
+    const config = TrainingSession.config(settings); // validates the settings here, with a clear error
     await clearRun().catch(() => {});
-    return this.run();
+    this.workers = settings.workers;
+    this.generations = config.generations;
+    await this.launch({ v: 1, type: 'start', config, workers: settings.workers, wasmModule: await ammoModule() });
   }
 
   async resumeSaved(saved: SavedRun): Promise<void> {
     if (this.busy) throw new Error('a training run is already going; stop it first');
-    this.trainer = Trainer.fromCheckpoint(saved.checkpoint);
     this.workers = saved.workers;
-    this.genSeconds = [];
-    for (const r of this.trainer.records) this.events.generation(r, this.trainer);
-    return this.run();
+    this.generations = saved.checkpoint.config.generations;
+    await this.launch({ v: 1, type: 'resume', checkpoint: saved.checkpoint, workers: saved.workers, wasmModule: await ammoModule() });
   }
 
   pause(): void {
-    if (this.state === 'running') this.setState('pausing');
+    if (this.state === 'running') this.send({ v: 1, type: 'pause' });
   }
 
   resume(): void {
-    if (this.state === 'pausing') this.setState('running');
-    else if (this.state === 'paused') { this.setState('running'); this.resumeWaiter?.(); }
+    if (this.state === 'pausing' || this.state === 'paused') this.send({ v: 1, type: 'continue' });
   }
 
   stop(): void {
     if (!this.busy) return;
+    this.worker?.terminate();
+    this.worker = null;
     this.setState('stopped');
-    this.resumeWaiter?.();
-    this.abort?.();
   }
 
-  private async run(): Promise<void> {
-    const trainer = this.trainer!;
-    this.setState('running');
-    try {
-      this.pool = await createBrowserPool(this.workers);
-      const stopped = new Promise<'stopped'>((ok) => { this.abort = () => ok('stopped'); });
-      while (!trainer.done && this.busy) {
-        const t0 = performance.now();
-        const total = trainer.config.neat.populationSize;
-        this.report(trainer, 0, total, t0);
-        const gen = trainer.runGeneration(this.pool, (_r, done) => this.report(trainer, done, total, t0));
-        const record = await Promise.race([gen, stopped]);
-        if (record === 'stopped') break;
-        this.genSeconds.push((performance.now() - t0) / 1000);
-        await this.checkpoint(trainer);
-        this.events.generation(record, trainer);
-        if (this.state === 'pausing') {
-          this.setState('paused');
-          await new Promise<void>((ok) => { this.resumeWaiter = ok; });
-          this.resumeWaiter = null;
-        }
-      }
-      if (trainer.done) this.setState('done');
-    } catch (err) {
-      this.setState('failed', err instanceof Error ? err.message : String(err));
-    } finally {
-      await this.pool?.close();
-      this.pool = null;
-      this.abort = null;
-    }
-  }
-
-  /** Saves the checkpoint; without IndexedDB (e.g. private browsing) training goes on, unsaved, with one warning. */
-  private async checkpoint(trainer: Trainer): Promise<void> {
-    try {
-      await saveRun({ checkpoint: trainer.toCheckpoint(), workers: this.workers, savedAt: new Date().toISOString() });
-    } catch (err) {
-      if (!this.saveWarned) this.events.state(this.state, `checkpoints cannot be saved (${err instanceof Error ? err.message : String(err)}); a reload will lose this run`);
-      this.saveWarned = true;
-    }
-  }
-
-  private report(trainer: Trainer, done: number, total: number, t0: number): void {
-    const elapsed = (performance.now() - t0) / 1000;
-    const rate = done > 0 ? done / elapsed : NaN;
-    const perGen = this.genSeconds.length ? this.genSeconds.slice(-5).reduce((a, b) => a + b, 0) / Math.min(5, this.genSeconds.length) : total / rate;
-    const generationEta = done > 0 ? (total - done) / rate : perGen;
-    const remainingGens = trainer.config.generations - trainer.generation - 1;
-    this.events.progress({
-      generation: trainer.generation, generations: trainer.config.generations, evaluated: done, populationSize: total,
-      generationEta, runEta: generationEta + Math.max(0, remainingGens) * perGen, evalsPerSecond: rate,
+  private async launch(msg: ToTrainWorker): Promise<void> {
+    this.records.length = 0;
+    this.worker?.terminate();
+    const w = new Worker(new URL('../../workers/train-worker.ts', import.meta.url), { type: 'module', name: 'arachne-train' });
+    this.worker = w;
+    w.addEventListener('message', (e: MessageEvent<FromTrainWorker>) => { if (this.worker === w) this.handle(e.data); });
+    w.addEventListener('error', (e) => {
+      e.preventDefault();
+      if (this.worker !== w) return;
+      this.worker = null;
+      this.setState('failed', `training worker failed: ${e.message || 'could not load'}`);
     });
+    this.setState('running');
+    w.postMessage(msg);
+  }
+
+  private handle(m: FromTrainWorker): void {
+    switch (m.type) {
+      case 'state':
+        this.setState(m.state, m.message);
+        if (m.state === 'done' || m.state === 'failed') { this.worker?.terminate(); this.worker = null; }
+        break;
+      case 'progress':
+        this.events.progress(m.progress);
+        break;
+      case 'generation':
+        this.records.push(m.record);
+        this.generations = m.generations;
+        this.events.generation({ record: m.record, champion: m.champion, generations: m.generations, task: m.task });
+        break;
+    }
+  }
+
+  private send(m: ToTrainWorker): void {
+    this.worker?.postMessage(m);
   }
 
   private setState(s: RunState, message?: string): void {

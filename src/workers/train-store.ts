@@ -4,7 +4,7 @@
  * charts' timing so the ETA and the plots come back too.
  */
 import { createStore, del, get, set } from 'idb-keyval';
-import { CHECKPOINT_FORMAT, type TrainerCheckpoint } from '../../evolve/trainer.js';
+import { CHECKPOINT_FORMAT, type TrainerCheckpoint } from '../evolve/trainer.js';
 
 const store = createStore('arachne-training', 'checkpoints');
 const KEY = 'current';
