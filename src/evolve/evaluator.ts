@@ -25,6 +25,9 @@ export class SerialEvaluator implements Evaluator {
       const r = this.ctx.evaluate(req);
       out.push(r);
       onResult?.(r, out.length);
+      // Give the event loop a turn between evaluations: otherwise a whole serial run is one chain of
+      // microtasks, and Ctrl-C handlers and progress redraws never get to run.
+      await new Promise<void>((resolve) => setTimeout(resolve, 0));
     }
     return out;
   }
