@@ -8,9 +8,10 @@
  * -> `substeps` fixed steps -> ArachneIO.readState (poses, velocities, hinge
  * angles, ground contacts into heap buffers read here as typed arrays).
  */
-import type { AmmoModule, ArachneIOObject, AmmoObject, BtCollisionShape, BtDiscreteDynamicsWorld, BtHingeConstraint, BtRigidBody, BtTransform } from './ammo-types.js';
+import type { AmmoModule, ArachneIOObject, AmmoObject, BtCollisionShape, BtDiscreteDynamicsWorld, BtHingeConstraint, BtRigidBody } from './ammo-types.js';
 import { createSpiderModel, type SpiderModel } from './model.js';
-import type { FrameData, ShapeData } from './model-types.js';
+import type { FrameData } from './model-types.js';
+import { makeShape, makeTransform } from './ammo-objects.js';
 import { defaultSimParams, validateSimParams, type SimParams } from './params.js';
 import { Rng } from '../core/rng.js';
 
@@ -68,7 +69,7 @@ export class SpiderWorld {
     if (!checked.ok) throw new SimInputError(`invalid sim params: ${checked.errors.join('; ')}`);
     this.params = Object.freeze(checked.params);
     this.model = createSpiderModel(this.params.massPreset);
-    this.shapes = this.model.bodies.map((b) => this.makeShape(b.shape));
+    this.shapes = this.model.bodies.map((b) => makeShape(ammo, b.shape));
     const normal = new ammo.btVector3(0, 1, 0);
     this.groundShape = new ammo.btStaticPlaneShape(normal, 1);
     ammo.destroy(normal);
@@ -233,8 +234,8 @@ export class SpiderWorld {
     });
     const hinges = m.hinges.map((h, i) => {
       const [a, b] = m.hingeBodies[i];
-      const ta = this.makeTransform(h.frameA);
-      const tb = this.makeTransform(h.frameB);
+      const ta = makeTransform(this.ammo, h.frameA);
+      const tb = makeTransform(this.ammo, h.frameB);
       const hinge = own(new A.btHingeConstraint(bodies[a], bodies[b], ta, tb, false));
       A.destroy(ta);
       A.destroy(tb);
@@ -252,7 +253,7 @@ export class SpiderWorld {
 
   private makeBody(mass: number, shape: BtCollisionShape, frame: FrameData, objects: AmmoObject[]): BtRigidBody {
     const A = this.ammo;
-    const t = this.makeTransform(frame);
+    const t = makeTransform(this.ammo, frame);
     const motion = new A.btDefaultMotionState(t);
     A.destroy(t);
     objects.push(motion);
@@ -267,38 +268,6 @@ export class SpiderWorld {
     A.destroy(ci);
     A.destroy(inertia);
     return body;
-  }
-
-  private makeTransform(frame: FrameData): BtTransform {
-    const A = this.ammo;
-    const t = new A.btTransform();
-    t.setIdentity();
-    const o = new A.btVector3(frame.origin[0], frame.origin[1], frame.origin[2]);
-    t.setOrigin(o);
-    A.destroy(o);
-    const r = frame.basisRows;
-    t.getBasis().setValue(r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]);
-    return t;
-  }
-
-  private makeShape(shape: ShapeData): BtCollisionShape {
-    const A = this.ammo;
-    switch (shape.type) {
-      case 'box': {
-        const h = new A.btVector3(shape.halfExtents[0], shape.halfExtents[1], shape.halfExtents[2]);
-        const s = new A.btBoxShape(h);
-        A.destroy(h);
-        s.setMargin(shape.margin);
-        return s;
-      }
-      case 'sphere':
-        return new A.btSphereShape(shape.radius);
-      case 'coneZ': {
-        const s = new A.btConeShapeZ(shape.radius, shape.height);
-        s.setMargin(shape.margin);
-        return s;
-      }
-    }
   }
 
   private refreshViews(): void {

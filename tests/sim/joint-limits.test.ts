@@ -26,6 +26,7 @@ import { createSpiderModel } from '../../src/sim/model.js';
 import type { FrameData, ShapeData } from '../../src/sim/model-types.js';
 import { defaultSimParams } from '../../src/sim/params.js';
 import { restPoseActions } from '../../src/sim/rest-pose.js';
+import { makeShape, makeTransform } from '../../src/sim/ammo-objects.js';
 
 const DEG = Math.PI / 180;
 const REACH_TOL = 0.5 * DEG;
@@ -62,25 +63,8 @@ function isolatedJoint(j: number, dir: 1 | -1, ticks: number): number[] {
   info.set_m_numIterations(p.solverIterations);
   info.set_m_erp(p.jointErp);
   info.set_m_globalCfm(p.globalCfm);
-  const transform = (f: FrameData): Any => {
-    const t = new A.btTransform();
-    t.setIdentity();
-    const o = new A.btVector3(f.origin[0], f.origin[1], f.origin[2]);
-    t.setOrigin(o);
-    A.destroy(o);
-    const r = f.basisRows;
-    t.getBasis().setValue(r[0][0], r[0][1], r[0][2], r[1][0], r[1][1], r[1][2], r[2][0], r[2][1], r[2][2]);
-    return t;
-  };
-  const shape = (s: ShapeData): Any => {
-    if (s.type === 'box') {
-      const v = new A.btVector3(s.halfExtents[0], s.halfExtents[1], s.halfExtents[2]);
-      const b = new A.btBoxShape(v);
-      A.destroy(v);
-      return b;
-    }
-    return s.type === 'sphere' ? new A.btSphereShape(s.radius) : new A.btConeShapeZ(s.radius, s.height);
-  };
+  const transform = (f: FrameData): Any => makeTransform(A, f);
+  const shape = (sd: ShapeData): Any => makeShape(A, sd);
   const body = (index: number, mass: number): Any => {
     const b = m.bodies[index];
     const s = keep(shape(b.shape));
