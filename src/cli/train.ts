@@ -1,7 +1,10 @@
 /**
  * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand
  *   --population 150 --generations 300 --workers N --seed S --out DIR [--seconds 10] [--resume]
- *   [--lead FILE [--lead-seconds 2,5]]`
+ *   [--lead FILE [--lead-seconds 2,5]] [--init FILE]`
+ *
+ * --init FILE: the first generation is FILE's CPPN plus mutated copies of it (e.g. a lead-in task
+ * started from the plain task's champion) instead of NEAT's minimal seed.
  *
  * --lead FILE: every evaluation starts after FILE's controller has driven the spider for a
  * lead-in drawn per evaluation from --lead-seconds (lo,hi; one number for a fixed length); the
@@ -51,6 +54,8 @@ export async function run(argv: string[]): Promise<number> {
       out: { type: 'string' },
       resume: { type: 'boolean', default: false },
       lead: { type: 'string' },
+      /** Start from this genome file's CPPN (it, plus mutated copies) instead of NEAT's minimal seed. */
+      init: { type: 'string' },
       'lead-seconds': { type: 'string' },
       /** No progress bar (for logs); the per-generation lines still print. */
       quiet: { type: 'boolean', default: false },
@@ -93,6 +98,13 @@ export async function run(argv: string[]): Promise<number> {
       if (want && isTaskName(leadFile.task) && baseTask(leadFile.task) !== want) log(`warning: --lead is a ${leadFile.task} controller; ${task} usually follows a ${want} controller`);
     } else if (task === 'stand_after_walk' || task === 'walk_after_stand') {
       log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
+    }
+    if (values.init !== undefined) {
+      const initFile = readGenomeFile(values.init);
+      if (JSON.stringify(initFile.substrate) !== JSON.stringify(config.substrate)) {
+        log(`warning: ${values.init} was decoded on another substrate; its CPPN will be decoded on this task's`);
+      }
+      config.initialGenome = initFile.cppn.genome;
     }
     if (existsSync(checkpointPath)) throw new Error(`${checkpointPath} exists: pass --resume to continue that run, or choose another --out`);
     trainer = Trainer.create(config);

@@ -38,6 +38,8 @@ export interface TrainConfig {
   substrate: SubstrateSettings;
   /** A lead-in before every evaluation; absent: the candidate starts from the prepared pose. */
   lead?: LeadConfig;
+  /** Start the population from this genome (it, plus mutated copies) instead of the NEAT seed. */
+  initialGenome?: CppnGenome;
 }
 
 export interface LeadConfig {
@@ -136,7 +138,7 @@ export class Trainer {
 
   static create(config: TrainConfig): Trainer {
     const rng = new Rng(deriveSeed(config.seed, 0x4e454154)); // 'NEAT'
-    return new Trainer(config, Population.create(config.neat, rng), [], null);
+    return new Trainer(config, Population.create(config.neat, rng, config.initialGenome), [], null);
   }
 
   static fromCheckpoint(json: TrainerCheckpoint): Trainer {

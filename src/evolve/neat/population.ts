@@ -13,7 +13,7 @@
  */
 import type { CppnGenome } from '../genome-types.js';
 import { Rng } from '../../core/rng.js';
-import { cloneGenome, freezeGenome, randomizeWeights, seedGenome } from './genome-ops.js';
+import { cloneGenome, freezeGenome, genomeProblems, randomizeWeights, seedGenome } from './genome-ops.js';
 import { InnovationDb } from './innovation.js';
 import { mutateGenome } from './mutate.js';
 import { type NeatParams, validateNeatParams } from './params.js';
@@ -51,18 +51,26 @@ export interface BestGenome {
 export class Population {
   private constructor(private readonly s: PopulationState, private readonly rng: Rng, private readonly db: InnovationDb) {}
 
-  /** The initial population: seed clones with weights uniform in +-maxWeight, each mutated once. */
-  static create(params: Readonly<NeatParams>, rng: Rng): Population {
+  /**
+   * The initial population: seed clones with weights uniform in +-maxWeight, each mutated once.
+   * Given `from` (a trained genome, e.g. to start a lead-in task from a champion), the population is
+   * that genome once unchanged plus mutated copies of it, keeping its weights.
+   */
+  static create(params: Readonly<NeatParams>, rng: Rng, from?: CppnGenome): Population {
     const v = validateNeatParams(params);
     if (!v.ok) throw new RangeError(`invalid NEAT parameters:\n  ${v.errors.join('\n  ')}`);
+    if (from) {
+      const problems = genomeProblems(from);
+      if (problems.length) throw new RangeError(`initial genome is not valid: ${problems.join('; ')}`);
+    }
     const p = structuredClone(params) as NeatParams;
-    const seed = seedGenome(p);
+    const seed = from ? cloneGenome(from) : seedGenome(p);
     const db = InnovationDb.forSeed(seed);
     const genomes: CppnGenome[] = [];
     for (let i = 0; i < p.populationSize; i++) {
       const g = cloneGenome(seed);
-      randomizeWeights(g, p.maxWeight, rng);
-      if (p.mutateInitialPopulation) mutateGenome(g, p, db, rng);
+      if (!from) randomizeWeights(g, p.maxWeight, rng);
+      if ((from && i > 0) || (!from && p.mutateInitialPopulation)) mutateGenome(g, p, db, rng);
       genomes.push(g);
     }
     db.flush(); // the initial population is one innovation period of its own
