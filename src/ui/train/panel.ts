@@ -50,7 +50,8 @@ export class TrainPanel {
 
     const f = gui.addFolder('Train');
     const s = this.settings;
-    f.add(s, 'task', [...TASKS]).name('task');
+    // The lead-in tasks need a lead controller, which only the CLI can give them (train --lead).
+    f.add(s, 'task', TASKS.filter((t) => !t.includes('_after_'))).name('task');
     f.add(s, 'populationSize', 2, 1000, 1).name('population');
     f.add(s, 'generations', 1, 10000, 1).name('generations');
     f.add(s, 'seconds', 0.5, 60, 0.5).name('episode (s)');
