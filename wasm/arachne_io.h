@@ -47,6 +47,12 @@ public:
   int angles() { return (int)(intptr_t)angles_.data(); }
   int contacts() { return (int)(intptr_t)contacts_.data(); }
   int motors() { return (int)(intptr_t)motors_.data(); }
+  // Pointer-typed views of the same buffers for C++ callers (the native benchmark):
+  // the int getters above are wasm heap offsets and would truncate 64-bit pointers.
+  const float* posesData() const { return poses_.data(); }
+  const float* anglesData() const { return angles_.data(); }
+  const int32_t* contactsData() const { return contacts_.data(); }
+  float* motorsData() { return motors_.data(); }
 
   void readState() {
     for (size_t i = 0; i < bodies_.size(); ++i) {

@@ -22,11 +22,8 @@
 #include <btBulletDynamicsCommon.h>
 #include <cstdint>
 #include <vector>
-// ArachneIO hands its buffers to JS as 32-bit heap offsets (int), which would
-// truncate 64-bit native pointers: here the buffers are read directly.
-#define private public
+// The int buffer getters are wasm heap offsets; native code uses the *Data() pointers.
 #include "../../wasm/arachne_io.h"
-#undef private
 
 #include <algorithm>
 #include <chrono>
@@ -241,8 +238,8 @@ public:
 
   // One control tick, as SpiderWorld.step.
   void step(const std::vector<double>& actions) {
-    const float* angle = io_->angles_.data();
-    float* motor = io_->motors_.data();
+    const float* angle = io_->anglesData();
+    float* motor = io_->motorsData();
     if (!inControl()) {
       for (size_t h = 0; h < hinges_.size(); ++h) {
         motor[2 * h] = (float)(clampAbs(rest_[h] - angle[h], p_.prepClamp) * p_.prepGain);
@@ -268,12 +265,12 @@ public:
     if (inControl()) ++controlTicks_;
     else ++prepTicks_;
     if (inControl() && !fell_) {
-      const int32_t* contacts = io_->contacts_.data();
+      const int32_t* contacts = io_->contactsData();
       for (int b : vital_) if (contacts[b]) { fell_ = true; break; }
     }
   }
 
-  double sternumHeight() const { return io_->poses_[7 * sternum_ + 1]; }
+  double sternumHeight() const { return io_->posesData()[7 * sternum_ + 1]; }
   bool fell() const { return fell_; }
   std::string hash() {
     io_->computeHash();
