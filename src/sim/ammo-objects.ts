@@ -2,7 +2,8 @@
  * Plain model data -> new ammo objects. The caller owns what is returned and
  * must destroy it; temporaries are destroyed here.
  */
-import type { AmmoModule, BtCollisionShape, BtTransform } from './ammo-types.js';
+import type { AmmoModule, AmmoObject, BtCollisionShape, BtDiscreteDynamicsWorld, BtTransform } from './ammo-types.js';
+import type { SimParams } from './params.js';
 import type { FrameData, ShapeData } from './model-types.js';
 
 export function makeTransform(A: AmmoModule, frame: FrameData): BtTransform {
@@ -33,4 +34,31 @@ export function makeShape(A: AmmoModule, shape: ShapeData): BtCollisionShape {
       return s;
     }
   }
+}
+
+/**
+ * A dynamics world with the original's solver settings (iterations, joint ERP, CFM). Everything it
+ * creates is pushed onto `owned`, in creation order, for the caller to destroy in reverse.
+ */
+export function makeDynamicsWorld(
+  A: AmmoModule,
+  p: Pick<SimParams, 'solverIterations' | 'jointErp' | 'globalCfm'>,
+  gravity: number,
+  owned: AmmoObject[],
+): BtDiscreteDynamicsWorld {
+  const config = new A.btDefaultCollisionConfiguration();
+  const dispatcher = new A.btCollisionDispatcher(config);
+  const broadphase = new A.btDbvtBroadphase();
+  const solver = new A.btSequentialImpulseConstraintSolver();
+  const world = new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config);
+  owned.push(config, dispatcher, broadphase, solver, world);
+  const g = new A.btVector3(0, gravity, 0);
+  world.setGravity(g);
+  A.destroy(g);
+  const info = world.getSolverInfo();
+  info.set_m_numIterations(p.solverIterations);
+  info.set_m_erp(p.jointErp);
+  info.set_m_globalCfm(p.globalCfm);
+  info.set_m_minimumSolverBatchSize(128);
+  return world;
 }

@@ -11,7 +11,7 @@
 import type { AmmoModule, ArachneIOObject, AmmoObject, BtCollisionShape, BtDiscreteDynamicsWorld, BtHingeConstraint, BtRigidBody } from './ammo-types.js';
 import { createSpiderModel, type SpiderModel } from './model.js';
 import type { FrameData } from './model-types.js';
-import { makeShape, makeTransform } from './ammo-objects.js';
+import { makeDynamicsWorld, makeShape, makeTransform } from './ammo-objects.js';
 import { defaultSimParams, validateSimParams, type SimParams } from './params.js';
 import { Rng } from '../core/rng.js';
 
@@ -207,19 +207,7 @@ export class SpiderWorld {
     const m = this.model;
     const objects: AmmoObject[] = [];
     const own = <T extends AmmoObject>(o: T): T => (objects.push(o), o);
-    const config = own(new A.btDefaultCollisionConfiguration());
-    const dispatcher = own(new A.btCollisionDispatcher(config));
-    const broadphase = own(new A.btDbvtBroadphase());
-    const solver = own(new A.btSequentialImpulseConstraintSolver());
-    const world = own(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
-    const g = new A.btVector3(0, p.gravity, 0);
-    world.setGravity(g);
-    A.destroy(g);
-    const info = world.getSolverInfo();
-    info.set_m_numIterations(p.solverIterations);
-    info.set_m_erp(p.jointErp);
-    info.set_m_globalCfm(p.globalCfm);
-    info.set_m_minimumSolverBatchSize(128);
+    const world = makeDynamicsWorld(A, p, p.gravity, objects);
 
     const ground = own(this.makeBody(0, this.groundShape, { origin: [0, -1, 0], basisRows: IDENTITY }, objects));
     world.addRigidBody(ground, STATIC_FILTER, -1 ^ STATIC_FILTER);

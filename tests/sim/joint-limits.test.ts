@@ -26,7 +26,7 @@ import { createSpiderModel } from '../../src/sim/model.js';
 import type { FrameData, ShapeData } from '../../src/sim/model-types.js';
 import { defaultSimParams } from '../../src/sim/params.js';
 import { restPoseActions } from '../../src/sim/rest-pose.js';
-import { makeShape, makeTransform } from '../../src/sim/ammo-objects.js';
+import { makeDynamicsWorld, makeShape, makeTransform } from '../../src/sim/ammo-objects.js';
 
 const DEG = Math.PI / 180;
 const REACH_TOL = 0.5 * DEG;
@@ -51,18 +51,7 @@ function isolatedJoint(j: number, dir: 1 | -1, ticks: number): number[] {
   const [ci, pi] = m.hingeBodies[h];
   const own: AmmoObject[] = [];
   const keep = <T extends AmmoObject>(o: T): T => (own.push(o), o);
-  const config = keep(new A.btDefaultCollisionConfiguration());
-  const dispatcher = keep(new A.btCollisionDispatcher(config));
-  const broadphase = keep(new A.btDbvtBroadphase());
-  const solver = keep(new A.btSequentialImpulseConstraintSolver());
-  const world = keep(new A.btDiscreteDynamicsWorld(dispatcher, broadphase, solver, config));
-  const g = new A.btVector3(0, 0, 0);
-  world.setGravity(g);
-  A.destroy(g);
-  const info = world.getSolverInfo();
-  info.set_m_numIterations(p.solverIterations);
-  info.set_m_erp(p.jointErp);
-  info.set_m_globalCfm(p.globalCfm);
+  const world = makeDynamicsWorld(A, p, 0, own) as Any; // no gravity: the joint alone
   const transform = (f: FrameData): Any => makeTransform(A, f);
   const shape = (sd: ShapeData): Any => makeShape(A, sd);
   const body = (index: number, mass: number): Any => {
