@@ -1,7 +1,10 @@
 /**
  * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand
  *   --population 150 --generations 300 --workers N --seed S --out DIR [--seconds 10] [--resume]
- *   [--lead FILE [--lead-seconds 2,5]] [--init FILE]`
+ *   [--lead FILE [--lead-seconds 2,5]] [--init FILE] [--sim key=value,...]`
+ *
+ * Physics: the defaults plus TRAINING_SIM_PARAMS (joint velocity clamp 4.8 rad/s, tipping
+ * past 90 degrees is a fall), then --sim; all of it is recorded in the genome files written.
  *
  * --init FILE: the first generation is FILE's CPPN plus mutated copies of it (e.g. a lead-in task
  * started from the plain task's champion) instead of NEAT's minimal seed.
@@ -41,6 +44,17 @@ interface TimedRecord extends GenerationRecord {
 
 const CSV_COLUMNS: (keyof TimedRecord)[] = ['generation', 'best', 'mean', 'species', 'compatThreshold', 'bestEver', 'failures', 'meanNodes', 'meanConnections', 'seconds', 'evalsPerSecond'];
 
+/** `key=value,key=value` to a partial sim record (validated by the caller with validateSimParams). */
+export function simOverridesArg(text: string): Record<string, number | string> {
+  const out: Record<string, number | string> = {};
+  for (const part of text.split(',')) {
+    const m = /^\s*([A-Za-z]+)\s*=\s*(\S+)\s*$/.exec(part);
+    if (!m) throw new Error(`--sim: expected key=value[,key=value...], got ${JSON.stringify(part)}`);
+    out[m[1]] = m[1] === 'massPreset' ? m[2] : Number(m[2]);
+  }
+  return out;
+}
+
 export async function run(argv: string[]): Promise<number> {
   const { values } = parseArgs({
     args: argv,
@@ -57,6 +71,8 @@ export async function run(argv: string[]): Promise<number> {
       /** Start from this genome file's CPPN (it, plus mutated copies) instead of NEAT's minimal seed. */
       init: { type: 'string' },
       'lead-seconds': { type: 'string' },
+      /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
+      sim: { type: 'string' },
       /** No progress bar (for logs); the per-generation lines still print. */
       quiet: { type: 'boolean', default: false },
     },
@@ -88,6 +104,9 @@ export async function run(argv: string[]): Promise<number> {
       populationSize: intArg('population', values.population, 4, 10000),
       ...(leadFile ? { lead: { file: leadFile, seconds: leadSecondsArg(values['lead-seconds']), path: values.lead } } : {}),
     });
+    if (values.sim !== undefined) config.sim = { ...config.sim, ...simOverridesArg(values.sim) };
+    const simCheck = validateSimParams(config.sim);
+    if (!simCheck.ok) throw new Error(`--sim: ${simCheck.errors.join('; ')}`);
     if (leadFile) {
       const own = validateSimParams(config.sim);
       const theirs = validateSimParams(leadFile.params.sim);

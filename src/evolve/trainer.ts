@@ -13,7 +13,7 @@
  * champion records the one its fitness was measured with.
  */
 import { Rng, deriveSeed } from '../core/rng.js';
-import type { SimParams } from '../sim/params.js';
+import { TRAINING_SIM_PARAMS, type SimParams } from '../sim/params.js';
 import { Population, type PopulationJson, type NeatParams, makeNeatParams, WALKING_PRESET, STANDING_PRESET } from './neat/index.js';
 import type { CppnGenome } from './genome-types.js';
 import type { Evaluator } from './evaluator.js';
@@ -108,7 +108,7 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     generations: rest.generations ?? 300,
     seconds: rest.seconds ?? 10,
     neat,
-    sim: rest.sim ?? {},
+    sim: { ...TRAINING_SIM_PARAMS, ...(rest.sim ?? {}) },
     substrate: rest.substrate ?? substrateForTask(task),
     ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
   };

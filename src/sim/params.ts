@@ -16,8 +16,21 @@ export interface SimParams {
    * cannot hold the body up at gain 1, so the default is 16. @default 16
    */
   motorGain: number;
-  /** Clamp on the commanded joint velocity (rad/s); 0 means no clamp (the original). @default 0 */
+  /**
+   * Clamp on the commanded joint velocity (rad/s); 0 means no clamp (the original).
+   * At gain 16 an unclamped joint is commanded up to ~50 rad/s, and with an
+   * impulse cap of 16 per substep (~1900 N m) evolution learns to kick the body
+   * 9 units into the air and cartwheel forward. New training runs therefore use
+   * TRAINING_SIM_PARAMS (4.8 rad/s). @default 0
+   */
   maxMotorVelocity: number;
+  /**
+   * The spider also counts as fallen when the world y of the sternum's up axis
+   * drops below this (0: tipped past 90 degrees, e.g. on its back or
+   * cartwheeling in the air with no vital part on the ground). -1 disables it:
+   * the paper's rule, a vital part touching the ground, only. @default -1
+   */
+  fallUpright: number;
   /** Max motor impulse per substep for controlled and held joints (N m s). @default 16 */
   maxMotorImpulse: number;
   /** Gravity along y (m/s^2). @default -9.81 */
@@ -52,6 +65,7 @@ export function defaultSimParams(): SimParams {
     massPreset: 'paper',
     motorGain: 16,
     maxMotorVelocity: 0,
+    fallUpright: -1,
     maxMotorImpulse: 16,
     gravity: -9.81,
     controlHz: 60,
@@ -77,8 +91,21 @@ export const ORIGINAL_SIM_PARAMS: Readonly<SimParams> = Object.freeze({
   motorGain: 1,
 });
 
+/**
+ * What new training runs use on top of the defaults (recorded in every genome
+ * file they write, so files trained before keep their own physics). 4.8 rad/s
+ * is the bound the original put on its held joints (0.3 x 16). Measured with
+ * the session-1 walkers (trained unclamped): unclamped they throw the sternum
+ * to a height of 9.9-10.1 and tumble (up axis to -1.0); clamped, at most 1.5.
+ * Tipping past 90 degrees is a fall.
+ */
+export const TRAINING_SIM_PARAMS: Readonly<Partial<SimParams>> = Object.freeze({
+  maxMotorVelocity: 4.8,
+  fallUpright: 0,
+});
+
 const RANGES: Record<Exclude<keyof SimParams, 'massPreset'>, [number, number]> = {
-  motorGain: [0, 1000], maxMotorVelocity: [0, 1000], maxMotorImpulse: [0, 1000], gravity: [-100, 100],
+  motorGain: [0, 1000], maxMotorVelocity: [0, 1000], fallUpright: [-1, 1], maxMotorImpulse: [0, 1000], gravity: [-100, 100],
   controlHz: [1, 1000], substeps: [1, 64], solverIterations: [1, 1000], jointErp: [0, 1],
   globalCfm: [0, 1], friction: [0, 10], prepTicks: [0, 6000], prepGain: [0, 1000], prepClamp: [0, 100],
   prepImpulse: [0, 1000], heldGain: [0, 1000], heldClamp: [0, 100], restNoise: [0, 1],

@@ -195,7 +195,10 @@ export class SpiderWorld {
       if (contacts[b] !== 0) { touching = true; break; }
     }
     this.vitalContact = touching;
-    if (touching && !this.fell) {
+    // World y of the sternum's local z axis (the model's up): R[1][2] = 2(yz - wx).
+    const qx = pose[s + 3], qy = pose[s + 4], qz = pose[s + 5], qw = pose[s + 6];
+    const tipped = 2 * (qy * qz - qw * qx) < this.params.fallUpright;
+    if ((touching || tipped) && !this.fell) {
       this.fell = true;
       this.fellAtTick = this.controlTicks;
     }

@@ -5,11 +5,19 @@ import { EvalContext } from '../../src/evolve/evaluate.js';
 import { parseGenomeFile } from '../../src/evolve/genome-file.js';
 import { genomeProblems } from '../../src/evolve/neat/genome-ops.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
+import { validateSimParams, type SimParams } from '../../src/sim/params.js';
+
+/** A file's whole physics (its params.sim is relative to the defaults, not to the training physics). */
+function physicsOf(sim: unknown): SimParams {
+  const v = validateSimParams(sim);
+  if (!v.ok) throw new Error(v.errors.join('; '));
+  return v.params;
+}
 
 describe('training from a given genome (--init)', () => {
   it('starts with the genome itself plus valid mutated copies, and the copy scores as the original', async () => {
     const stander = parseGenomeFile(readFileSync('public/genomes/arachne-stander-s1.json', 'utf8'));
-    const config = { ...defaultTrainConfig('stand', { populationSize: 6, seconds: stander.provenance.episodeSeconds ?? 10, seed: 2 }), initialGenome: stander.cppn.genome };
+    const config = { ...defaultTrainConfig('stand', { populationSize: 6, seconds: stander.provenance.episodeSeconds ?? 10, seed: 2, sim: physicsOf(stander.params.sim) }), initialGenome: stander.cppn.genome };
     const trainer = Trainer.create(config);
     const requests = trainer.requests();
     expect(requests[0].genome).toEqual(stander.cppn.genome);

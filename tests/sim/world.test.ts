@@ -2,7 +2,7 @@ import { describe, expect, it, beforeAll } from 'vitest';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import type { AmmoModule } from '../../src/sim/ammo-types.js';
 import { SpiderWorld, SimInputError, POSE_FLOATS } from '../../src/sim/world.js';
-import { ORIGINAL_SIM_PARAMS } from '../../src/sim/params.js';
+import { ORIGINAL_SIM_PARAMS, defaultSimParams } from '../../src/sim/params.js';
 
 let ammo: AmmoModule;
 beforeAll(async () => {
@@ -73,6 +73,28 @@ describe('SpiderWorld', () => {
     w.prepare();
     holdRest(w, 2);
     expect(w.fell).toBe(true);
+    w.dispose();
+  });
+
+  it('counts tipping past fallUpright as a fall before any vital contact', () => {
+    // Weightless, so the flipped spider floats and no vital part reaches the ground.
+    const fellAt = (fallUpright: number): number => {
+      const w = new SpiderWorld(ammo, { ...defaultSimParams(), gravity: 0, fallUpright });
+      w.reset(0, { upsideDown: true });
+      w.prepare();
+      holdRest(w, 2);
+      const t = w.fellAtTick;
+      w.dispose();
+      return t;
+    };
+    expect(fellAt(0)).toBeLessThanOrEqual(1); // upside down as soon as control begins
+    expect(fellAt(-1)).toBe(-1); // paper's rule: no vital contact, no fall
+    // An upright spider is not tipped: the rule changes nothing while it stands.
+    const w = new SpiderWorld(ammo, { ...defaultSimParams(), fallUpright: 0 });
+    w.reset(0);
+    w.prepare();
+    holdRest(w, 2);
+    expect(w.fell).toBe(false);
     w.dispose();
   });
 
