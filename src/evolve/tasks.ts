@@ -6,14 +6,18 @@
  * pose wins 4-5 units, then dominates. So progress is counted per 1 s window
  * and each window's credit is capped (WALK_WINDOW_CAP units), and the episode
  * stops at a fall: only sustained walking adds up. Lateral drift is subtracted,
- * and each second survived earns a little (SURVIVAL_CREDIT).
+ * and each second survived earns a little (SURVIVAL_CREDIT). A window in which
+ * the sternum rose above LEAP_FACTOR times its starting height earns nothing:
+ * with strong motors evolution otherwise finds leaping and cartwheeling long
+ * before walking (measured: the session-1 walkers threw the sternum to 10 units).
  *
  * Stand. Rewarded for surviving (lifespan), staying where it started (drift of
  * the sternum), keeping still (path length of the sternum) and balanced
  * (sternum up-axis against world up) at standing height.
  *
  * Turn left / right. Heading change in the commanded direction per window
- * (capped the same way), while upright; translation is not penalised.
+ * (capped the same way, leaps earning nothing), while upright; translation is
+ * not penalised.
  *
  * Stand after walk / walk after stand (the tandem of the paper's section 3.3).
  * Evaluated after a lead-in by the other controller (EvalRequest.lead), from
@@ -55,6 +59,8 @@ export const WALK_WINDOW_CAP = 2;
  * 0.1 a full 10 s upright is worth 1 unit of walking, so walking still wins.
  */
 export const SURVIVAL_CREDIT = 0.1;
+/** A window whose sternum height exceeded this times the starting height is a leap, not a step: no credit. */
+export const LEAP_FACTOR = 2;
 /** Radians of heading credit a 1 s window can earn at most. */
 export const TURN_WINDOW_CAP = 1.5;
 /** Credit per response threshold reached at once (half of it at the paper's time). */
@@ -140,24 +146,27 @@ class WalkTracker implements TaskTracker {
   private credit = 0;
   private lastZ = 0; private lastX = 0;
   private maxLateral = 0;
+  private readonly leap = new LeapWatch();
   constructor(private readonly hz: number) {}
   tick(v: TickView): void {
     if (this.ticks === 0) { this.x0 = v.x; this.z0 = v.z; this.windowStart = v.z; }
+    this.leap.tick(v.y);
     this.ticks++;
     this.lastZ = v.z; this.lastX = v.x;
     this.maxLateral = Math.max(this.maxLateral, Math.abs(v.x - this.x0));
     if (this.ticks % this.hz === 0) this.closeWindow();
   }
   private closeWindow(): void {
-    this.credit += Math.max(-WALK_WINDOW_CAP, Math.min(WALK_WINDOW_CAP, this.lastZ - this.windowStart));
+    const step = Math.max(-WALK_WINDOW_CAP, Math.min(WALK_WINDOW_CAP, this.lastZ - this.windowStart));
+    this.credit += this.leap.closeWindow() ? Math.min(0, step) : step;
     this.windowStart = this.lastZ;
   }
   finish(alive: number, seconds: number): Fitness {
-    if (this.ticks === 0) return makeFitness(0, { distance: 0, progress: 0, lateral: 0, lifespan: 0 });
+    if (this.ticks === 0) return makeFitness(0, { distance: 0, progress: 0, lateral: 0, lifespan: 0, leaps: 0 });
     if (this.ticks % this.hz !== 0) this.closeWindow();
     const distance = this.lastZ - this.z0;
     const value = Math.max(0, this.credit - this.maxLateral) + SURVIVAL_CREDIT * alive;
-    return makeFitness(value, { distance, progress: this.credit, lateral: this.maxLateral, lifespan: alive, scheduled: seconds });
+    return makeFitness(value, { distance, progress: this.credit, lateral: this.maxLateral, lifespan: alive, leaps: this.leap.leaps, scheduled: seconds });
   }
 }
 
@@ -196,8 +205,10 @@ class TurnTracker implements TaskTracker {
   private windowStart = 0;
   private credit = 0;
   private uprightSum = 0;
+  private readonly leap = new LeapWatch();
   constructor(private readonly hz: number, private readonly direction: 1 | -1) {}
   tick(v: TickView): void {
+    this.leap.tick(v.y);
     if (this.ticks > 0) {
       let d = v.heading - this.lastHeading;
       if (d > Math.PI) d -= 2 * Math.PI;
@@ -210,14 +221,33 @@ class TurnTracker implements TaskTracker {
     if (this.ticks % this.hz === 0) this.closeWindow();
   }
   private closeWindow(): void {
-    this.credit += Math.max(-TURN_WINDOW_CAP, Math.min(TURN_WINDOW_CAP, this.turned - this.windowStart));
+    const turn = Math.max(-TURN_WINDOW_CAP, Math.min(TURN_WINDOW_CAP, this.turned - this.windowStart));
+    this.credit += this.leap.closeWindow() ? Math.min(0, turn) : turn;
     this.windowStart = this.turned;
   }
   finish(alive: number, seconds: number): Fitness {
-    if (this.ticks === 0) return makeFitness(0, { turned: 0, progress: 0, upright: 0, lifespan: 0 });
+    if (this.ticks === 0) return makeFitness(0, { turned: 0, progress: 0, upright: 0, lifespan: 0, leaps: 0 });
     if (this.ticks % this.hz !== 0) this.closeWindow();
     const upright = this.uprightSum / this.ticks;
     const value = Math.max(0, this.credit) * upright + SURVIVAL_CREDIT * alive;
-    return makeFitness(value, { turned: this.turned, progress: this.credit, upright, lifespan: alive, scheduled: seconds });
+    return makeFitness(value, { turned: this.turned, progress: this.credit, upright, lifespan: alive, leaps: this.leap.leaps, scheduled: seconds });
+  }
+}
+
+/** Whether the sternum rose above LEAP_FACTOR x its first height in the current window. */
+class LeapWatch {
+  private y0 = NaN;
+  private high = false;
+  leaps = 0;
+  tick(y: number): void {
+    if (Number.isNaN(this.y0)) this.y0 = y;
+    if (y > LEAP_FACTOR * this.y0) this.high = true;
+  }
+  /** Ends a window: true if it contained a leap (then counted). */
+  closeWindow(): boolean {
+    const leapt = this.high;
+    this.high = false;
+    if (leapt) this.leaps++;
+    return leapt;
   }
 }

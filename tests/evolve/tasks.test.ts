@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, type TickView } from '../../src/evolve/tasks.js';
+import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, LEAP_FACTOR, type TickView } from '../../src/evolve/tasks.js';
 import { switchResponses, meanResponseTimes } from '../../src/evolve/response.js';
 
 const view = (z: number, x = 0): TickView => ({ x, y: 0.8, z, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 });
@@ -17,6 +17,26 @@ describe('walk fitness', () => {
     expect(lunged.terms.distance).toBeCloseTo(5 * 29 / 30, 6);
     expect(walked.value).toBeGreaterThan(14);
     expect(walked.value).toBeGreaterThan(3 * lunged.value);
+  });
+
+  it('gives a window with a leap no credit (walking and turning)', () => {
+    const hz = 60;
+    const run = (task: 'walk' | 'turn_left', leapAt: number | null) => {
+      const t = createTracker(task, hz);
+      for (let k = 0; k < 3 * hz; k++) {
+        const y = k === leapAt ? 0.8 * LEAP_FACTOR * 1.01 : 0.8;
+        t.tick({ ...view((1.5 * k) / hz), y, heading: (0.5 * k) / hz });
+      }
+      return t.finish(3, 3);
+    };
+    for (const task of ['walk', 'turn_left'] as const) {
+      const clean = run(task, null);
+      const leapt = run(task, hz + 10); // one tick of the second window, above LEAP_FACTOR x the start height
+      expect(clean.terms.leaps).toBe(0);
+      expect(leapt.terms.leaps).toBe(1);
+      // The second window's 1.5 units (0.5 rad) are lost; the others count as before.
+      expect(clean.terms.progress - leapt.terms.progress).toBeCloseTo(task === 'walk' ? 1.5 : 0.5, 6);
+    }
   });
 
   it('subtracts the largest lateral drift and never goes below 0', () => {
