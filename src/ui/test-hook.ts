@@ -13,6 +13,7 @@ import type { TrainPanel } from './train/panel.js';
 import type { InsightPanel } from './insight/panel.js';
 import { createSpiderModel } from '../sim/model.js';
 import { POSE_FLOATS } from '../sim/world.js';
+import { eulerAngles } from '../sim/sensors.js';
 import { serializeGenomeFile } from '../evolve/genome-file.js';
 
 export interface HookParts {
@@ -30,7 +31,8 @@ export interface TestHook {
   ready: boolean;
   parts: HookParts;
   extra: Record<string, unknown>;
-  sim(): { time: number; x: number; z: number; speed: number; active: string; controllers: string[]; fell: boolean } | null;
+  /** Sternum position, heading (yaw, rad; increases turning left) and speed of the latest frame. */
+  sim(): { time: number; x: number; z: number; heading: number; speed: number; active: string; controllers: string[]; fell: boolean } | null;
   sample(): ReturnType<View['stage']['sample']>;
   library(): { id: string; name: string; task: string; source: string }[];
   /** The genome file of an entry, serialised (to compare round trips exactly). */
@@ -58,8 +60,11 @@ export function installTestHook(parts: HookParts): TestHook {
       const f = parts.live.latest;
       // Until a frame of the current run arrives, the numbers would describe the world before a reset.
       if (!f || f.epoch !== parts.live.status.epoch) return null;
+      const p = f.poses;
+      const euler = [0, 0, 0];
+      eulerAngles(p[sternum + 3], p[sternum + 4], p[sternum + 5], p[sternum + 6], euler);
       return {
-        time: f.time, x: f.poses[sternum], z: f.poses[sternum + 2],
+        time: f.time, x: p[sternum], z: p[sternum + 2], heading: euler[2],
         speed: f.speeds.length ? f.speeds[f.speeds.length - 1] : 0,
         active: f.active, controllers: parts.live.status.controllers, fell: f.fell,
       };

@@ -64,7 +64,7 @@ export async function waitSimTime(page: Page, t: number, timeout = 60_000): Prom
   await page.waitForFunction((target) => ((window as any).__arachne.sim()?.time ?? 0) >= target, t, { timeout, polling: 50 });
 }
 
-export async function simState(page: Page): Promise<{ time: number; x: number; z: number; speed: number; active: string; controllers: string[] }> {
+export async function simState(page: Page): Promise<{ time: number; x: number; z: number; heading: number; speed: number; active: string; controllers: string[] }> {
   return page.evaluate(() => (window as any).__arachne.sim());
 }
 
