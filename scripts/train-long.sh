@@ -2,7 +2,7 @@
 # A long training run that survives the session: resumes from DIR/checkpoint.json
 # when one exists, and commits DIR (checkpoint, stats, champion) to git every
 # COMMIT_EVERY seconds so that a later session can resume exactly.
-#   [POPULATION=150] scripts/train-long.sh TASK SEED DIR [WORKERS] [-- EXTRA TRAIN ARGS, e.g. --lead FILE]
+#   [POPULATION=150] [EPISODE_SECONDS=10] scripts/train-long.sh TASK SEED DIR [WORKERS] [-- EXTRA TRAIN ARGS, e.g. --lead FILE]
 set -uo pipefail
 task="$1"; seed="$2"; dir="$3"; workers="${4:-2}"
 shift $(( $# < 4 ? $# : 4 )); [ "${1:-}" = "--" ] && shift
@@ -10,7 +10,7 @@ extra=("$@")
 every="${COMMIT_EVERY:-600}"
 cd "$(dirname "$0")/.."
 mkdir -p "$dir"
-args=(train --task "$task" --seed "$seed" --population "${POPULATION:-150}" --generations 300 --seconds 10 --workers "$workers" --out "$dir" --quiet)
+args=(train --task "$task" --seed "$seed" --population "${POPULATION:-150}" --generations 300 --seconds "${EPISODE_SECONDS:-10}" --workers "$workers" --out "$dir" --quiet)
 if [ -f "$dir/checkpoint.json" ]; then args+=(--resume); else args+=("${extra[@]}"); fi
 node bin/arachne.mjs "${args[@]}" > "$dir/train.log" 2>&1 &
 pid=$!
