@@ -13,9 +13,11 @@ export class ControllerSlots {
   private assigned = new Map<Slot, string>();
   private readonly listeners = new Set<() => void>();
   /**
-   * Run with Arachne's default physics instead of the parameters recorded in the genome files. On by
-   * default: the imported 2016 champions fall within 0.5 s under their recorded parameters (motor
-   * gain 1) in this Bullet build, while at the default gain they walk and stop.
+   * Run in Arachne's training physics (the defaults plus TRAINING_SIM_PARAMS: gain 16, joint velocity
+   * clamp, tipping is a fall) instead of the parameters recorded in the first genome file. On by
+   * default: every controller trained here records exactly that physics, and the imported 2016
+   * champions fall within 0.5 s under their own recorded parameters (motor gain 1) in this Bullet
+   * build anyway; one spider runs all four slots, so it needs one physics.
    */
   defaultPhysics = true;
 

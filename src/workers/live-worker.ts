@@ -15,7 +15,7 @@ import { instantiateAmmo } from '../sim/ammo.js';
 import type { AmmoModule } from '../sim/ammo-types.js';
 import { SpiderWorld } from '../sim/world.js';
 import { restPoseActions } from '../sim/rest-pose.js';
-import { validateSimParams, type SimParams } from '../sim/params.js';
+import { TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../sim/params.js';
 import { JOINT_SLOT } from '../sim/sensors.js';
 import { SpiderDriver, type DriverController } from '../evolve/driver.js';
 import { validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
@@ -111,7 +111,7 @@ class LiveSim {
       const file = validateGenomeFile(c.file);
       const checked = validateSimParams(file.params.sim);
       if (!checked.ok) throw new Error(`${c.name}: ${checked.errors.join('; ')}`);
-      sim ??= defaultPhysics ? {} : checked.params;
+      sim ??= defaultPhysics ? { ...TRAINING_SIM_PARAMS } : checked.params;
       next.set(c.name, { phenome: buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator }), oscillator: file.controller.oscillator });
       tasks.set(c.name, file.task);
     }
@@ -312,7 +312,7 @@ const api = {
    */
   evaluate(raw: GenomeFile, seconds: number, seed: number, defaultPhysics: boolean): EvalResult {
     const file = validateGenomeFile(raw);
-    const simParams = validateSimParams(defaultPhysics ? {} : file.params.sim);
+    const simParams = validateSimParams(defaultPhysics ? { ...TRAINING_SIM_PARAMS } : file.params.sim);
     if (!simParams.ok) throw new Error(simParams.errors.join('; '));
     const ctx = new EvalContext(ammo!);
     try {

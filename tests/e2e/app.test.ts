@@ -33,6 +33,38 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     await page.close();
   });
 
+  it('steers with the shipped turning controllers: A turns left, D turns right', async () => {
+    const { page, errors } = await openApp(h);
+    expect((await simState(page)).controllers).toEqual(expect.arrayContaining(['turn_left', 'turn_right']));
+    const api = 'window.__arachne.parts.live.api';
+    const turned: Record<string, number> = {};
+    for (const [key, slot] of [['a', 'turn_left'], ['d', 'turn_right']] as const) {
+      // As an episode starts: a fresh world through its preparation, the key at the first control tick, 180 ticks.
+      await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(1)); await ${api}.step(61); })()`);
+      await waitSimTime(page, 61 / 60 - 1e-6);
+      const before = await simState(page);
+      await page.keyboard.down(key);
+      await page.waitForFunction((s) => (window as any).__arachne.parts.live.status.active === s, slot);
+      let heading = before.heading;
+      let total = 0;
+      for (let k = 0; k < 6; k++) { // unwrapped in 0.5 s steps (a turn of less than pi each)
+        await page.evaluate(`${api}.step(30)`);
+        await waitSimTime(page, 61 / 60 + (k + 1) / 2 - 1e-6);
+        const now = (await simState(page)).heading;
+        let d = now - heading;
+        if (d > Math.PI) d -= 2 * Math.PI; else if (d < -Math.PI) d += 2 * Math.PI;
+        total += d;
+        heading = now;
+      }
+      await page.keyboard.up(key);
+      turned[slot] = total;
+    }
+    console.log(`steer: A turned ${turned.turn_left.toFixed(2)} rad, D ${turned.turn_right.toFixed(2)} rad in 3 s`);
+    expect(turned.turn_left).toBeGreaterThan(0.3);
+    expect(turned.turn_right).toBeLessThan(-0.3);
+    expect(errors).toEqual([]);
+  });
+
   it('drives a shipped genome: holding W walks forward, S slows it down', async () => {
     const { page, errors } = await openApp(h);
     // Deterministic: paused, a fresh world through its 61 preparation ticks, then W at the first control

@@ -16,7 +16,7 @@ function physicsOf(sim: unknown): SimParams {
 
 describe('training from a given genome (--init)', () => {
   it('starts with the genome itself plus valid mutated copies, and the copy scores as the original', async () => {
-    const stander = parseGenomeFile(readFileSync('public/genomes/arachne-stander-s1.json', 'utf8'));
+    const stander = parseGenomeFile(readFileSync('public/genomes/arachne-stander.json', 'utf8'));
     const config = { ...defaultTrainConfig('stand', { populationSize: 6, seconds: stander.provenance.episodeSeconds ?? 10, seed: 2, sim: physicsOf(stander.params.sim) }), initialGenome: stander.cppn.genome };
     const trainer = Trainer.create(config);
     const requests = trainer.requests();

@@ -15,7 +15,7 @@ const controller = (f: GenomeFile) => ({
 
 describe('the control-strategy experiment', () => {
   it('alternates walk and stand on schedule, records every tick, and is deterministic', async () => {
-    const walk = load('arachne-walker-s1.json');
+    const walk = load('arachne-walker.json');
     const stand = load('original-stander.json');
     const sim = validateSimParams(walk.params.sim);
     if (!sim.ok) throw new Error(sim.errors.join('; '));

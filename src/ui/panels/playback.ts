@@ -2,7 +2,7 @@
  * Playback and view controls (lil-gui): pause, speed (real time up to "max",
  * as fast as the live worker can step), single step, reset, camera mode, and
  * which physics the live world uses (the genome files' recorded parameters or
- * Arachne's defaults).
+ * Arachne's training physics, TRAINING_SIM_PARAMS).
  */
 import GUI from 'lil-gui';
 import type { LiveClient } from '../live-client.js';
@@ -17,7 +17,7 @@ export function playbackFolder(gui: GUI, live: LiveClient, stage: Stage, slots: 
     paused: false,
     speed: '1x (real time)',
     camera: stage.cameraMode,
-    physics: slots.defaultPhysics ? 'Arachne defaults' : 'from genome file',
+    physics: slots.defaultPhysics ? 'Arachne training physics' : 'from genome file',
     seed: 1,
     step: () => void live.api.step(1),
     reset: async () => { await live.refresh(live.api.reset(state.seed)); onReset(); },
@@ -31,8 +31,8 @@ export function playbackFolder(gui: GUI, live: LiveClient, stage: Stage, slots: 
   f.add(state, 'reset').name('reset spider');
   f.add(state, 'camera', ['follow', 'orbit']).name('camera').onChange((m: 'follow' | 'orbit') => { stage.cameraMode = m; stage.recentre(); });
   f.add(state, 'recentre').name('recentre camera');
-  f.add(state, 'physics', ['from genome file', 'Arachne defaults']).name('physics').onChange(async (v: string) => {
-    slots.defaultPhysics = v === 'Arachne defaults';
+  f.add(state, 'physics', ['from genome file', 'Arachne training physics']).name('physics').onChange(async (v: string) => {
+    slots.defaultPhysics = v === 'Arachne training physics';
     try { await slots.reload(); onReset(); } catch (err) { toast(errorText(err), 'error'); }
   });
   return f;
