@@ -4,6 +4,7 @@
  * - docs/img/fitness-<run>.svg from training/<run>/stats.csv (best and mean per generation),
  *   docs/img/species-<run>.svg (species per generation);
  * - docs/img/switch-<name>.svg from docs/data/switch-<name>.csv (`arachne switch --trace`),
+ * - docs/img/height.svg from docs/data/height-<name>.csv (`arachne replay --trace`),
  *   the sternum speed with a marker at every switch (the paper's Fig. 11).
  */
 import { readdirSync, readFileSync, writeFileSync, existsSync, mkdirSync } from 'node:fs';
@@ -49,6 +50,18 @@ if (existsSync('docs/data')) {
       markers, hlines: [{ y: 0.1, label: '0.1' }, { y: 0.5, label: '0.5' }, { y: 1, label: '1' }, { y: 1.5, label: '1.5' }],
     }));
     written.push(`${name}.svg`);
+  }
+}
+if (existsSync('docs/data')) {
+  // Sternum height traces (`arachne replay FILE --trace docs/data/height-NAME.csv`), several per figure.
+  const traces = readdirSync('docs/data').filter((n) => n.startsWith('height-') && n.endsWith('.csv')).sort();
+  if (traces.length) {
+    const colors = ['#c0392b', '#2c7fb8', '#27ae60', '#8e44ad'];
+    writeFileSync('docs/img/height.svg', lineChart(traces.map((f, i) => {
+      const rows = csv(join('docs/data', f));
+      return { name: f.slice(7, -4), color: colors[i % colors.length], points: rows.map((r) => [Number(r.t), Number(r.y)] as [number, number]) };
+    }), { title: 'Sternum height while walking (replay --trace)', xLabel: 'time (s)', yLabel: 'height (units)', hlines: [{ y: 0.8, label: 'rest 0.8' }] }));
+    written.push('height.svg');
   }
 }
 console.log(`wrote ${written.length} figures: ${written.join(', ')}`);

@@ -10,15 +10,18 @@
  * extra flag. `--lead FILE` puts another lead controller in front (any genome file);
  * `--lead-seconds S` changes the lead-in (default: the recorded one, else drawn from the seed in
  * 2-5 s); `--no-lead` runs the candidate alone from the prepared pose.
+ *
+ * `--trace FILE.csv` writes the sternum at every control tick of the candidate: t (s), x, y
+ * (height), z (forward), upright (world y of its up axis) and fell (0/1).
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
-import { SpiderWorld } from '../sim/world.js';
+import { POSE_FLOATS, SpiderWorld } from '../sim/world.js';
 import { EpisodeRunner } from '../evolve/episode.js';
 import { buildPhenome } from '../evolve/controller.js';
 import { isTaskName } from '../evolve/tasks.js';
 import { validateSimParams } from '../sim/params.js';
-import { readGenomeFile } from './genome-io.js';
+import { readGenomeFile, writeFileAtomic } from './genome-io.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS, drawLeadSeconds } from '../evolve/lead.js';
 import type { LeadIn } from '../evolve/episode.js';
 
@@ -36,6 +39,7 @@ export async function run(argv: string[]): Promise<number> {
       'lead-seconds': { type: 'string' },
       'no-lead': { type: 'boolean', default: false },
       json: { type: 'boolean', default: false },
+      trace: { type: 'string' },
     },
   });
   const path = positionals[0];
@@ -70,7 +74,15 @@ export async function run(argv: string[]): Promise<number> {
     const phenome = buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator });
     const lead: LeadIn | undefined = leadSpec ? { phenome: buildPhenome(leadSpec), oscillator: leadSpec.oscillator, seconds: leadSeconds } : undefined;
     const t0 = performance.now();
-    const r = new EpisodeRunner().run(world, phenome, { task, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}) });
+    const rows: string[] = ['t,x,y,z,upright,fell'];
+    const s = world.model.sternum * POSE_FLOATS;
+    const onTick = values.trace === undefined ? undefined : (w: SpiderWorld): void => {
+      const p = w.poses;
+      const up = 2 * (p[s + 4] * p[s + 5] - p[s + 6] * p[s + 3]);
+      rows.push(`${(rows.length / w.params.controlHz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
+    };
+    const r = new EpisodeRunner().run(world, phenome, { task, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
+    if (values.trace !== undefined) writeFileAtomic(values.trace, rows.join('\n') + '\n');
     const elapsed = (performance.now() - t0) / 1000;
     const out = {
       task,

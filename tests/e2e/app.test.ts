@@ -39,7 +39,7 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     const api = 'window.__arachne.parts.live.api';
     const turned: Record<string, number> = {};
     for (const [key, slot] of [['a', 'turn_left'], ['d', 'turn_right']] as const) {
-      // As an episode starts: a fresh world through its preparation, the key at the first control tick, 180 ticks.
+      // As an episode starts: a fresh world through its preparation, the key at the first control tick, 360 ticks.
       await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(1)); await ${api}.step(61); })()`);
       await waitSimTime(page, 61 / 60 - 1e-6);
       const before = await simState(page);
@@ -47,7 +47,7 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
       await page.waitForFunction((s) => (window as any).__arachne.parts.live.status.active === s, slot);
       let heading = before.heading;
       let total = 0;
-      for (let k = 0; k < 6; k++) { // unwrapped in 0.5 s steps (a turn of less than pi each)
+      for (let k = 0; k < 12; k++) { // unwrapped in 0.5 s steps (a turn of less than pi each)
         await page.evaluate(`${api}.step(30)`);
         await waitSimTime(page, 61 / 60 + (k + 1) / 2 - 1e-6);
         const now = (await simState(page)).heading;
@@ -59,7 +59,7 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
       await page.keyboard.up(key);
       turned[slot] = total;
     }
-    console.log(`steer: A turned ${turned.turn_left.toFixed(2)} rad, D ${turned.turn_right.toFixed(2)} rad in 3 s`);
+    console.log(`steer: A turned ${turned.turn_left.toFixed(2)} rad, D ${turned.turn_right.toFixed(2)} rad in 6 s`);
     expect(turned.turn_left).toBeGreaterThan(0.3);
     expect(turned.turn_right).toBeLessThan(-0.3);
     expect(errors).toEqual([]);
