@@ -8,6 +8,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { run as trainRun, simOverridesArg } from '../../src/cli/train.js';
+import { run as replayRun } from '../../src/cli/replay.js';
 import { TRAINING_SIM_PARAMS } from '../../src/sim/params.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'arachne-sim-'));
@@ -33,6 +34,16 @@ describe('arachne train --sim', () => {
     expect(await silently(() => trainRun([...base, '--out', plain]))).toBe(0);
     const a = JSON.parse(readFileSync(join(plain, 'champion.json'), 'utf8'));
     expect(a.params.sim).toMatchObject(TRAINING_SIM_PARAMS);
+    // replay --trace: one row per control tick of the candidate, the sternum starting near its rest height.
+    const trace = join(plain, 'trace.csv');
+    expect(await silently(() => replayRun([join(plain, 'champion.json'), '--seconds', '0.5', '--trace', trace]))).toBe(0);
+    const rows = readFileSync(trace, 'utf8').trim().split('\n');
+    expect(rows[0]).toBe('t,x,y,z,upright,fell');
+    const fell = rows.slice(1).some((r) => r.endsWith(',1'));
+    if (!fell) expect(rows).toHaveLength(1 + 30);
+    const [, , y, , up] = rows[1].split(',').map(Number);
+    expect(y).toBeGreaterThan(0.6);
+    expect(up).toBeGreaterThan(0.9);
     const old = join(dir, 'old');
     expect(await silently(() => trainRun([...base, '--out', old, '--sim', 'maxMotorVelocity=0,fallUpright=-1']))).toBe(0);
     const b = JSON.parse(readFileSync(join(old, 'champion.json'), 'utf8'));
