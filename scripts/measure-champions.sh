@@ -13,14 +13,16 @@ run() { local name="$1"; shift; a "$@" --json | tag "$name" "npx arachne $*" >> 
 run walker-10s replay $g/arachne-walker.json --seconds 10
 run walker-60s replay $g/arachne-walker.json --seconds 60
 run stander-60s replay $g/arachne-stander.json --seconds 60
-[ -f $g/arachne-stander-robust.json ] && run robust-stander-60s replay $g/arachne-stander-robust.json --seconds 60 --no-lead
+run robust-walker-10s replay $g/arachne-walker-robust.json
+run robust-walker-60s replay $g/arachne-walker-robust.json --seconds 60 --no-lead
 run turn-left-10s replay $g/arachne-turn-left.json --seconds 10
 run turn-right-10s replay $g/arachne-turn-right.json --seconds 10
 run session1-walker-10s replay docs/data/session1-walker.json --seconds 10 --trace docs/data/height-session1-leaper.csv
 a replay $g/arachne-walker.json --seconds 10 --trace docs/data/height-arachne-walker.csv > /dev/null
+a replay $g/arachne-walker-robust.json --seconds 10 --no-lead --trace docs/data/height-arachne-walker-robust.csv > /dev/null
 run original-walker-10s replay $g/original-walker.json --seconds 10
 run original-stander-60s replay $g/original-stander.json --seconds 60
 run switch-independent switch --stand $g/arachne-stander.json --walk $g/arachne-walker.json --interval 5 --duration 65 --trace docs/data/switch-independent.csv
-[ -f $g/arachne-stander-robust.json ] && run switch-robust switch --stand $g/arachne-stander-robust.json --walk $g/arachne-walker.json --interval 5 --duration 65 --trace docs/data/switch-robust.csv
+run switch-robust switch --stand $g/arachne-stander.json --walk $g/arachne-walker-robust.json --interval 5 --duration 65 --trace docs/data/switch-robust.csv
 run switch-original switch --stand $g/original-stander.json --walk $g/original-walker.json --interval 5 --duration 60 --trace docs/data/switch-original.csv
 echo "wrote $out ($(wc -l < "$out") measurements)"

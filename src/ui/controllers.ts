@@ -9,6 +9,13 @@ import type { LiveClient } from './live-client.js';
 export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
 export type Slot = (typeof SLOTS)[number];
 
+/** The slot a task's controller can drive: the tandem tasks train a stander (walker) for the stand (walk) slot. */
+export function slotForTask(task: string): Slot | null {
+  if (task === 'stand_after_walk') return 'stand';
+  if (task === 'walk_after_stand') return 'walk';
+  return (SLOTS as readonly string[]).includes(task) ? (task as Slot) : null;
+}
+
 export class ControllerSlots {
   private assigned = new Map<Slot, string>();
   private readonly listeners = new Set<() => void>();

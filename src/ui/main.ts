@@ -11,7 +11,7 @@ import { Dock } from './dock.js';
 import { GenomeLibrary } from './library/store.js';
 import { LibraryPanel } from './library/panel.js';
 import { decodeShare, sharePayload } from './library/share.js';
-import { ControllerSlots, type Slot, SLOTS } from './controllers.js';
+import { ControllerSlots, type Slot, SLOTS, slotForTask } from './controllers.js';
 import { DrivePanel } from './drive/panel.js';
 import { bindDriveKeys } from './drive/keys.js';
 import { playbackFolder } from './panels/playback.js';
@@ -49,10 +49,10 @@ async function main(): Promise<void> {
   const use = (name: string): void => void live!.refresh(live!.api.use(name)).then((s) => drive.renderAuto(s.auto));
   bindDriveKeys(() => slots.loaded, use);
 
-  // Default controllers: the shipped genome of each task, unless a share link brings one.
+  // Default controllers: the first shipped genome (index order) for each slot, unless a share link brings one.
   const defaults: Partial<Record<Slot, string>> = {};
   for (const slot of SLOTS) {
-    const e = library.entries.find((x) => x.source === 'shipped' && x.task === slot);
+    const e = library.entries.find((x) => x.source === 'shipped' && slotForTask(x.task) === slot);
     if (e) defaults[slot] = e.id;
   }
   const shared = openShareLink(library);

@@ -126,7 +126,7 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     await page.waitForFunction(() => (window as any).__arachne.parts.insight.drawnLinks > 0, null, { timeout: 30_000 });
     const links = await page.evaluate(() => (window as any).__arachne.parts.insight.drawnLinks);
     expect(links).toBeGreaterThan(100);
-    expect(await page.locator('#fitness-terms').textContent()).toMatch(/fitness \(walk\)/);
+    expect(await page.locator('#fitness-terms').textContent()).toMatch(/fitness \(walk(_after_stand)?\)/);
     // The imported genome records no terms; evaluating it (in the live worker) breaks them out.
     await page.click('button[data-action=evaluate]');
     await page.waitForFunction(() => /lifespan/.test(document.getElementById('fitness-terms')?.textContent ?? ''), null, { timeout: 30_000 });
