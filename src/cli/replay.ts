@@ -16,7 +16,7 @@
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
-import { POSE_FLOATS, SpiderWorld } from '../sim/world.js';
+import { POSE_FLOATS, SpiderWorld, upAxisY } from '../sim/world.js';
 import { EpisodeRunner } from '../evolve/episode.js';
 import { buildPhenome } from '../evolve/controller.js';
 import { isTaskName } from '../evolve/tasks.js';
@@ -78,7 +78,7 @@ export async function run(argv: string[]): Promise<number> {
     const s = world.model.sternum * POSE_FLOATS;
     const onTick = values.trace === undefined ? undefined : (w: SpiderWorld): void => {
       const p = w.poses;
-      const up = 2 * (p[s + 4] * p[s + 5] - p[s + 6] * p[s + 3]);
+      const up = upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]);
       rows.push(`${(rows.length / w.params.controlHz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
     };
     const r = new EpisodeRunner().run(world, phenome, { task, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });

@@ -108,7 +108,7 @@ export async function run(argv: string[]): Promise<number> {
     const simCheck = validateSimParams(config.sim);
     if (!simCheck.ok) throw new Error(`--sim: ${simCheck.errors.join('; ')}`);
     if (leadFile) {
-      const own = validateSimParams(config.sim);
+      const own = simCheck;
       const theirs = validateSimParams(leadFile.params.sim);
       if (own.ok && theirs.ok && JSON.stringify(own.params) !== JSON.stringify(theirs.params)) {
         log(`warning: ${values.lead} records different sim params; the lead runs in this run's physics`);

@@ -14,7 +14,7 @@
  * while still up); the terms record `leadFell` 1 and the `leadSeconds` used.
  */
 import { eulerAngles, type Oscillator } from '../sim/sensors.js';
-import { POSE_FLOATS, type SpiderWorld } from '../sim/world.js';
+import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
 import { createTracker, type TaskName, type TickView } from './tasks.js';
 import { makeFitness, type Fitness } from './fitness.js';
 import { ControlLoop, type Phenome } from './control-loop.js';
@@ -140,7 +140,6 @@ export class EpisodeRunner {
     const qx = p[s + 3], qy = p[s + 4], qz = p[s + 5], qw = p[s + 6];
     eulerAngles(qx, qy, qz, qw, this.euler);
     v.heading = this.euler[2];
-    // World y of the sternum's local z axis (the model's "up"): R[1][2] = 2(yz - wx).
-    v.upright = 2 * (qy * qz - qw * qx);
+    v.upright = upAxisY(qx, qy, qz, qw);
   }
 }

@@ -234,7 +234,7 @@ class TurnTracker implements TaskTracker {
   }
 }
 
-/** Whether the sternum rose above LEAP_FACTOR x its first height in the current window. */
+/** Watches for a leap: the sternum above LEAP_FACTOR x its first height during the open credit window (1 s). */
 class LeapWatch {
   private y0 = NaN;
   private high = false;

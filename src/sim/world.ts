@@ -20,6 +20,14 @@ const STATIC_FILTER = 2;
 /** Floats per body in a frame: position x,y,z then quaternion x,y,z,w. */
 export const POSE_FLOATS = 7;
 
+/**
+ * World y of a body's local z axis, the arachnoid's "up" (1 = level, < 0 = past 90 degrees):
+ * R[1][2] = 2(yz - wx) of the quaternion (x, y, z, w).
+ */
+export function upAxisY(x: number, y: number, z: number, w: number): number {
+  return 2 * (y * z - w * x);
+}
+
 export interface ResetOptions {
   /** Start the spider upside down (rotated 180 deg about the forward axis): for fall-detection checks. */
   upsideDown?: boolean;
@@ -195,9 +203,7 @@ export class SpiderWorld {
       if (contacts[b] !== 0) { touching = true; break; }
     }
     this.vitalContact = touching;
-    // World y of the sternum's local z axis (the model's up): R[1][2] = 2(yz - wx).
-    const qx = pose[s + 3], qy = pose[s + 4], qz = pose[s + 5], qw = pose[s + 6];
-    const tipped = 2 * (qy * qz - qw * qx) < this.params.fallUpright;
+    const tipped = upAxisY(pose[s + 3], pose[s + 4], pose[s + 5], pose[s + 6]) < this.params.fallUpright;
     if ((touching || tipped) && !this.fell) {
       this.fell = true;
       this.fellAtTick = this.controlTicks;

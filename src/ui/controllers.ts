@@ -5,15 +5,14 @@
  */
 import type { GenomeLibrary } from './library/store.js';
 import type { LiveClient } from './live-client.js';
+import { baseTask, isTaskName, type BaseTask } from '../evolve/tasks.js';
 
-export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
-export type Slot = (typeof SLOTS)[number];
+export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const satisfies readonly BaseTask[];
+export type Slot = BaseTask;
 
 /** The slot a task's controller can drive: the tandem tasks train a stander (walker) for the stand (walk) slot. */
 export function slotForTask(task: string): Slot | null {
-  if (task === 'stand_after_walk') return 'stand';
-  if (task === 'walk_after_stand') return 'walk';
-  return (SLOTS as readonly string[]).includes(task) ? (task as Slot) : null;
+  return isTaskName(task) ? baseTask(task) : null;
 }
 
 export class ControllerSlots {
