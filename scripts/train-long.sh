@@ -12,7 +12,7 @@ cd "$(dirname "$0")/.."
 mkdir -p "$dir"
 args=(train --task "$task" --seed "$seed" --population "${POPULATION:-150}" --generations 300 --seconds "${EPISODE_SECONDS:-10}" --workers "$workers" --out "$dir" --quiet)
 if [ -f "$dir/checkpoint.json" ]; then args+=(--resume); else args+=("${extra[@]}"); fi
-node bin/arachne.mjs "${args[@]}" > "$dir/train.log" 2>&1 &
+node bin/arachne.mjs "${args[@]}" >> "$dir/train.log" 2>&1 &
 pid=$!
 commit() {
   [ -f "$dir/checkpoint.json" ] || return 0

@@ -42,8 +42,14 @@ describe.runIf(RUN_E2E)('training in Chromium', () => {
     const { page, errors } = await openApp(h);
     // Not awaited in the page: start() resolves only when the run ends.
     await page.evaluate((s) => { void (window as any).__arachne.parts.train.start({ ...s, generations: 2 }); }, TINY);
-    await page.waitForFunction(() => (window as any).__arachne.training().generations >= 1, null, { timeout: 120_000, polling: 100 });
-    const first = await page.evaluate(() => (window as any).__arachne.training().best[0]);
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'running', null, { timeout: 60_000, polling: 50 });
+    // Pause during generation 0: the run stops after it, with the checkpoint
+    // saved at generation 1 of 2. (Reloading while generation 1 ran raced its
+    // end: a fast machine finished the run and saved "2 of 2", so no resume.)
+    await page.evaluate(() => (window as any).__arachne.parts.train.session.pause());
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'paused', null, { timeout: 120_000, polling: 100 });
+    const first = await page.evaluate(() => (window as any).__arachne.training());
+    expect(first.generations).toBe(1);
     await page.reload();
     await page.waitForFunction(() => (window as any).__arachne?.ready, null, { timeout: 60_000 });
     await page.click('button[data-tab=train]');
@@ -54,7 +60,7 @@ describe.runIf(RUN_E2E)('training in Chromium', () => {
     await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
     const t = await page.evaluate(() => (window as any).__arachne.training());
     expect(t.best.length).toBe(2);
-    expect(t.best[0]).toBe(first); // the record of generation 0 came back from the checkpoint unchanged
+    expect(t.best[0]).toBe(first.best[0]); // the record of generation 0 came back from the checkpoint unchanged
     expect(t.charted).toBe(2);
     expect(errors).toEqual([]);
     await page.close();
