@@ -13,13 +13,17 @@
  *
  * `--trace FILE.csv` writes the sternum at every control tick of the candidate: t (s), x, y
  * (height), z (forward), upright (world y of its up axis) and fell (0/1).
+ *
+ * `--rules N|current` scores with another task-rules version (tasks.ts) than the one the file
+ * records (`fitness.rules`): e.g. a session-1 file under today's leap rule.
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { POSE_FLOATS, SpiderWorld, upAxisY } from '../sim/world.js';
 import { EpisodeRunner } from '../evolve/episode.js';
 import { buildPhenome } from '../evolve/controller.js';
-import { isTaskName } from '../evolve/tasks.js';
+import { TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evolve/tasks.js';
+import { fileTaskRules } from '../evolve/genome-file.js';
 import { validateSimParams } from '../sim/params.js';
 import { readGenomeFile, writeFileAtomic } from './genome-io.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS, drawLeadSeconds } from '../evolve/lead.js';
@@ -40,6 +44,7 @@ export async function run(argv: string[]): Promise<number> {
       'no-lead': { type: 'boolean', default: false },
       json: { type: 'boolean', default: false },
       trace: { type: 'string' },
+      rules: { type: 'string' },
     },
   });
   const path = positionals[0];
@@ -55,6 +60,8 @@ export async function run(argv: string[]): Promise<number> {
   const seconds = values.seconds !== undefined ? Number(values.seconds) : file.provenance.episodeSeconds ?? 10;
   if (!(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
   const seed = values.seed !== undefined ? Number(values.seed) : file.provenance.evalSeed ?? 0;
+  const rules = values.rules === undefined ? fileTaskRules(file) : values.rules === 'current' ? TASK_RULES : Number(values.rules);
+  if (!isTaskRules(rules)) throw new Error(`--rules must be current or one of ${TASK_RULES_VERSIONS.join(', ')}`);
   if (values['no-lead'] && (values.lead !== undefined || values['lead-seconds'] !== undefined)) throw new Error('--no-lead contradicts --lead / --lead-seconds');
   const leadFile = values.lead !== undefined ? readGenomeFile(values.lead) : undefined;
   const leadSpec = values['no-lead'] ? undefined
@@ -81,13 +88,14 @@ export async function run(argv: string[]): Promise<number> {
       const up = upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]);
       rows.push(`${(rows.length / w.params.controlHz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
     };
-    const r = new EpisodeRunner().run(world, phenome, { task, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
+    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
     if (values.trace !== undefined) writeFileAtomic(values.trace, rows.join('\n') + '\n');
     const elapsed = (performance.now() - t0) / 1000;
     const out = {
       task,
       fitness: r.fitness.value,
       recorded_fitness: file.fitness.value,
+      rules,
       terms: r.fitness.terms,
       distance: r.distance,
       fell: r.fell,

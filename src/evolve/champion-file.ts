@@ -5,7 +5,7 @@
  */
 import { createGenomeFile, type GenomeFile } from './genome-file.js';
 import type { Champion, TrainConfig } from './trainer.js';
-import { baseTask } from './tasks.js';
+import { TASK_RULES, baseTask } from './tasks.js';
 import { drawLeadSeconds } from './lead.js';
 import { WASM_BUILD_ID } from '../sim/wasm-build-id.js';
 import { ARACHNE_VERSION } from '../core/version.js';
@@ -19,7 +19,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
     substrate: config.substrate,
     controller: { feedbackSlots: stand ? [] : [4, 5, 6], oscillator: stand ? 'constant' : 'sincos' },
     params: { sim: { ...config.sim } as Record<string, number | string>, neat: config.neat as unknown as Record<string, number> },
-    fitness: { value: champion.fitness, terms: champion.terms },
+    fitness: { value: champion.fitness, rules: TASK_RULES, terms: champion.terms },
     provenance: {
       seed: config.seed,
       generation: champion.generation,

@@ -15,7 +15,7 @@
  */
 import { eulerAngles, type Oscillator } from '../sim/sensors.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
-import { createTracker, type TaskName, type TickView } from './tasks.js';
+import { createTracker, type TaskName, type TaskRules, type TickView } from './tasks.js';
 import { makeFitness, type Fitness } from './fitness.js';
 import { ControlLoop, type Phenome } from './control-loop.js';
 
@@ -38,6 +38,8 @@ export interface LeadIn {
 
 export interface EpisodeOptions {
   task: TaskName;
+  /** Task rules version (tasks.ts); default the current one. */
+  rules?: TaskRules;
   seconds: number;
   seed: number;
   io: ControllerIO;
@@ -77,7 +79,7 @@ export class EpisodeRunner {
       leadTicks = Math.max(0, leadFallTick - Math.round(LEAD_FALL_MARGIN * hz));
       this.start(world, opts, leadTicks);
     }
-    const tracker = createTracker(opts.task, hz);
+    const tracker = createTracker(opts.task, hz, opts.rules);
     const total = Math.round(opts.seconds * hz);
     const s = world.model.sternum * POSE_FLOATS;
     const view: TickView = { x: 0, y: 0, z: 0, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 };

@@ -16,7 +16,7 @@ import type { SubstrateSettings } from './substrate.js';
 import { EpisodeRunner } from './episode.js';
 import type { Phenome } from './control-loop.js';
 import { buildPhenome } from './controller.js';
-import type { TaskName } from './tasks.js';
+import type { TaskName, TaskRules } from './tasks.js';
 import type { LeadRequest } from './lead.js';
 
 export interface EvalRequest {
@@ -26,6 +26,8 @@ export interface EvalRequest {
   substrate: SubstrateSettings;
   oscillator: Oscillator;
   task: TaskName;
+  /** Task rules version; absent: the current one (training always uses it). */
+  rules?: TaskRules;
   sim: Partial<SimParams>;
   /** Control-phase length (s), after the preparation. */
   seconds: number;
@@ -62,7 +64,7 @@ export class EvalContext {
       const world = this.worldFor(req.sim);
       const phenome = buildPhenome(req);
       const lead = req.lead ? { phenome: this.leadPhenome(req.lead), oscillator: req.lead.oscillator, seconds: req.lead.seconds } : undefined;
-      const r = this.runner.run(world, phenome, { task: req.task, seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
+      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
       return {
         index: req.index,
         fitness: r.nan ? 0 : r.fitness.value,

@@ -10,7 +10,8 @@
  *   substrate   decoder settings (max weight, activations, link flags, passes per tick)
  *   controller  { feedbackSlots: input slots fed the previous output (walk [4,5,6]), oscillator }
  *   params      { sim, neat }: the parameter trees used (validated strictly by their own modules)
- *   fitness     { value (finite, >= 0, maximised), terms (named numbers, for display) }
+ *   fitness     { value (finite, >= 0, maximised), rules (optional: the task-rules version that
+ *               measured it, tasks.ts; absent means 2), terms (named numbers, for display) }
  *   provenance  { seed, generation, arachneVersion, wasmBuild, createdAt, source, ... }
  *   lead        optional: the controller that drove first in the evaluation that measured
  *               `fitness` (genome, substrate, controller, its provenance, the lead-in seconds
@@ -26,9 +27,15 @@ import {
 } from './genome-schema.js';
 import { cppnToNetworkJson, innovationDataOf, networkToCppn } from './neataptic-cppn.js';
 import { genomeProblems } from './neat/genome-ops.js';
+import { TASK_RULES_WHEN_ABSENT, type TaskRules } from './tasks.js';
 
 export type GenomeFile = v.InferOutput<typeof GenomeFileSchema>;
 export type GenomeTask = GenomeFile['task'];
+
+/** The task rules that measured a file's fitness: a replay scores with them to reproduce it. */
+export function fileTaskRules(file: GenomeFile): TaskRules {
+  return file.fitness.rules ?? TASK_RULES_WHEN_ABSENT;
+}
 
 export class GenomeFileError extends Error {
   /** Dot path of the offending field ("" for the whole file), e.g. "cppn.genome.connections.3.weight". */

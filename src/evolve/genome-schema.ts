@@ -9,7 +9,7 @@
 import * as v from 'valibot';
 import { ACTIVATION_NAMES } from './activations.js';
 import { SQUASH_NAMES } from './neataptic-cppn.js';
-import { TASKS } from './tasks.js';
+import { TASKS, TASK_RULES_VERSIONS } from './tasks.js';
 
 export const GENOME_FORMAT = 'arachne-genome';
 export const GENOME_VERSION = 1;
@@ -156,6 +156,8 @@ export const GenomeFileSchema = v.strictObject({
   params: v.strictObject({ sim: ParamRecord, neat: ParamRecord }),
   fitness: v.strictObject({
     value: v.pipe(v.number(), v.finite(), v.minValue(0)),
+    /** Version of the task rules that measured `value` (src/evolve/tasks.ts); absent: 2. */
+    rules: v.optional(v.picklist(TASK_RULES_VERSIONS, `unknown task rules version (known: ${TASK_RULES_VERSIONS.join(', ')})`)),
     terms: v.pipe(v.record(key, finite), v.maxEntries(L.recordEntries)),
   }),
   provenance: ProvenanceSchema,

@@ -31,6 +31,11 @@
  * own ticks only: no response counts before a whole window (1/6 s) is seen.
  * Starting to walk counts forward speed only (+z), so lunging backward or
  * sideways earns no response credit; stopping counts any horizontal motion.
+ *
+ * Rules versions. A genome file records the version of these rules that
+ * measured its fitness (`fitness.rules`), so a replay scores it the same way:
+ *   1  session 1: no leap rule (those files name it, e.g. docs/data/session1-walker.json);
+ *   2  leap windows earn nothing (walk and turn). Files without the field are version 2.
  */
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
@@ -61,6 +66,18 @@ export const WALK_WINDOW_CAP = 2;
 export const SURVIVAL_CREDIT = 0.1;
 /** A window whose sternum height exceeded this times the starting height is a leap, not a step: no credit. */
 export const LEAP_FACTOR = 2;
+/** The rules every new evaluation uses (see the header). */
+export const TASK_RULES = 2;
+/** Rules versions a file or request may name. */
+export const TASK_RULES_VERSIONS = [1, 2] as const;
+export type TaskRules = (typeof TASK_RULES_VERSIONS)[number];
+/** The rules of a genome file that records none: the field came with version 2. */
+export const TASK_RULES_WHEN_ABSENT: TaskRules = 2;
+
+export function isTaskRules(n: unknown): n is TaskRules {
+  return typeof n === 'number' && (TASK_RULES_VERSIONS as readonly number[]).includes(n);
+}
+
 /** Radians of heading credit a 1 s window can earn at most. */
 export const TURN_WINDOW_CAP = 1.5;
 /** Credit per response threshold reached at once (half of it at the paper's time). */
@@ -84,14 +101,16 @@ export interface TaskTracker {
   finish(alive: number, seconds: number): Fitness;
 }
 
-export function createTracker(task: TaskName, hz: number): TaskTracker {
+export function createTracker(task: TaskName, hz: number, rules: TaskRules = TASK_RULES): TaskTracker {
+  if (!isTaskRules(rules)) throw new RangeError(`unknown task rules version ${String(rules)} (known: ${TASK_RULES_VERSIONS.join(', ')})`);
+  const leapRule = rules >= 2;
   switch (task) {
-    case 'walk': return new WalkTracker(hz);
+    case 'walk': return new WalkTracker(hz, leapRule);
     case 'stand': return new StandTracker(hz);
-    case 'turn_left': return new TurnTracker(hz, +1);
-    case 'turn_right': return new TurnTracker(hz, -1);
+    case 'turn_left': return new TurnTracker(hz, +1, leapRule);
+    case 'turn_right': return new TurnTracker(hz, -1, leapRule);
     case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand');
-    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz), hz, 'stand->walk');
+    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule), hz, 'stand->walk');
   }
 }
 
@@ -146,8 +165,8 @@ class WalkTracker implements TaskTracker {
   private credit = 0;
   private lastZ = 0; private lastX = 0;
   private maxLateral = 0;
-  private readonly leap = new LeapWatch();
-  constructor(private readonly hz: number) {}
+  private readonly leap: LeapWatch;
+  constructor(private readonly hz: number, leapRule: boolean) { this.leap = new LeapWatch(leapRule); }
   tick(v: TickView): void {
     if (this.ticks === 0) { this.x0 = v.x; this.z0 = v.z; this.windowStart = v.z; }
     this.leap.tick(v.y);
@@ -205,8 +224,8 @@ class TurnTracker implements TaskTracker {
   private windowStart = 0;
   private credit = 0;
   private uprightSum = 0;
-  private readonly leap = new LeapWatch();
-  constructor(private readonly hz: number, private readonly direction: 1 | -1) {}
+  private readonly leap: LeapWatch;
+  constructor(private readonly hz: number, private readonly direction: 1 | -1, leapRule: boolean) { this.leap = new LeapWatch(leapRule); }
   tick(v: TickView): void {
     this.leap.tick(v.y);
     if (this.ticks > 0) {
@@ -234,11 +253,15 @@ class TurnTracker implements TaskTracker {
   }
 }
 
-/** Watches for a leap: the sternum above LEAP_FACTOR x its first height during the open credit window (1 s). */
+/**
+ * Watches for a leap: the sternum above LEAP_FACTOR x its first height during the open credit
+ * window (1 s). Disabled (rules 1), it still counts leaps but never withholds credit.
+ */
 class LeapWatch {
   private y0 = NaN;
   private high = false;
   leaps = 0;
+  constructor(private readonly enforced: boolean) {}
   tick(y: number): void {
     if (Number.isNaN(this.y0)) this.y0 = y;
     if (y > LEAP_FACTOR * this.y0) this.high = true;
@@ -248,6 +271,6 @@ class LeapWatch {
     const leapt = this.high;
     this.high = false;
     if (leapt) this.leaps++;
-    return leapt;
+    return leapt && this.enforced;
   }
 }

@@ -18,11 +18,11 @@ import { restPoseActions } from '../sim/rest-pose.js';
 import { TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../sim/params.js';
 import { JOINT_SLOT } from '../sim/sensors.js';
 import { SpiderDriver, type DriverController } from '../evolve/driver.js';
-import { validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
+import { fileTaskRules, validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
 import { buildPhenome } from '../evolve/controller.js';
 import { decode } from '../evolve/decoder.js';
 import { EvalContext, type EvalResult } from '../evolve/evaluate.js';
-import type { TaskName } from '../evolve/tasks.js';
+import { TASK_RULES, type TaskName } from '../evolve/tasks.js';
 import type { Phenome } from '../evolve/episode.js';
 
 export interface LiveFrame {
@@ -319,6 +319,8 @@ const api = {
       return ctx.evaluate({
         index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
         task: file.task as TaskName, sim: simParams.params, seconds, seed,
+        // The file's own physics scores under its own rules (reproducing its record); training physics under today's.
+        rules: defaultPhysics ? TASK_RULES : fileTaskRules(file),
       });
     } finally {
       ctx.dispose();

@@ -10,7 +10,7 @@
  *                   { v: 1, type: 'error', job, message }   (job -1: the worker itself failed)
  */
 import * as v from 'valibot';
-import { TASKS } from '../evolve/tasks.js';
+import { TASKS, TASK_RULES_VERSIONS } from '../evolve/tasks.js';
 import type { EvalRequest, EvalResult } from '../evolve/evaluate.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import type { CppnGenome } from '../evolve/genome-types.js';
@@ -37,6 +37,7 @@ const RequestSchema = v.object({
   substrate: SubstrateShape,
   oscillator: OscillatorShape,
   task: v.picklist(TASKS),
+  rules: v.optional(v.picklist(TASK_RULES_VERSIONS)),
   sim: v.record(v.string(), v.union([finite, v.string()])),
   seconds: v.pipe(v.number(), v.minValue(0), v.maxValue(3600)),
   seed: v.pipe(v.number(), v.integer()),

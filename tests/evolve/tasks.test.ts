@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, LEAP_FACTOR, type TickView } from '../../src/evolve/tasks.js';
+import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, LEAP_FACTOR, type TaskRules, type TickView } from '../../src/evolve/tasks.js';
 import { switchResponses, meanResponseTimes } from '../../src/evolve/response.js';
 
 const view = (z: number, x = 0): TickView => ({ x, y: 0.8, z, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 });
@@ -21,8 +21,8 @@ describe('walk fitness', () => {
 
   it('gives a window with a leap no credit (walking and turning)', () => {
     const hz = 60;
-    const run = (task: 'walk' | 'turn_left', leapAt: number | null) => {
-      const t = createTracker(task, hz);
+    const run = (task: 'walk' | 'turn_left' | 'walk_after_stand', leapAt: number | null, rules?: TaskRules) => {
+      const t = createTracker(task, hz, rules);
       for (let k = 0; k < 3 * hz; k++) {
         const y = k === leapAt ? 0.8 * LEAP_FACTOR * 1.01 : 0.8;
         t.tick({ ...view((1.5 * k) / hz), y, heading: (0.5 * k) / hz });
@@ -37,6 +37,24 @@ describe('walk fitness', () => {
       // The second window's 1.5 units (0.5 rad) are lost; the others count as before.
       expect(clean.terms.progress - leapt.terms.progress).toBeCloseTo(task === 'walk' ? 1.5 : 0.5, 6);
     }
+  });
+
+  it('scores by the rules version asked for: version 1 (session 1) counts the leap but still credits it', () => {
+    const hz = 60;
+    const run = (task: 'walk' | 'turn_left' | 'walk_after_stand', rules?: TaskRules) => {
+      const t = createTracker(task, hz, rules);
+      for (let k = 0; k < 3 * hz; k++) t.tick({ ...view((1.5 * k) / hz), y: k === hz + 10 ? 0.8 * LEAP_FACTOR * 1.01 : 0.8, heading: (0.5 * k) / hz });
+      return t.finish(3, 3);
+    };
+    for (const task of ['walk', 'turn_left', 'walk_after_stand'] as const) {
+      const today = run(task);
+      const v2 = run(task, 2);
+      const v1 = run(task, 1);
+      expect(v2.value).toBe(today.value);
+      expect(v1.terms.leaps).toBe(1);
+      expect(v1.value - v2.value).toBeCloseTo(task === 'turn_left' ? 0.5 : 1.5, 6);
+    }
+    expect(() => createTracker('walk', hz, 3 as TaskRules)).toThrow(/unknown task rules version 3/);
   });
 
   it('subtracts the largest lateral drift and never goes below 0', () => {

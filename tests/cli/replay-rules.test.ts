@@ -1,0 +1,51 @@
+/**
+ * Task rules travel with the genome file: a champion records the rules
+ * version that measured it, and replay scores under that version, so a file
+ * from before the leap rule (session 1) still replays to its recorded fitness.
+ */
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { run as trainRun } from '../../src/cli/train.js';
+import { run as replayRun } from '../../src/cli/replay.js';
+import { TASK_RULES } from '../../src/evolve/tasks.js';
+
+/** Runs a CLI command and returns what it printed to stdout. */
+async function captured(fn: () => Promise<number>): Promise<string> {
+  const o = process.stdout.write.bind(process.stdout);
+  const e = process.stderr.write.bind(process.stderr);
+  let out = '';
+  process.stdout.write = ((c: string | Uint8Array) => { out += String(c); return true; }) as typeof process.stdout.write;
+  process.stderr.write = (() => true) as typeof process.stderr.write;
+  try { expect(await fn()).toBe(0); } finally { process.stdout.write = o; process.stderr.write = e; }
+  return out;
+}
+
+const replayJson = async (args: string[]) => JSON.parse(await captured(() => replayRun([...args, '--json'])));
+
+describe('task rules in genome files', () => {
+  it('replays a session-1 file under its own rules, and under today\'s on request', async () => {
+    const leaper = 'docs/data/session1-walker.json';
+    const file = JSON.parse(readFileSync(leaper, 'utf8'));
+    expect(file.fitness.rules).toBe(1);
+    const own = await replayJson([leaper]);
+    expect(own.rules).toBe(1);
+    expect(own.fitness).toBe(file.fitness.value);
+    const today = await replayJson([leaper, '--rules', 'current']);
+    expect(today.rules).toBe(TASK_RULES);
+    expect(today.hash).toBe(own.hash); // the same trajectory, scored differently
+    expect(today.terms.leaps).toBeGreaterThan(0);
+    expect(today.fitness).toBeLessThan(own.fitness / 5);
+    await expect(replayRun([leaper, '--rules', '9'])).rejects.toThrow(/--rules must be current or one of 1, 2/);
+  });
+
+  it('a new champion records today\'s rules and replays to its fitness', async () => {
+    const out = join(mkdtempSync(join(tmpdir(), 'arachne-rules-')), 'run');
+    await captured(() => trainRun(['--task', 'walk', '--population', '4', '--generations', '1', '--seconds', '0.5', '--workers', '1', '--quiet', '--out', out]));
+    const champ = JSON.parse(readFileSync(join(out, 'champion.json'), 'utf8'));
+    expect(champ.fitness.rules).toBe(TASK_RULES);
+    const r = await replayJson([join(out, 'champion.json')]);
+    expect(r.fitness).toBe(champ.fitness.value);
+  });
+});
