@@ -12,7 +12,8 @@
  * 2-5 s); `--no-lead` runs the candidate alone from the prepared pose.
  *
  * `--trace FILE.csv` writes the sternum at every control tick of the candidate: t (s), x, y
- * (height), z (forward), upright (world y of its up axis) and fell (0/1).
+ * (height), z (forward), upright (world y of its up axis) and fell (0/1). The JSON output's
+ * `distance_per_10s` is the forward distance in each whole 10 s of the candidate's control.
  *
  * `--rules N|current` scores with another task-rules version (tasks.ts) than the one the file
  * records (`fitness.rules`): e.g. a session-1 file under today's leap rule.
@@ -83,12 +84,21 @@ export async function run(argv: string[]): Promise<number> {
     const t0 = performance.now();
     const rows: string[] = ['t,x,y,z,upright,fell'];
     const s = world.model.sternum * POSE_FLOATS;
-    const onTick = values.trace === undefined ? undefined : (w: SpiderWorld): void => {
+    // Forward distance (z) per 10 s of the candidate's control: a gait that stops shows as a tail of ~0s.
+    const per10s: number[] = [];
+    let ticks = 0;
+    let zMark = NaN;
+    const onTick = (w: SpiderWorld): void => {
       const p = w.poses;
+      const hz = w.params.controlHz;
+      if (ticks === 0) zMark = p[s + 2];
+      ticks++;
+      if (ticks % (10 * hz) === 0) { per10s.push(p[s + 2] - zMark); zMark = p[s + 2]; }
+      if (values.trace === undefined) return;
       const up = upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]);
-      rows.push(`${(rows.length / w.params.controlHz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
+      rows.push(`${(rows.length / hz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
     };
-    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
+    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick });
     if (values.trace !== undefined) writeFileAtomic(values.trace, rows.join('\n') + '\n');
     const elapsed = (performance.now() - t0) / 1000;
     const out = {
@@ -98,6 +108,7 @@ export async function run(argv: string[]): Promise<number> {
       rules,
       terms: r.fitness.terms,
       distance: r.distance,
+      distance_per_10s: per10s,
       fell: r.fell,
       fell_at: r.fellAt,
       seconds,

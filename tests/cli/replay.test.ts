@@ -1,7 +1,8 @@
 /**
- * Task rules travel with the genome file: a champion records the rules
- * version that measured it, and replay scores under that version, so a file
- * from before the leap rule (session 1) still replays to its recorded fitness.
+ * `arachne replay`. Task rules travel with the genome file: a champion records
+ * the rules version that measured it, and replay scores under that version, so
+ * a file from before the leap rule (session 1) still replays to its recorded
+ * fitness. The JSON output splits the distance per 10 s.
  */
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -47,5 +48,15 @@ describe('task rules in genome files', () => {
     expect(champ.fitness.rules).toBe(TASK_RULES);
     const r = await replayJson([join(out, 'champion.json')]);
     expect(r.fitness).toBe(champ.fitness.value);
+  });
+
+  it('reports the forward distance per 10 s, so a gait that stops shows', async () => {
+    const r = await replayJson(['public/genomes/arachne-walker.json', '--seconds', '25']);
+    expect(r.fell).toBe(false);
+    expect(r.distance_per_10s).toHaveLength(2); // whole 10 s spans only
+    const d = await replayJson(['public/genomes/arachne-walker.json', '--seconds', '20']);
+    // Measured from the first control tick, so within a tick's motion of the episode's distance.
+    expect(Math.abs(d.distance_per_10s[0] + d.distance_per_10s[1] - d.distance)).toBeLessThan(0.05);
+    expect(d.distance_per_10s[0]).toBeCloseTo(r.distance_per_10s[0], 12);
   });
 });
