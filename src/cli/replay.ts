@@ -15,6 +15,9 @@
  * (height), z (forward), upright (world y of its up axis) and fell (0/1). The JSON output's
  * `distance_per_10s` is the forward distance in each whole 10 s of the candidate's control.
  *
+ * `--stall-stop S` (default: the file's `provenance.stallSeconds`, 0 = off) ends the episode once
+ * the spider stalls, as training did; the output then says when (`stalled_at`).
+ *
  * `--rules N|current` scores with another task-rules version (tasks.ts) than the one the file
  * records (`fitness.rules`): e.g. a session-1 file under today's leap rule.
  */
@@ -46,6 +49,7 @@ export async function run(argv: string[]): Promise<number> {
       json: { type: 'boolean', default: false },
       trace: { type: 'string' },
       rules: { type: 'string' },
+      'stall-stop': { type: 'string' },
     },
   });
   const path = positionals[0];
@@ -63,6 +67,8 @@ export async function run(argv: string[]): Promise<number> {
   const seed = values.seed !== undefined ? Number(values.seed) : file.provenance.evalSeed ?? 0;
   const rules = values.rules === undefined ? fileTaskRules(file) : values.rules === 'current' ? TASK_RULES : Number(values.rules);
   if (!isTaskRules(rules)) throw new Error(`--rules must be current or one of ${TASK_RULES_VERSIONS.join(', ')}`);
+  const stallSeconds = values['stall-stop'] !== undefined ? Number(values['stall-stop']) : file.provenance.stallSeconds ?? 0;
+  if (!(Number.isInteger(stallSeconds) && stallSeconds >= 0 && stallSeconds <= 3600)) throw new Error('--stall-stop must be whole seconds in [0, 3600] (0: off)');
   if (values['no-lead'] && (values.lead !== undefined || values['lead-seconds'] !== undefined)) throw new Error('--no-lead contradicts --lead / --lead-seconds');
   const leadFile = values.lead !== undefined ? readGenomeFile(values.lead) : undefined;
   const leadSpec = values['no-lead'] ? undefined
@@ -98,7 +104,7 @@ export async function run(argv: string[]): Promise<number> {
       const up = upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]);
       rows.push(`${(rows.length / hz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
     };
-    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick });
+    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, stallSeconds, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick });
     if (values.trace !== undefined) writeFileAtomic(values.trace, rows.join('\n') + '\n');
     const elapsed = (performance.now() - t0) / 1000;
     const out = {
@@ -111,6 +117,7 @@ export async function run(argv: string[]): Promise<number> {
       distance_per_10s: per10s,
       fell: r.fell,
       fell_at: r.fellAt,
+      ...(stallSeconds > 0 ? { stall_stop: stallSeconds, stalled_at: r.fitness.terms.stalledAt >= 0 ? r.fitness.terms.stalledAt : null } : {}),
       seconds,
       seed,
       ...(lead ? { lead: leadFile ? values.lead : 'recorded', lead_seconds: r.fitness.terms.leadSeconds, lead_fell: r.fitness.terms.leadFell === 1 } : {}),

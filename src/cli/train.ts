@@ -1,7 +1,11 @@
 /**
  * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand
  *   --population 150 --generations 300 --workers N --seed S --out DIR [--seconds 10] [--resume]
- *   [--lead FILE [--lead-seconds 2,5]] [--init FILE] [--sim key=value,...]`
+ *   [--lead FILE [--lead-seconds 2,5]] [--init FILE] [--sim key=value,...] [--stall-stop S]`
+ *
+ * --stall-stop S: an evaluation ends once the sternum moved less than 0.1 units over the last S
+ * whole seconds (src/evolve/episode.ts), so long walking episodes (--seconds 60) cost little for
+ * the many spiders that stop early. Recorded in the champion's provenance; replay applies it.
  *
  * Physics: the defaults plus TRAINING_SIM_PARAMS (joint velocity clamp 4.8 rad/s, tipping
  * past 90 degrees is a fall), then --sim; all of it is recorded in the genome files written.
@@ -71,6 +75,8 @@ export async function run(argv: string[]): Promise<number> {
       /** Start from this genome file's CPPN (it, plus mutated copies) instead of NEAT's minimal seed. */
       init: { type: 'string' },
       'lead-seconds': { type: 'string' },
+      /** End an evaluation once the spider has stalled (moved < 0.1 units) for S whole seconds: cheap long episodes. */
+      'stall-stop': { type: 'string' },
       /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
       sim: { type: 'string' },
       /** No progress bar (for logs); the per-generation lines still print. */
@@ -91,6 +97,7 @@ export async function run(argv: string[]): Promise<number> {
     const generations = argv.includes('--generations') ? intArg('generations', values.generations, 1, 1e6) : trainer.config.generations;
     if (generations !== trainer.config.generations) trainer.config.generations = generations;
     if (values.lead !== undefined || values['lead-seconds'] !== undefined) log('--resume: ignoring --lead / --lead-seconds; the checkpoint records its lead');
+    if (values['stall-stop'] !== undefined) log('--resume: ignoring --stall-stop; the checkpoint records its own');
     log(`resuming ${trainer.config.task} from generation ${trainer.generation} of ${trainer.config.generations}`);
   } else {
     if (!isTaskName(values.task)) throw new Error(`--task must be one of ${TASKS.join(', ')} (got ${values.task})`);
@@ -102,6 +109,7 @@ export async function run(argv: string[]): Promise<number> {
       generations: intArg('generations', values.generations, 1, 1e6),
       seconds: numArg('seconds', values.seconds, 0.1, 600),
       populationSize: intArg('population', values.population, 4, 10000),
+      ...(values['stall-stop'] !== undefined ? { stallSeconds: intArg('stall-stop', values['stall-stop'], 1, 3600) } : {}),
       ...(leadFile ? { lead: { file: leadFile, seconds: leadSecondsArg(values['lead-seconds']), path: values.lead } } : {}),
     });
     if (values.sim !== undefined) config.sim = { ...config.sim, ...simOverridesArg(values.sim) };

@@ -29,6 +29,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
       source: 'arachne',
       evalSeed: champion.seed,
       episodeSeconds: config.seconds,
+      ...(config.stallSeconds ? { stallSeconds: config.stallSeconds } : {}),
     },
     ...(lead ? {
       lead: {

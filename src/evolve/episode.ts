@@ -12,6 +12,15 @@
  * from the reset with the lead-in cut to LEAD_FALL_MARGIN s before the lead's
  * fall (physics is deterministic, so the rerun is the same trajectory, stopped
  * while still up); the terms record `leadFell` 1 and the `leadSeconds` used.
+ *
+ * Stall stop (`stallSeconds`, off by default). Long episodes are how a walker
+ * learns to keep walking: evolution finds gaits that run down soon after the
+ * training episode ends (measured: trained on 10 s, one stops dead at 9 s; on
+ * 20 s, at 23 s). But most of a long episode's simulation is then spent on
+ * spiders standing still. With the stall stop, an episode ends once the sternum
+ * has moved less than STALL_DISTANCE horizontally over the last `stallSeconds`
+ * (checked at whole seconds): the rest would earn no progress, and a stalled
+ * spider earns no more survival credit either. The terms record `stalledAt`.
  */
 import { eulerAngles, type Oscillator } from '../sim/sensors.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
@@ -23,6 +32,8 @@ export type { Phenome } from './control-loop.js';
 
 /** Seconds before a lead's fall at which a rerun hands over to the candidate. */
 export const LEAD_FALL_MARGIN = 0.5;
+/** Units the sternum must move horizontally per `stallSeconds` not to count as stalled. */
+export const STALL_DISTANCE = 0.1;
 
 export interface ControllerIO {
   oscillator: Oscillator;
@@ -44,6 +55,8 @@ export interface EpisodeOptions {
   seed: number;
   io: ControllerIO;
   lead?: LeadIn;
+  /** End the episode once the sternum moved < STALL_DISTANCE over this many whole seconds (0 or absent: never). */
+  stallSeconds?: number;
   /** Keep stepping after a fall (the tracker stops counting at the fall either way). */
   continueAfterFall?: boolean;
   /** Called after every control tick of the candidate (for recording traces). */
@@ -86,6 +99,12 @@ export class EpisodeRunner {
     const z0 = world.poses[s + 2];
     let aliveTicks = 0;
     let zAtStop = z0;
+    const stall = opts.stallSeconds ?? 0;
+    if (!(Number.isInteger(stall) && stall >= 0)) throw new RangeError(`stallSeconds must be a whole number of seconds >= 0 (got ${stall})`);
+    // Sternum (x, z) at the last stall + 1 whole seconds, a ring; second 0 is the start.
+    const ring = stall > 0 ? new Float64Array(2 * (stall + 1)) : null;
+    if (ring) { ring[0] = world.poses[s]; ring[1] = z0; }
+    let stalledAt = -1;
     for (let t = 0; t < total && !world.nan; t++) {
       this.loop.tick(world, phenome, opts.io.oscillator);
       if (world.nan) break;
@@ -100,10 +119,18 @@ export class EpisodeRunner {
       this.fillView(world, view, s);
       zAtStop = view.z;
       tracker.tick(view);
+      if (ring && (t + 1) % hz === 0) {
+        const k = (t + 1) / hz;
+        const now = 2 * (k % (stall + 1));
+        ring[now] = view.x; ring[now + 1] = view.z;
+        const then = 2 * ((k + 1) % (stall + 1)); // second k - stall
+        if (k >= stall && Math.hypot(view.x - ring[then], view.z - ring[then + 1]) < STALL_DISTANCE) { stalledAt = k; break; }
+      }
     }
     const alive = aliveTicks / hz;
     let fitness = world.nan ? tracker.finish(0, opts.seconds) : tracker.finish(alive, opts.seconds);
     if (opts.lead) fitness = makeFitness(fitness.value, { ...fitness.terms, leadSeconds: leadTicks / hz, leadFell });
+    if (ring) fitness = makeFitness(fitness.value, { ...fitness.terms, stalledAt });
     return {
       fitness: world.nan ? { value: 0, terms: { ...fitness.terms, nan: 1 } } : fitness,
       fell: world.fell,

@@ -32,6 +32,8 @@ export interface EvalRequest {
   /** Control-phase length (s), after the preparation. */
   seconds: number;
   seed: number;
+  /** End the episode once the spider stalls this many whole seconds (episode.ts); absent: never. */
+  stallSeconds?: number;
   /** Another controller that drives for lead.seconds first; the candidate takes over without a reset. */
   lead?: LeadRequest;
 }
@@ -64,7 +66,7 @@ export class EvalContext {
       const world = this.worldFor(req.sim);
       const phenome = buildPhenome(req);
       const lead = req.lead ? { phenome: this.leadPhenome(req.lead), oscillator: req.lead.oscillator, seconds: req.lead.seconds } : undefined;
-      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
+      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
       return {
         index: req.index,
         fitness: r.nan ? 0 : r.fitness.value,

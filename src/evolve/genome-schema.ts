@@ -121,6 +121,8 @@ export const ProvenanceSchema = v.strictObject({
   evalSeed: v.optional(count(0xffffffff)),
   /** Control-phase seconds of that evaluation. */
   episodeSeconds: v.optional(v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(3600))),
+  /** That evaluation's stall stop (whole seconds; src/evolve/episode.ts), when it had one. */
+  stallSeconds: v.optional(v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(3600))),
   notes: v.optional(v.pipe(v.string(), v.maxLength(2000))),
 });
 

@@ -33,6 +33,8 @@ export interface TrainConfig {
   generations: number;
   /** Control-phase seconds per evaluation (the paper: 10). */
   seconds: number;
+  /** End an evaluation once the spider stalls for this many whole seconds (episode.ts); absent: never. */
+  stallSeconds?: number;
   neat: NeatParams;
   sim: Partial<SimParams>;
   substrate: SubstrateSettings;
@@ -110,8 +112,15 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     neat,
     sim: { ...TRAINING_SIM_PARAMS, ...(rest.sim ?? {}) },
     substrate: rest.substrate ?? substrateForTask(task),
+    ...(rest.stallSeconds ? { stallSeconds: checkedStallSeconds(rest.stallSeconds, rest.seconds ?? 10) } : {}),
     ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
   };
+}
+
+/** A stall stop is a whole number of seconds, shorter than the episode. */
+export function checkedStallSeconds(s: number, episodeSeconds: number): number {
+  if (!(Number.isInteger(s) && s >= 1 && s < episodeSeconds)) throw new Error(`stall stop must be whole seconds in [1, ${episodeSeconds}) (got ${s})`);
+  return s;
 }
 
 /** Validates a lead (file and range) at the boundary: from the CLI, the page or a checkpoint. */
@@ -145,6 +154,7 @@ export class Trainer {
     if (!json || json.format !== CHECKPOINT_FORMAT) throw new Error('not an Arachne training checkpoint');
     if (json.version > CHECKPOINT_VERSION) throw new Error(`checkpoint version ${json.version} is newer than this Arachne supports (${CHECKPOINT_VERSION})`);
     const config = json.config.lead ? { ...json.config, lead: checkedLead(json.config.lead) } : json.config;
+    if (config.stallSeconds !== undefined) checkedStallSeconds(config.stallSeconds, config.seconds);
     return new Trainer(config, Population.fromJSON(json.population), [...json.records], json.champion);
   }
 
@@ -162,6 +172,7 @@ export class Trainer {
       const seed = deriveSeed(c.seed, gen, index);
       return {
         index, genome, substrate: c.substrate, oscillator, task: c.task, sim: c.sim, seconds: c.seconds, seed,
+        ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}),
         ...(c.lead ? { lead: leadRequest(c.lead, seed) } : {}),
       };
     });

@@ -38,6 +38,7 @@ const RequestSchema = v.object({
   oscillator: OscillatorShape,
   task: v.picklist(TASKS),
   rules: v.optional(v.picklist(TASK_RULES_VERSIONS)),
+  stallSeconds: v.optional(v.pipe(v.number(), v.integer(), v.minValue(0), v.maxValue(3600))),
   sim: v.record(v.string(), v.union([finite, v.string()])),
   seconds: v.pipe(v.number(), v.minValue(0), v.maxValue(3600)),
   seed: v.pipe(v.number(), v.integer()),

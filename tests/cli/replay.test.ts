@@ -50,6 +50,27 @@ describe('task rules in genome files', () => {
     expect(r.fitness).toBe(champ.fitness.value);
   });
 
+  it('a run with --stall-stop records it, and replay applies it to reproduce the fitness', async () => {
+    const root = mkdtempSync(join(tmpdir(), 'arachne-stall-'));
+    const args = ['--task', 'walk', '--population', '4', '--generations', '1', '--seconds', '3', '--workers', '1', '--quiet'];
+    await captured(() => trainRun([...args, '--stall-stop', '1', '--out', join(root, 'run')]));
+    const champ = JSON.parse(readFileSync(join(root, 'run', 'champion.json'), 'utf8'));
+    expect(champ.provenance.stallSeconds).toBe(1);
+    expect(champ.fitness.terms.stalledAt).toBeDefined();
+    const r = await replayJson([join(root, 'run', 'champion.json')]);
+    expect(r.stall_stop).toBe(1);
+    expect(r.fitness).toBe(champ.fitness.value);
+    // The stander, scored as a walker, stalls: the flag ends its episode, and without it it scores more.
+    const stander = ['public/genomes/arachne-stander.json', '--task', 'walk', '--seconds', '10'];
+    const stopped = await replayJson([...stander, '--stall-stop', '2']);
+    const unstopped = await replayJson(stander);
+    expect(stopped.stalled_at).toBeGreaterThanOrEqual(2);
+    expect(stopped.terms.lifespan).toBe(stopped.stalled_at);
+    expect(unstopped.stall_stop).toBeUndefined();
+    expect(unstopped.fitness).toBeGreaterThan(stopped.fitness);
+    await expect(trainRun([...args, '--stall-stop', '3', '--out', join(root, 'bad')])).rejects.toThrow(/stall stop must be whole seconds in \[1, 3\)/);
+  });
+
   it('reports the forward distance per 10 s, so a gait that stops shows', async () => {
     const r = await replayJson(['public/genomes/arachne-walker.json', '--seconds', '25']);
     expect(r.fell).toBe(false);

@@ -1,0 +1,77 @@
+/**
+ * The stall stop (episode.ts): an episode ends once the sternum moved less
+ * than STALL_DISTANCE over the last `stallSeconds`, and an episode that never
+ * stalls is scored exactly as without it. Real genomes in the training physics.
+ */
+import { readFileSync } from 'node:fs';
+import { afterAll, describe, expect, it } from 'vitest';
+import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
+import { POSE_FLOATS, SpiderWorld } from '../../src/sim/world.js';
+import { TRAINING_SIM_PARAMS } from '../../src/sim/params.js';
+import { parseGenomeFile, type GenomeFile } from '../../src/evolve/genome-file.js';
+import { EvalContext, type EvalRequest } from '../../src/evolve/evaluate.js';
+import { EpisodeRunner, STALL_DISTANCE } from '../../src/evolve/episode.js';
+import { buildPhenome } from '../../src/evolve/controller.js';
+import { parseToWorker, PROTOCOL_VERSION } from '../../src/workers/protocol.js';
+
+const read = (p: string): GenomeFile => parseGenomeFile(readFileSync(p, 'utf8'));
+const stander = read('public/genomes/arachne-stander.json');
+const walker = read('public/genomes/arachne-walker.json');
+
+const ammo = await loadAmmoNode();
+const ctx = new EvalContext(ammo);
+afterAll(() => ctx.dispose());
+
+const request = (f: GenomeFile, seconds: number, stallSeconds?: number): EvalRequest => ({
+  index: 0, genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator,
+  task: 'walk', sim: { ...TRAINING_SIM_PARAMS }, seconds, seed: 7, ...(stallSeconds !== undefined ? { stallSeconds } : {}),
+});
+
+describe('stall stop', () => {
+  it('ends a walk episode of a spider that stands still, at the first second it had moved < 0.1 over the last 2', () => {
+    // The sternum (x, z) at every whole second of the full episode, recorded independently.
+    const world = new SpiderWorld(ammo, TRAINING_SIM_PARAMS);
+    const at: [number, number][] = [];
+    try {
+      const phenome = buildPhenome({ genome: stander.cppn.genome, substrate: stander.substrate, oscillator: stander.controller.oscillator });
+      let ticks = 0;
+      const s = world.model.sternum * POSE_FLOATS;
+      at.push([NaN, NaN]);
+      new EpisodeRunner().run(world, phenome, {
+        task: 'walk', seconds: 10, seed: 7, io: stander.controller,
+        onTick: (w) => { if (ticks === 0) at[0] = [w.poses[s], w.poses[s + 2]]; if (++ticks % 60 === 0) at.push([w.poses[s], w.poses[s + 2]]); },
+      });
+    } finally {
+      world.dispose();
+    }
+    const expected = at.findIndex((p, k) => k >= 2 && Math.hypot(p[0] - at[k - 2][0], p[1] - at[k - 2][1]) < STALL_DISTANCE);
+    expect(expected).toBeGreaterThanOrEqual(2);
+    const full = ctx.evaluate(request(stander, 10));
+    const stopped = ctx.evaluate(request(stander, 10, 2));
+    expect(full.fell).toBe(false);
+    expect(full.terms.lifespan).toBe(10);
+    expect(stopped.terms.stalledAt).toBe(expected);
+    expect(stopped.terms.lifespan).toBe(expected);
+    expect(stopped.fitness).toBeLessThan(full.fitness); // no survival credit after the stall
+  });
+
+  it('changes nothing for a spider that keeps moving', () => {
+    const plain = ctx.evaluate(request(walker, 8));
+    const watched = ctx.evaluate(request(walker, 8, 3));
+    expect(watched.terms.stalledAt).toBe(-1);
+    expect(watched.fitness).toBe(plain.fitness);
+    expect(watched.hash).toBe(plain.hash);
+  });
+
+  it('is rejected unless whole seconds, in the episode and in a worker message', () => {
+    const world = new SpiderWorld(ammo, TRAINING_SIM_PARAMS);
+    try {
+      const phenome = buildPhenome({ genome: walker.cppn.genome, substrate: walker.substrate, oscillator: walker.controller.oscillator });
+      expect(() => new EpisodeRunner().run(world, phenome, { task: 'walk', seconds: 2, seed: 1, io: walker.controller, stallSeconds: 1.5 }))
+        .toThrow(/whole number of seconds/);
+    } finally {
+      world.dispose();
+    }
+    expect(() => parseToWorker({ v: PROTOCOL_VERSION, type: 'evaluate', job: 1, request: { ...request(walker, 2), stallSeconds: 1.5 } })).toThrow(/stallSeconds/);
+  });
+});
