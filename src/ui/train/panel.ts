@@ -22,7 +22,7 @@ export interface ChampionSink {
 export class TrainPanel {
   readonly session: TrainingSession;
   readonly charts: TrainingCharts;
-  readonly settings: TrainSettings = { task: 'walk', populationSize: 150, generations: 300, seconds: 10, seed: 1, workers: defaultWorkerCount(), motorGain: 16, massPreset: 'paper' };
+  readonly settings: TrainSettings = { task: 'walk', populationSize: 150, generations: 300, seconds: 10, stallSeconds: 0, seed: 1, workers: defaultWorkerCount(), motorGain: 16, massPreset: 'paper' };
   private readonly genBar = new ProgressBar('generation');
   private readonly runBar = new ProgressBar('run');
   private readonly stateEl = document.createElement('div');
@@ -55,6 +55,7 @@ export class TrainPanel {
     f.add(s, 'populationSize', 2, 1000, 1).name('population');
     f.add(s, 'generations', 1, 10000, 1).name('generations');
     f.add(s, 'seconds', 0.5, 60, 0.5).name('episode (s)');
+    f.add(s, 'stallSeconds', 0, 30, 1).name('stall stop (s, 0 off)');
     f.add(s, 'workers', 1, Math.max(1, navigator.hardwareConcurrency || 2), 1).name('workers');
     f.add(s, 'seed', 0, 0xffffffff, 1).name('seed');
     f.add(s, 'motorGain', 0.5, 64, 0.5).name('motor gain (1/s)');

@@ -24,6 +24,8 @@ export interface TrainSettings {
   generations: number;
   /** Control-phase seconds per evaluation. */
   seconds: number;
+  /** End an evaluation once the spider stood still this many whole seconds (0: never); makes long walking episodes cheap. */
+  stallSeconds?: number;
   seed: number;
   workers: number;
   /** Joint motor gain (1/s), the physics parameter that matters most. */
@@ -57,7 +59,11 @@ export class TrainingSession {
   constructor(private readonly events: SessionEvents) {}
 
   static config(s: TrainSettings): TrainConfig {
-    return defaultTrainConfig(s.task, { populationSize: s.populationSize, generations: s.generations, seconds: s.seconds, seed: s.seed, sim: { motorGain: s.motorGain, massPreset: s.massPreset } });
+    return defaultTrainConfig(s.task, {
+      populationSize: s.populationSize, generations: s.generations, seconds: s.seconds, seed: s.seed,
+      ...(s.stallSeconds ? { stallSeconds: s.stallSeconds } : {}),
+      sim: { motorGain: s.motorGain, massPreset: s.massPreset },
+    });
   }
 
   get busy(): boolean { return this.state === 'running' || this.state === 'pausing' || this.state === 'paused'; }
