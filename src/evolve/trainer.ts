@@ -112,13 +112,14 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     neat,
     sim: { ...TRAINING_SIM_PARAMS, ...(rest.sim ?? {}) },
     substrate: rest.substrate ?? substrateForTask(task),
-    ...(rest.stallSeconds ? { stallSeconds: checkedStallSeconds(rest.stallSeconds, rest.seconds ?? 10) } : {}),
+    ...(rest.stallSeconds ? { stallSeconds: checkedStallSeconds(task, rest.stallSeconds, rest.seconds ?? 10) } : {}),
     ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
   };
 }
 
-/** A stall stop is a whole number of seconds, shorter than the episode. */
-export function checkedStallSeconds(s: number, episodeSeconds: number): number {
+/** A stall stop is for walking (a stander or a turner on the spot stands still by design), whole seconds, shorter than the episode. */
+export function checkedStallSeconds(task: TaskName, s: number, episodeSeconds: number): number {
+  if (baseTask(task) !== 'walk') throw new Error(`stall stop is for the walking tasks, not ${task} (standing or turning on the spot is not a stall)`);
   if (!(Number.isInteger(s) && s >= 1 && s < episodeSeconds)) throw new Error(`stall stop must be whole seconds in [1, ${episodeSeconds}) (got ${s})`);
   return s;
 }
@@ -154,7 +155,7 @@ export class Trainer {
     if (!json || json.format !== CHECKPOINT_FORMAT) throw new Error('not an Arachne training checkpoint');
     if (json.version > CHECKPOINT_VERSION) throw new Error(`checkpoint version ${json.version} is newer than this Arachne supports (${CHECKPOINT_VERSION})`);
     const config = json.config.lead ? { ...json.config, lead: checkedLead(json.config.lead) } : json.config;
-    if (config.stallSeconds !== undefined) checkedStallSeconds(config.stallSeconds, config.seconds);
+    if (config.stallSeconds !== undefined) checkedStallSeconds(config.task, config.stallSeconds, config.seconds);
     return new Trainer(config, Population.fromJSON(json.population), [...json.records], json.champion);
   }
 

@@ -69,6 +69,7 @@ describe('task rules in genome files', () => {
     expect(unstopped.stall_stop).toBeUndefined();
     expect(unstopped.fitness).toBeGreaterThan(stopped.fitness);
     await expect(trainRun([...args, '--stall-stop', '3', '--out', join(root, 'bad')])).rejects.toThrow(/stall stop must be whole seconds in \[1, 3\)/);
+    await expect(trainRun([...args, '--task', 'stand', '--stall-stop', '1', '--out', join(root, 'bad2')])).rejects.toThrow(/stall stop is for the walking tasks, not stand/);
   });
 
   it('reports the forward distance per 10 s, so a gait that stops shows', async () => {
