@@ -321,6 +321,7 @@ const api = {
         task: file.task as TaskName, sim: simParams.params, seconds, seed,
         // The file's own physics scores under its own rules (reproducing its record); training physics under today's.
         rules: defaultPhysics ? TASK_RULES : fileTaskRules(file),
+        ...(file.provenance.stallSeconds ? { stallSeconds: file.provenance.stallSeconds } : {}),
       });
     } finally {
       ctx.dispose();
