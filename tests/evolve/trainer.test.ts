@@ -1,4 +1,6 @@
 import { describe, expect, it } from 'vitest';
+import { readFileSync } from 'node:fs';
+import { parseGenomeFile } from '../../src/evolve/genome-file.js';
 import { Trainer, defaultTrainConfig, type TrainerCheckpoint } from '../../src/evolve/trainer.js';
 import { SerialEvaluator } from '../../src/evolve/evaluator.js';
 import { EvalContext } from '../../src/evolve/evaluate.js';
@@ -42,6 +44,26 @@ describe('Trainer', () => {
       while (!b.done) await b.runGeneration(pool);
       expect(b.records).toEqual(a.records);
       expect(b.champion).toEqual(a.champion);
+    } finally {
+      await pool.close();
+      await serial.close();
+    }
+  });
+
+  it('passes the stall stop through the worker protocol: pool and serial agree, and the stop happened', async () => {
+    // Started from the tandem walker, whose gait runs down at about 10 s: its own copy stalls (at 13 s).
+    const walker = parseGenomeFile(readFileSync('public/genomes/arachne-walker-robust.json', 'utf8'));
+    const config = { ...defaultTrainConfig('walk', { populationSize: 6, seconds: 16, seed: 4, generations: 1, stallSeconds: 3 }), initialGenome: walker.cppn.genome };
+    const serial = new SerialEvaluator(await loadAmmoNode());
+    const pool = createNodePool(2);
+    try {
+      const requests = Trainer.create(config).requests();
+      expect(requests.every((r) => r.stallSeconds === 3)).toBe(true);
+      const a = await serial.evaluate(requests);
+      const b = await pool.evaluate(requests);
+      expect(b).toEqual(a);
+      // A field the protocol dropped would show as no stall in the pool's results.
+      expect(a[0].terms.stalledAt).toBeGreaterThanOrEqual(3);
     } finally {
       await pool.close();
       await serial.close();
