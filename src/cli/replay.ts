@@ -3,7 +3,8 @@
  * headless and prints task, fitness, distance, fell, fell_at and the final
  * state hash. By default it uses the evaluation seed and episode length the
  * file records, so a champion replays to exactly its recorded fitness.
- * `--gain G` / `--masses paper|original` override the file's physics (to compare).
+ * `--gain G` / `--masses paper|original` / `--sim key=value,...` override the file's physics (to compare,
+ * e.g. `--sim restNoise=0.05` for a perturbed start).
  *
  * A champion trained with a lead-in embeds its lead (genome file field `lead`), and replay runs
  * it for the recorded lead-in seconds before handing over, so the fitness is reproduced with no
@@ -30,6 +31,7 @@ import { TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evo
 import { fileTaskRules } from '../evolve/genome-file.js';
 import { validateSimParams } from '../sim/params.js';
 import { readGenomeFile, writeFileAtomic } from './genome-io.js';
+import { simOverridesArg } from './sim-args.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS, drawLeadSeconds } from '../evolve/lead.js';
 import type { LeadIn } from '../evolve/episode.js';
 
@@ -50,6 +52,7 @@ export async function run(argv: string[]): Promise<number> {
       trace: { type: 'string' },
       rules: { type: 'string' },
       'stall-stop': { type: 'string' },
+      sim: { type: 'string' },
     },
   });
   const path = positionals[0];
@@ -60,6 +63,7 @@ export async function run(argv: string[]): Promise<number> {
   const overrides: Record<string, unknown> = {};
   if (values.gain !== undefined) overrides.motorGain = Number(values.gain);
   if (values.masses !== undefined) overrides.massPreset = values.masses;
+  if (values.sim !== undefined) Object.assign(overrides, simOverridesArg(values.sim));
   const sim = validateSimParams({ ...file.params.sim, ...overrides });
   if (!sim.ok) throw new Error(`${path}: ${sim.errors.join('; ')}`);
   const seconds = values.seconds !== undefined ? Number(values.seconds) : file.provenance.episodeSeconds ?? 10;

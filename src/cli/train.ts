@@ -40,6 +40,9 @@ import { createNodePool } from '../workers/node-pool.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
 import { championFile } from '../evolve/champion-file.js';
+import { simOverridesArg } from './sim-args.js';
+
+export { simOverridesArg };
 
 interface TimedRecord extends GenerationRecord {
   seconds: number;
@@ -48,16 +51,6 @@ interface TimedRecord extends GenerationRecord {
 
 const CSV_COLUMNS: (keyof TimedRecord)[] = ['generation', 'best', 'mean', 'species', 'compatThreshold', 'bestEver', 'failures', 'meanNodes', 'meanConnections', 'seconds', 'evalsPerSecond'];
 
-/** `key=value,key=value` to a partial sim record (validated by the caller with validateSimParams). */
-export function simOverridesArg(text: string): Record<string, number | string> {
-  const out: Record<string, number | string> = {};
-  for (const part of text.split(',')) {
-    const m = /^\s*([A-Za-z]+)\s*=\s*(\S+)\s*$/.exec(part);
-    if (!m) throw new Error(`--sim: expected key=value[,key=value...], got ${JSON.stringify(part)}`);
-    out[m[1]] = m[1] === 'massPreset' ? m[2] : Number(m[2]);
-  }
-  return out;
-}
 
 export async function run(argv: string[]): Promise<number> {
   const { values } = parseArgs({
