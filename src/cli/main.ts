@@ -10,6 +10,7 @@ const COMMANDS: Record<string, { help: string; load: () => Promise<{ run: Runner
   bench: { help: 'physics (and --evolve) benchmarks against native Bullet and stock ammo', load: () => import('./bench.js') },
   train: { help: 'evolve a controller with HyperNEAT', load: () => import('./train.js') },
   replay: { help: 'run a genome file and print its fitness', load: () => import('./replay.js') },
+  rank: { help: 'rank genomes by mean fitness over several seeds (robustness)', load: () => import('./rank.js') },
   switch: { help: "the paper's walk/stand control-strategy experiment", load: () => import('./switch.js') },
   decode: { help: 'print the decoded substrate network of a genome file', load: () => import('./decode.js') },
   'import-multineat': { help: "convert the original's MultiNEAT champions", load: () => import('./import-multineat.js') },

@@ -163,6 +163,8 @@ export class Trainer {
   get generation(): number { return this.population.generation; }
   get done(): boolean { return this.generation >= this.config.generations; }
   get champion(): Champion | null { return this.championValue; }
+  /** The genomes of the generation the next runGeneration() evaluates (bred, not yet scored). */
+  get nextGenomes(): readonly CppnGenome[] { return this.population.ask(); }
 
   /** This generation's evaluation requests; seeds derive from (run seed, generation, index). */
   requests(): EvalRequest[] {

@@ -1,0 +1,145 @@
+/**
+ * `arachne rank (CHECKPOINT.json | FILE.json...) [--seeds 8] [--seed 1] [--seconds T] [--sim k=v,...]
+ *   [--stall-stop S] [--workers N] [--top 10] [--out BEST.json] [--json]`
+ *
+ * Re-evaluates controllers on the same N seeds and ranks them by mean fitness (src/evolve/rank.ts).
+ * A training checkpoint ranks its run's champion and every genome of its next generation, evaluated
+ * as the run evaluates (task, physics, episode, stall stop, lead); `--out` writes the first as a
+ * genome file whose recorded fitness is its evaluation on the first seed (so `replay` reproduces it)
+ * and whose notes give the mean. Genome files are each evaluated as recorded (their physics, episode
+ * length, stall stop and lead). With `--sim restNoise=0.05` every seed starts from a perturbed pose:
+ * the way to tell a robust gait from one that only works from the exact rest pose.
+ */
+import { parseArgs } from 'node:util';
+import { readFileSync } from 'node:fs';
+import { availableParallelism } from 'node:os';
+import { validateSimParams } from '../sim/params.js';
+import { loadAmmoNode } from '../sim/load-ammo-node.js';
+import { SerialEvaluator, type Evaluator } from '../evolve/evaluator.js';
+import { Trainer, type TrainConfig, type TrainerCheckpoint, CHECKPOINT_FORMAT } from '../evolve/trainer.js';
+import { oscillatorForTask } from '../evolve/controller.js';
+import { isTaskName } from '../evolve/tasks.js';
+import { rankRequests, rankResults, rankSeeds, type RankCandidate, type RankEntry } from '../evolve/rank.js';
+import { championFile } from '../evolve/champion-file.js';
+import { parseGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
+import { createNodePool } from '../workers/node-pool.js';
+import { writeGenomeFile } from './genome-io.js';
+import { simOverridesArg } from './sim-args.js';
+
+function intArg(name: string, text: string, lo: number, hi: number): number {
+  const n = Number(text);
+  if (!(Number.isInteger(n) && n >= lo && n <= hi)) throw new Error(`--${name} must be a whole number in [${lo}, ${hi}] (got ${text})`);
+  return n;
+}
+
+function readJson(path: string): unknown {
+  try {
+    return JSON.parse(readFileSync(path, 'utf8'));
+  } catch (err) {
+    throw new Error(`cannot read ${path}: ${(err as Error).message}`);
+  }
+}
+
+function checkedSim(sim: Record<string, unknown>, where: string): Record<string, number | string> {
+  const r = validateSimParams(sim);
+  if (!r.ok) throw new Error(`${where}: ${r.errors.join('; ')}`);
+  return sim as Record<string, number | string>;
+}
+
+function fromCheckpoint(config: TrainConfig, genomes: RankCandidate['genome'][], labels: string[]): RankCandidate[] {
+  const lead = config.lead ? {
+    genome: config.lead.file.cppn.genome, substrate: config.lead.file.substrate,
+    oscillator: config.lead.file.controller.oscillator, secondsRange: config.lead.seconds,
+  } : undefined;
+  return genomes.map((genome, i) => ({
+    label: labels[i], genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task), task: config.task,
+    sim: config.sim, seconds: config.seconds, ...(config.stallSeconds ? { stallSeconds: config.stallSeconds } : {}), ...(lead ? { lead } : {}),
+  }));
+}
+
+function fromFile(path: string, file: GenomeFile): RankCandidate {
+  if (!isTaskName(file.task)) throw new Error(`${path}: cannot rank task ${file.task}`);
+  const p = file.provenance;
+  return {
+    label: path, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator, task: file.task,
+    sim: file.params.sim as Record<string, number | string>, seconds: p.episodeSeconds ?? 10,
+    ...(p.stallSeconds ? { stallSeconds: p.stallSeconds } : {}),
+    ...(file.lead ? { lead: { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator, secondsRange: file.lead.secondsRange } } : {}),
+  };
+}
+
+export async function run(argv: string[]): Promise<number> {
+  const { values, positionals } = parseArgs({
+    args: argv,
+    allowPositionals: true,
+    options: {
+      seeds: { type: 'string', default: '8' },
+      seed: { type: 'string', default: '1' },
+      seconds: { type: 'string' },
+      sim: { type: 'string' },
+      'stall-stop': { type: 'string' },
+      workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
+      top: { type: 'string', default: '10' },
+      out: { type: 'string' },
+      json: { type: 'boolean', default: false },
+    },
+  });
+  if (positionals.length === 0) throw new Error('usage: arachne rank CHECKPOINT.json | FILE.json... [--seeds 8] [--sim restNoise=0.05] [--out BEST.json] [--json]');
+  const seeds = rankSeeds(intArg('seed', values.seed, 0, 0xffffffff), intArg('seeds', values.seeds, 1, 1000));
+  const workers = intArg('workers', values.workers, 1, 256);
+  const top = intArg('top', values.top, 1, 100000);
+  const first = readJson(positionals[0]) as { format?: unknown };
+  let candidates: RankCandidate[];
+  let trainer: Trainer | null = null;
+  if (first?.format === CHECKPOINT_FORMAT) {
+    if (positionals.length > 1) throw new Error('rank one checkpoint at a time');
+    trainer = Trainer.fromCheckpoint(first as TrainerCheckpoint);
+    const next = trainer.nextGenomes;
+    const genomes = [...(trainer.champion ? [trainer.champion.genome] : []), ...next];
+    const labels = [...(trainer.champion ? [`champion (gen ${trainer.champion.generation})`] : []), ...next.map((_, i) => `gen ${trainer!.generation} #${i}`)];
+    candidates = fromCheckpoint(trainer.config, genomes, labels);
+  } else {
+    if (values.out !== undefined) throw new Error('--out needs a training checkpoint (genome files are already genome files)');
+    candidates = positionals.map((p, i) => fromFile(p, parseGenomeFile(i === 0 ? JSON.stringify(first) : readFileSync(p, 'utf8'))));
+  }
+  const simOverride = values.sim !== undefined ? simOverridesArg(values.sim) : {};
+  const seconds = values.seconds !== undefined ? Number(values.seconds) : undefined;
+  if (seconds !== undefined && !(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
+  const stall = values['stall-stop'] !== undefined ? intArg('stall-stop', values['stall-stop'], 0, 3600) : undefined;
+  candidates = candidates.map((c) => {
+    const { stallSeconds: recorded, ...rest } = c;
+    const stallSeconds = stall ?? recorded ?? 0;
+    return { ...rest, sim: checkedSim({ ...c.sim, ...simOverride }, c.label), seconds: seconds ?? c.seconds, ...(stallSeconds ? { stallSeconds } : {}) };
+  });
+
+  const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
+  let entries: RankEntry[];
+  try {
+    const requests = rankRequests(candidates, seeds);
+    entries = rankResults(candidates, seeds, await evaluator.evaluate(requests));
+  } finally {
+    await evaluator.close();
+  }
+  if (values.out !== undefined && trainer) {
+    const best = entries[0];
+    const r0 = best.results[0];
+    const c = candidates[best.candidate];
+    const config = { ...trainer.config, sim: c.sim, seconds: c.seconds, ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}) };
+    const file = championFile(config, {
+      genome: c.genome, fitness: r0.fitness, terms: r0.terms, generation: trainer.champion && best.candidate === 0 ? trainer.champion.generation : trainer.generation,
+      seed: seeds[0], index: best.candidate,
+    }, new Date().toISOString());
+    file.provenance.notes = `arachne rank: first of ${candidates.length} (${best.label}) by mean fitness ${best.mean.toFixed(4)} over ${seeds.length} seeds `
+      + `(min ${best.min.toFixed(4)}, max ${best.max.toFixed(4)}, ${best.falls} falls, ${best.stalls} stalls); recorded fitness: the first seed`;
+    writeGenomeFile(values.out, file);
+  }
+  const shown = entries.slice(0, top);
+  if (values.json) {
+    process.stdout.write(JSON.stringify({ seeds, candidates: candidates.length, entries: shown.map(({ results: _r, ...e }) => e) }) + '\n');
+  } else {
+    process.stdout.write(`${candidates.length} candidates x ${seeds.length} seeds\n`);
+    shown.forEach((e, i) => process.stdout.write(`${String(i + 1).padStart(3)}. ${e.label}: mean ${e.mean.toFixed(3)} (min ${e.min.toFixed(3)}, max ${e.max.toFixed(3)}), `
+      + `distance ${e.meanDistance.toFixed(2)}, falls ${e.falls}/${seeds.length}, stalls ${e.stalls}/${seeds.length}\n`));
+  }
+  return 0;
+}

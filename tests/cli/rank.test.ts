@@ -1,0 +1,59 @@
+/**
+ * `arachne rank`: the same seeds for every candidate, ranked by mean fitness;
+ * a checkpoint's best written as a genome file that replays to its recorded
+ * fitness. Real evaluations (ammo in Node).
+ */
+import { mkdtempSync, readFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { run as trainRun } from '../../src/cli/train.js';
+import { run as replayRun } from '../../src/cli/replay.js';
+import { run as rankRun } from '../../src/cli/rank.js';
+import { rankSeeds } from '../../src/evolve/rank.js';
+
+async function captured(fn: () => Promise<number>): Promise<string> {
+  const o = process.stdout.write.bind(process.stdout);
+  const e = process.stderr.write.bind(process.stderr);
+  let out = '';
+  process.stdout.write = ((c: string | Uint8Array) => { out += String(c); return true; }) as typeof process.stdout.write;
+  process.stderr.write = (() => true) as typeof process.stderr.write;
+  try { expect(await fn()).toBe(0); } finally { process.stdout.write = o; process.stderr.write = e; }
+  return out;
+}
+const rankJson = async (args: string[]) => JSON.parse(await captured(() => rankRun([...args, '--json', '--workers', '1'])));
+
+describe('arachne rank', () => {
+  it('draws distinct, repeatable seeds', () => {
+    const a = rankSeeds(1, 5);
+    expect(new Set(a).size).toBe(5);
+    expect(rankSeeds(1, 5)).toEqual(a);
+    expect(rankSeeds(2, 5)).not.toEqual(a);
+    expect(() => rankSeeds(1, 0)).toThrow(/seeds/);
+  });
+
+  it('a perturbed start (restNoise) is what makes the seeds differ', async () => {
+    const walker = 'public/genomes/arachne-walker.json';
+    const still = await rankJson([walker, '--seeds', '3', '--seconds', '2']);
+    expect(still.entries[0].min).toBe(still.entries[0].max); // no noise: every seed starts from the same pose
+    const noisy = await rankJson([walker, '--seeds', '3', '--seconds', '2', '--sim', 'restNoise=0.05']);
+    expect(new Set(noisy.entries[0].fitness).size).toBe(3);
+  });
+
+  it('ranks a checkpoint by mean, and --out writes the best so that replay reproduces it', async () => {
+    const dir = join(mkdtempSync(join(tmpdir(), 'arachne-rank-')), 'run');
+    await captured(() => trainRun(['--task', 'walk', '--population', '6', '--generations', '1', '--seconds', '1', '--workers', '1', '--quiet', '--out', dir, '--sim', 'restNoise=0.05']));
+    const out = join(dir, 'best.json');
+    const r = await rankJson([join(dir, 'checkpoint.json'), '--seeds', '3', '--out', out]);
+    expect(r.candidates).toBe(7); // the champion and the 6 genomes of the next generation
+    const means = r.entries.map((e: { mean: number }) => e.mean);
+    expect(means).toEqual([...means].sort((a, b) => b - a));
+    const best = JSON.parse(readFileSync(out, 'utf8'));
+    expect(best.provenance.notes).toContain(`mean fitness ${r.entries[0].mean.toFixed(4)} over 3 seeds`);
+    expect(best.params.sim.restNoise).toBe(0.05);
+    const replayed = JSON.parse(await captured(() => replayRun([out, '--json'])));
+    expect(replayed.fitness).toBe(best.fitness.value);
+    expect(best.fitness.value).toBe(r.entries[0].fitness[0]);
+    await expect(rankRun(['public/genomes/arachne-walker.json', '--out', out])).rejects.toThrow(/--out needs a training checkpoint/);
+  });
+});
