@@ -22,6 +22,11 @@ commit() {
     sleep 3
   done
 }
+# Stopping this script stops the run: the launcher passes SIGTERM on to the CLI, which ends at once;
+# the checkpoint of the last whole generation is on disk, and it is committed before exiting.
+# (Killing only the `node bin/arachne.mjs` launcher with SIGKILL would leave the CLI running.)
+stop() { kill -TERM "$pid" 2>/dev/null; wait "$pid" 2>/dev/null; commit; exit 0; }
+trap stop INT TERM
 while kill -0 "$pid" 2>/dev/null; do
   sleep "$every" & wait $!
   commit
