@@ -20,6 +20,11 @@ run turn-right-10s replay $g/arachne-turn-right.json --seconds 10
 run session1-walker-10s replay docs/data/session1-walker.json --seconds 10 --trace docs/data/height-session1-leaper.csv
 a replay $g/arachne-walker.json --seconds 10 --trace docs/data/height-arachne-walker.csv > /dev/null
 a replay $g/arachne-walker-robust.json --seconds 10 --no-lead --trace docs/data/height-arachne-walker-robust.csv > /dev/null
+# Robustness: the same 8 perturbed starts (restNoise 0.05 rad on the rest targets) for every controller.
+noisy=(--seeds 8 --sim restNoise=0.05 --stall-stop 0 --workers 2)
+run walkers-noisy-60s rank $g/arachne-walker.json $g/arachne-walker-robust.json "${noisy[@]}" --seconds 60
+run standers-noisy-60s rank $g/arachne-stander.json $g/arachne-stander-robust.json "${noisy[@]}" --seconds 60
+run turners-noisy-30s rank $g/arachne-turn-left.json $g/arachne-turn-right.json "${noisy[@]}" --seconds 30
 run original-walker-10s replay $g/original-walker.json --seconds 10
 run original-stander-60s replay $g/original-stander.json --seconds 60
 run switch-independent switch --stand $g/arachne-stander.json --walk $g/arachne-walker.json --interval 5 --duration 65 --trace docs/data/switch-independent.csv
