@@ -5,7 +5,7 @@
  * Re-evaluates controllers on the same N seeds and ranks them by mean fitness (src/evolve/rank.ts).
  * A training checkpoint ranks its run's champion and every genome of its next generation, evaluated
  * as the run evaluates (task, physics, episode, stall stop, lead); `--out` writes the first as a
- * genome file whose recorded fitness is its evaluation on the first seed (so `replay` reproduces it)
+ * genome file whose recorded fitness is its evaluation on the median seed (so `replay` reproduces it)
  * and whose notes give the mean. Genome files are each evaluated as recorded (their physics, episode
  * length, stall stop and lead). With `--sim restNoise=0.05` every seed starts from a perturbed pose:
  * the way to tell a robust gait from one that only works from the exact rest pose.
@@ -30,6 +30,12 @@ function intArg(name: string, text: string, lo: number, hi: number): number {
   const n = Number(text);
   if (!(Number.isInteger(n) && n >= lo && n <= hi)) throw new Error(`--${name} must be a whole number in [${lo}, ${hi}] (got ${text})`);
   return n;
+}
+
+/** Index of the lower median of `xs` (ties: the first). */
+function medianIndex(xs: readonly number[]): number {
+  const order = xs.map((_, i) => i).sort((a, b) => xs[a] - xs[b] || a - b);
+  return order[Math.floor((xs.length - 1) / 2)];
 }
 
 function readJson(path: string): unknown {
@@ -122,15 +128,17 @@ export async function run(argv: string[]): Promise<number> {
   }
   if (values.out !== undefined && trainer) {
     const best = entries[0];
-    const r0 = best.results[0];
+    // Record a typical draw, not the luckiest or the worst: the seed of the (lower) median fitness.
+    const k = medianIndex(best.fitness);
+    const r0 = best.results[k];
     const c = candidates[best.candidate];
     const config = { ...trainer.config, sim: c.sim, seconds: c.seconds, ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}) };
     const file = championFile(config, {
       genome: c.genome, fitness: r0.fitness, terms: r0.terms, generation: trainer.champion && best.candidate === 0 ? trainer.champion.generation : trainer.generation,
-      seed: seeds[0], index: best.candidate,
+      seed: seeds[k], index: best.candidate,
     }, new Date().toISOString());
     file.provenance.notes = `arachne rank: first of ${candidates.length} (${best.label}) by mean fitness ${best.mean.toFixed(4)} over ${seeds.length} seeds `
-      + `(min ${best.min.toFixed(4)}, max ${best.max.toFixed(4)}, ${best.falls} falls, ${best.stalls} stalls); recorded fitness: the first seed`;
+      + `(min ${best.min.toFixed(4)}, max ${best.max.toFixed(4)}, ${best.falls} falls, ${best.stalls} stalls); recorded fitness: the median seed's`;
     writeGenomeFile(values.out, file);
   }
   const shown = entries.slice(0, top);

@@ -34,7 +34,7 @@ describe('arachne rank', () => {
 
   it('a perturbed start (restNoise) is what makes the seeds differ', async () => {
     const walker = 'public/genomes/arachne-walker.json';
-    const still = await rankJson([walker, '--seeds', '3', '--seconds', '2']);
+    const still = await rankJson([walker, '--seeds', '3', '--seconds', '2', '--sim', 'restNoise=0']);
     expect(still.entries[0].min).toBe(still.entries[0].max); // no noise: every seed starts from the same pose
     const noisy = await rankJson([walker, '--seeds', '3', '--seconds', '2', '--sim', 'restNoise=0.05']);
     expect(new Set(noisy.entries[0].fitness).size).toBe(3);
@@ -53,7 +53,9 @@ describe('arachne rank', () => {
     expect(best.params.sim.restNoise).toBe(0.05);
     const replayed = JSON.parse(await captured(() => replayRun([out, '--json'])));
     expect(replayed.fitness).toBe(best.fitness.value);
-    expect(best.fitness.value).toBe(r.entries[0].fitness[0]);
+    // The recorded evaluation is the median seed's (the lower one of an even count).
+    const sorted = [...r.entries[0].fitness].sort((a: number, b: number) => a - b);
+    expect(best.fitness.value).toBe(sorted[1]);
     await expect(rankRun(['public/genomes/arachne-walker.json', '--out', out])).rejects.toThrow(/--out needs a training checkpoint/);
   });
 });
