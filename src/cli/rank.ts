@@ -21,16 +21,10 @@ import { oscillatorForTask } from '../evolve/controller.js';
 import { isTaskName } from '../evolve/tasks.js';
 import { rankRequests, rankResults, rankSeeds, type RankCandidate, type RankEntry } from '../evolve/rank.js';
 import { championFile } from '../evolve/champion-file.js';
-import { parseGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
+import { parseGenomeFile, recordedEvaluation, type GenomeFile } from '../evolve/genome-file.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { writeGenomeFile } from './genome-io.js';
-import { simOverridesArg } from './sim-args.js';
-
-function intArg(name: string, text: string, lo: number, hi: number): number {
-  const n = Number(text);
-  if (!(Number.isInteger(n) && n >= lo && n <= hi)) throw new Error(`--${name} must be a whole number in [${lo}, ${hi}] (got ${text})`);
-  return n;
-}
+import { intArg, simOverridesArg } from './args.js';
 
 /** Index of the lower median of `xs` (ties: the first). */
 function medianIndex(xs: readonly number[]): number {
@@ -65,11 +59,11 @@ function fromCheckpoint(config: TrainConfig, genomes: RankCandidate['genome'][],
 
 function fromFile(path: string, file: GenomeFile): RankCandidate {
   if (!isTaskName(file.task)) throw new Error(`${path}: cannot rank task ${file.task}`);
-  const p = file.provenance;
+  const { seconds, stallSeconds } = recordedEvaluation(file);
   return {
     label: path, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator, task: file.task,
-    sim: file.params.sim as Record<string, number | string>, seconds: p.episodeSeconds ?? 10,
-    ...(p.stallSeconds ? { stallSeconds: p.stallSeconds } : {}),
+    sim: file.params.sim as Record<string, number | string>, seconds,
+    ...(stallSeconds ? { stallSeconds } : {}),
     ...(file.lead ? { lead: { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator, secondsRange: file.lead.secondsRange } } : {}),
   };
 }

@@ -40,7 +40,7 @@ import { createNodePool } from '../workers/node-pool.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
 import { championFile } from '../evolve/champion-file.js';
-import { simOverridesArg } from './sim-args.js';
+import { intArg, numArg, simOverridesArg } from './args.js';
 
 export { simOverridesArg };
 
@@ -178,12 +178,6 @@ function log(msg: string): void {
   process.stdout.write(msg + '\n');
 }
 
-function intArg(name: string, s: string | undefined, lo: number, hi: number): number {
-  const n = Number(s);
-  if (!Number.isInteger(n) || n < lo || n > hi) throw new Error(`--${name} must be an integer in [${lo}, ${hi}] (got ${s})`);
-  return n;
-}
-
 /** "lo,hi" or one number (a fixed lead-in). */
 function leadSecondsArg(s: string | undefined): [number, number] {
   if (s === undefined) return [DEFAULT_LEAD_SECONDS[0], DEFAULT_LEAD_SECONDS[1]];
@@ -192,10 +186,4 @@ function leadSecondsArg(s: string | undefined): [number, number] {
   const problems = parts.length > 2 ? ['expected lo,hi'] : leadRangeProblems(range);
   if (problems.length) throw new Error(`--lead-seconds ${s}: ${problems.join('; ')}`);
   return range;
-}
-
-function numArg(name: string, s: string | undefined, lo: number, hi: number): number {
-  const n = Number(s);
-  if (!Number.isFinite(n) || n < lo || n > hi) throw new Error(`--${name} must be a number in [${lo}, ${hi}] (got ${s})`);
-  return n;
 }

@@ -81,6 +81,8 @@ export interface EpisodeResult {
 export class EpisodeRunner {
   private readonly loop = new ControlLoop();
   private readonly euler = new Float64Array(3);
+  /** The stall stop's ring of sternum (x, z) at whole seconds; grown when a longer stop asks for it. */
+  private stallRing = new Float64Array(0);
 
   run(world: SpiderWorld, phenome: Phenome, opts: EpisodeOptions): EpisodeResult {
     const hz = world.params.controlHz;
@@ -102,7 +104,8 @@ export class EpisodeRunner {
     const stall = opts.stallSeconds ?? 0;
     if (!(Number.isInteger(stall) && stall >= 0)) throw new RangeError(`stallSeconds must be a whole number of seconds >= 0 (got ${stall})`);
     // Sternum (x, z) at the last stall + 1 whole seconds, a ring; second 0 is the start.
-    const ring = stall > 0 ? new Float64Array(2 * (stall + 1)) : null;
+    if (stall > 0 && this.stallRing.length < 2 * (stall + 1)) this.stallRing = new Float64Array(2 * (stall + 1));
+    const ring = stall > 0 ? this.stallRing : null;
     if (ring) { ring[0] = world.poses[s]; ring[1] = z0; }
     let stalledAt = -1;
     for (let t = 0; t < total && !world.nan; t++) {

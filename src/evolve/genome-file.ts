@@ -37,6 +37,22 @@ export function fileTaskRules(file: GenomeFile): TaskRules {
   return file.fitness.rules ?? TASK_RULES_WHEN_ABSENT;
 }
 
+/** How the evaluation that measured a file's fitness was run: evaluating the same way reproduces it. */
+export interface RecordedEvaluation {
+  rules: TaskRules;
+  /** Control-phase seconds (10 when the file records none). */
+  seconds: number;
+  /** Evaluation seed (0 when the file records none). */
+  seed: number;
+  /** Stall stop in whole seconds; 0: none. */
+  stallSeconds: number;
+}
+
+export function recordedEvaluation(file: GenomeFile): RecordedEvaluation {
+  const p = file.provenance;
+  return { rules: fileTaskRules(file), seconds: p.episodeSeconds ?? 10, seed: p.evalSeed ?? 0, stallSeconds: p.stallSeconds ?? 0 };
+}
+
 export class GenomeFileError extends Error {
   /** Dot path of the offending field ("" for the whole file), e.g. "cppn.genome.connections.3.weight". */
   readonly path: string;

@@ -18,7 +18,7 @@ import { restPoseActions } from '../sim/rest-pose.js';
 import { TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../sim/params.js';
 import { JOINT_SLOT } from '../sim/sensors.js';
 import { SpiderDriver, type DriverController } from '../evolve/driver.js';
-import { fileTaskRules, validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
+import { recordedEvaluation, validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
 import { buildPhenome } from '../evolve/controller.js';
 import { decode } from '../evolve/decoder.js';
 import { EvalContext, type EvalResult } from '../evolve/evaluate.js';
@@ -314,14 +314,15 @@ const api = {
     const file = validateGenomeFile(raw);
     const simParams = validateSimParams(defaultPhysics ? { ...TRAINING_SIM_PARAMS } : file.params.sim);
     if (!simParams.ok) throw new Error(simParams.errors.join('; '));
+    const recorded = recordedEvaluation(file);
     const ctx = new EvalContext(ammo!);
     try {
       return ctx.evaluate({
         index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
         task: file.task as TaskName, sim: simParams.params, seconds, seed,
         // The file's own physics scores under its own rules (reproducing its record); training physics under today's.
-        rules: defaultPhysics ? TASK_RULES : fileTaskRules(file),
-        ...(file.provenance.stallSeconds ? { stallSeconds: file.provenance.stallSeconds } : {}),
+        rules: defaultPhysics ? TASK_RULES : recorded.rules,
+        ...(recorded.stallSeconds ? { stallSeconds: recorded.stallSeconds } : {}),
       });
     } finally {
       ctx.dispose();

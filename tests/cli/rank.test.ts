@@ -7,20 +7,12 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { captured } from './capture.js';
 import { run as trainRun } from '../../src/cli/train.js';
 import { run as replayRun } from '../../src/cli/replay.js';
 import { run as rankRun } from '../../src/cli/rank.js';
 import { rankSeeds } from '../../src/evolve/rank.js';
 
-async function captured(fn: () => Promise<number>): Promise<string> {
-  const o = process.stdout.write.bind(process.stdout);
-  const e = process.stderr.write.bind(process.stderr);
-  let out = '';
-  process.stdout.write = ((c: string | Uint8Array) => { out += String(c); return true; }) as typeof process.stdout.write;
-  process.stderr.write = (() => true) as typeof process.stderr.write;
-  try { expect(await fn()).toBe(0); } finally { process.stdout.write = o; process.stderr.write = e; }
-  return out;
-}
 const rankJson = async (args: string[]) => JSON.parse(await captured(() => rankRun([...args, '--json', '--workers', '1'])));
 
 describe('arachne rank', () => {

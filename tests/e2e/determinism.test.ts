@@ -8,7 +8,7 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RUN_E2E, openApp, startHarness, type Harness } from './harness.js';
-import { fileTaskRules, parseGenomeFile } from '../../src/evolve/genome-file.js';
+import { parseGenomeFile, recordedEvaluation } from '../../src/evolve/genome-file.js';
 import { EvalContext } from '../../src/evolve/evaluate.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { validateSimParams } from '../../src/sim/params.js';
@@ -26,12 +26,13 @@ describe.runIf(RUN_E2E)('determinism across Node and the browser', () => {
       const file = parseGenomeFile(text);
       const seconds = 3;
       const seed = 4242;
+      const { rules, stallSeconds } = recordedEvaluation(file);
       const sim = validateSimParams(file.params.sim);
       if (!sim.ok) throw new Error(sim.errors.join('; '));
       const node = new EvalContext(await loadAmmoNode()).evaluate({
         index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
-        task: file.task as TaskName, sim: sim.params, seconds, seed, rules: fileTaskRules(file),
-        ...(file.provenance.stallSeconds ? { stallSeconds: file.provenance.stallSeconds } : {}),
+        task: file.task as TaskName, sim: sim.params, seconds, seed, rules,
+        ...(stallSeconds ? { stallSeconds } : {}),
       });
       const { page, errors } = await openApp(h);
       const browser = await page.evaluate(

@@ -1,0 +1,24 @@
+/** Argument parsing the subcommands share (values are validated here, with the flag named). */
+
+/** `--sim key=value,key=value`: physics overrides for `train`, `replay` and `rank` (validated by the caller with validateSimParams). */
+export function simOverridesArg(text: string): Record<string, number | string> {
+  const out: Record<string, number | string> = {};
+  for (const part of text.split(',')) {
+    const m = /^\s*([A-Za-z]+)\s*=\s*(\S+)\s*$/.exec(part);
+    if (!m) throw new Error(`--sim: expected key=value[,key=value...], got ${JSON.stringify(part)}`);
+    out[m[1]] = m[1] === 'massPreset' ? m[2] : Number(m[2]);
+  }
+  return out;
+}
+
+export function intArg(name: string, s: string | undefined, lo: number, hi: number): number {
+  const n = Number(s);
+  if (!Number.isInteger(n) || n < lo || n > hi) throw new Error(`--${name} must be an integer in [${lo}, ${hi}] (got ${s})`);
+  return n;
+}
+
+export function numArg(name: string, s: string | undefined, lo: number, hi: number): number {
+  const n = Number(s);
+  if (!Number.isFinite(n) || n < lo || n > hi) throw new Error(`--${name} must be a number in [${lo}, ${hi}] (got ${s})`);
+  return n;
+}
