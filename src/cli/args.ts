@@ -1,12 +1,14 @@
 /** Argument parsing the subcommands share (values are validated here, with the flag named). */
 
+const STRING_SIM_KEYS = new Set(['massPreset', 'insertionOrder', 'fallRule']);
+
 /** `--sim key=value,key=value`: physics overrides for `train`, `replay` and `rank` (validated by the caller with validateSimParams). */
 export function simOverridesArg(text: string): Record<string, number | string> {
   const out: Record<string, number | string> = {};
   for (const part of text.split(',')) {
     const m = /^\s*([A-Za-z]+)\s*=\s*(\S+)\s*$/.exec(part);
     if (!m) throw new Error(`--sim: expected key=value[,key=value...], got ${JSON.stringify(part)}`);
-    out[m[1]] = m[1] === 'massPreset' ? m[2] : Number(m[2]);
+    out[m[1]] = STRING_SIM_KEYS.has(m[1]) ? m[2] : Number(m[2]);
   }
   return out;
 }

@@ -75,7 +75,8 @@ export async function run(argv: string[]): Promise<number> {
       genome,
       substrate,
       controller: CONTROLLER[task],
-      params: { sim: { ...ORIGINAL_SIM_PARAMS }, neat: { ...(task === 'walk' ? WALKING_PRESET : STANDING_PRESET) } },
+      // The original's physics and insertion order; its walking champion (Walking08) had no fall check.
+      params: { sim: { ...ORIGINAL_SIM_PARAMS, ...(task === 'walk' ? { fallRule: 'never' as const } : {}) }, neat: { ...(task === 'walk' ? WALKING_PRESET : STANDING_PRESET) } },
       fitness: { value: 0, terms: {} },
       provenance: {
         seed: null,

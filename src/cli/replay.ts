@@ -122,6 +122,7 @@ export async function run(argv: string[]): Promise<number> {
       distance_per_10s: per10s,
       fell: r.fell,
       fell_at: r.fellAt,
+      touched_at: r.touchedAt,
       ...(stallSeconds > 0 ? { stall_stop: stallSeconds, stalled_at: r.fitness.terms.stalledAt >= 0 ? r.fitness.terms.stalledAt : null } : {}),
       seconds,
       seed,

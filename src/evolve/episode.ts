@@ -68,6 +68,8 @@ export interface EpisodeResult {
   fell: boolean;
   /** Seconds into the candidate's control phase at which it fell, or null. */
   fellAt: number | null;
+  /** Seconds into the candidate's control phase of the first vital-part contact (whatever the fall rule), or null. */
+  touchedAt: number | null;
   /** Sternum displacement along the forward axis (z) over the candidate's control phase. */
   distance: number;
   /** Physics produced a non-finite state: the episode is void (fitness 0). */
@@ -138,6 +140,7 @@ export class EpisodeRunner {
       fitness: world.nan ? { value: 0, terms: { ...fitness.terms, nan: 1 } } : fitness,
       fell: world.fell,
       fellAt: world.fell ? (world.fellAtTick - leadTicks) / hz : null,
+      touchedAt: world.touchedAtTick >= leadTicks ? (world.touchedAtTick - leadTicks) / hz : null,
       distance: zAtStop - z0,
       nan: world.nan,
       ticks: world.controlTicks - leadTicks,

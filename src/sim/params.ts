@@ -4,10 +4,33 @@
  * original code ran (needed to replay its champions).
  */
 export type MassPreset = 'paper' | 'original';
+/**
+ * Order in which bodies and hinges enter the Bullet world (its solver is order-sensitive):
+ * 'json' the order of spider_physics.json (what Arachne did first); 'original' the original
+ * code's: bodies alphabetically by name (a std::map), each hinge after its child body.
+ */
+export type InsertionOrder = 'json' | 'original';
+export const INSERTION_ORDERS: readonly InsertionOrder[] = ['json', 'original'];
+/**
+ * When the spider counts as fallen: 'vital' when a vital part touches the ground (or it tips past
+ * fallUpright), which ends a training episode; 'never' as the original's Walking08 (the paper's
+ * walking champion: "not punished for touching the ground"), which has no collision check at all.
+ * Vital contact is still recorded either way (SpiderWorld.touchedAtTick).
+ */
+export type FallRule = 'vital' | 'never';
+export const FALL_RULES: readonly FallRule[] = ['vital', 'never'];
 
 export interface SimParams {
   /** Body masses: 'paper' (sternum 10, abdomen 8, head 5, others 1 kg; paper 2.1) or 'original' (5, 10, 2.5, 1). @default 'paper' */
   massPreset: MassPreset;
+  /**
+   * Insertion order of bodies and hinges (see InsertionOrder). Measured: in the original's order
+   * the paper's walker walks 17.6 units in 10 s and its stander stays up 25.8 s; in JSON order they
+   * go backwards and fall at 0.5 s. A file that records no order was run in 'json'. @default 'json'
+   */
+  insertionOrder: InsertionOrder;
+  /** What counts as a fall (see FallRule). @default 'vital' */
+  fallRule: FallRule;
   /**
    * Proportional gain of the joint motors (1/s): velocity = gain x (target - angle).
    * The paper's rule is 1. Measured here (25 iterations, JSON order): at gain 1
@@ -63,6 +86,8 @@ export interface SimParams {
 export function defaultSimParams(): SimParams {
   return {
     massPreset: 'paper',
+    insertionOrder: 'json',
+    fallRule: 'vital',
     motorGain: 16,
     maxMotorVelocity: 0,
     fallUpright: -1,
@@ -84,10 +109,11 @@ export function defaultSimParams(): SimParams {
   };
 }
 
-/** The original code's settings: its masses and the paper's gain of 1. */
+/** The original code's settings: its masses, its insertion order and the paper's gain of 1. */
 export const ORIGINAL_SIM_PARAMS: Readonly<SimParams> = Object.freeze({
   ...defaultSimParams(),
   massPreset: 'original',
+  insertionOrder: 'original',
   motorGain: 1,
 });
 
@@ -104,7 +130,7 @@ export const TRAINING_SIM_PARAMS: Readonly<Partial<SimParams>> = Object.freeze({
   fallUpright: 0,
 });
 
-const RANGES: Record<Exclude<keyof SimParams, 'massPreset'>, [number, number]> = {
+const RANGES: Record<Exclude<keyof SimParams, 'massPreset' | 'insertionOrder' | 'fallRule'>, [number, number]> = {
   motorGain: [0, 1000], maxMotorVelocity: [0, 1000], fallUpright: [-1, 1], maxMotorImpulse: [0, 1000], gravity: [-100, 100],
   controlHz: [1, 1000], substeps: [1, 64], solverIterations: [1, 1000], jointErp: [0, 1],
   globalCfm: [0, 1], friction: [0, 10], prepTicks: [0, 6000], prepGain: [0, 1000], prepClamp: [0, 100],
@@ -121,6 +147,16 @@ export function validateSimParams(input: unknown): { ok: true; params: SimParams
     if (key === 'massPreset') {
       if (value === 'paper' || value === 'original') params.massPreset = value;
       else errors.push(`sim.massPreset: expected "paper" or "original", got ${JSON.stringify(value)}`);
+      continue;
+    }
+    if (key === 'insertionOrder') {
+      if ((INSERTION_ORDERS as readonly unknown[]).includes(value)) params.insertionOrder = value as InsertionOrder;
+      else errors.push(`sim.insertionOrder: expected "json" or "original", got ${JSON.stringify(value)}`);
+      continue;
+    }
+    if (key === 'fallRule') {
+      if ((FALL_RULES as readonly unknown[]).includes(value)) params.fallRule = value as FallRule;
+      else errors.push(`sim.fallRule: expected "vital" or "never", got ${JSON.stringify(value)}`);
       continue;
     }
     const range = (RANGES as Record<string, [number, number]>)[key];

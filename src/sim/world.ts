@@ -12,7 +12,7 @@ import type { AmmoModule, ArachneIOObject, AmmoObject, BtCollisionShape, BtDiscr
 import { createSpiderModel, type SpiderModel } from './model.js';
 import type { FrameData } from './model-types.js';
 import { makeDynamicsWorld, makeShape, makeTransform } from './ammo-objects.js';
-import { defaultSimParams, validateSimParams, type SimParams } from './params.js';
+import { defaultSimParams, validateSimParams, type InsertionOrder, type SimParams } from './params.js';
 import { Rng } from '../core/rng.js';
 
 const DISABLE_DEACTIVATION = 4;
@@ -52,13 +52,15 @@ export class SpiderWorld {
   /** Ticks run in the current episode: preparation first, then control. */
   prepTicks = 0;
   controlTicks = 0;
-  /** Set when a vital part touches the ground during the control phase. */
+  /** Set when a vital part touches the ground during the control phase (never, under fallRule 'never'). */
   fell = false;
   fellAtTick = -1;
   /** Set when the physics produced a non-finite state; the episode is then void. */
   nan = false;
   /** Whether a vital part touches the ground now (fell latches; this does not). */
   vitalContact = false;
+  /** Control tick of the first vital-part contact, whatever the fall rule (-1: none yet). */
+  touchedAtTick = -1;
 
   private readonly shapes: BtCollisionShape[];
   private readonly groundShape: BtCollisionShape;
@@ -102,6 +104,7 @@ export class SpiderWorld {
     this.fellAtTick = -1;
     this.nan = false;
     this.vitalContact = false;
+    this.touchedAtTick = -1;
     this.episode = this.buildEpisode(options);
     this.episode.io.readState();
     this.refreshViews();
@@ -203,6 +206,8 @@ export class SpiderWorld {
       if (contacts[b] !== 0) { touching = true; break; }
     }
     this.vitalContact = touching;
+    if (touching && this.touchedAtTick < 0) this.touchedAtTick = this.controlTicks;
+    if (this.params.fallRule === 'never') return;
     const tipped = upAxisY(pose[s + 3], pose[s + 4], pose[s + 5], pose[s + 6]) < this.params.fallUpright;
     if ((touching || tipped) && !this.fell) {
       this.fell = true;
@@ -222,11 +227,12 @@ export class SpiderWorld {
     world.addRigidBody(ground, STATIC_FILTER, -1 ^ STATIC_FILTER);
 
     const flip = options.upsideDown === true;
+    // Objects are created in model order (ArachneIO reads them in that order); only the order in
+    // which they enter the world follows `insertionOrder`, since that is what the solver sees.
     const bodies = m.bodies.map((b, i) => {
       const frame = flip ? flipAboutForward(b) : b;
       const body = own(this.makeBody(b.mass, this.shapes[i], frame, objects));
       body.setActivationState(DISABLE_DEACTIVATION);
-      world.addRigidBody(body, b.group, b.mask);
       return body;
     });
     const hinges = m.hinges.map((h, i) => {
@@ -237,10 +243,12 @@ export class SpiderWorld {
       A.destroy(ta);
       A.destroy(tb);
       if (h.limitEffective) hinge.setLimit(h.lowerRad, h.upperRad, h.softness, h.biasFactor, h.relaxation);
-      // The original's copies lose disableCollisionsBetweenLinkedBodies; the masks decide.
-      world.addConstraint(hinge, false);
       return hinge;
     });
+    const order = insertionOrderOf(m, p.insertionOrder);
+    for (const i of order.bodies) world.addRigidBody(bodies[i], m.bodies[i].group, m.bodies[i].mask);
+    // The original's copies lose disableCollisionsBetweenLinkedBodies; the masks decide.
+    for (const i of order.hinges) world.addConstraint(hinges[i], false);
     const io = own(new A.ArachneIO(world, bodies.length, hinges.length));
     bodies.forEach((b) => io.addBody(b));
     hinges.forEach((h) => io.addHinge(h));
@@ -305,6 +313,23 @@ export class SpiderWorld {
 }
 
 const IDENTITY = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+
+/**
+ * Body and hinge indices in the order they enter the world. 'original': the original held its
+ * parts in a std::map keyed by name (bytewise order, as JS compares ASCII strings) and
+ * World::addObject added each part's hinge right after the part, its child body (bodyA); the
+ * bodies' and the constraints' arrays are separate in Bullet, so that is bodies by name and hinges
+ * by their child's name. Checked against the original's pinned Bullet loading spider.bullet.
+ */
+export function insertionOrderOf(m: SpiderModel, order: InsertionOrder): { bodies: number[]; hinges: number[] } {
+  const bodies = m.bodies.map((_, i) => i);
+  const hinges = m.hinges.map((_, i) => i);
+  if (order === 'json') return { bodies, hinges };
+  const byName = (a: string, b: string): number => (a < b ? -1 : a > b ? 1 : 0);
+  bodies.sort((a, b) => byName(m.bodies[a].name, m.bodies[b].name));
+  hinges.sort((a, b) => byName(m.hinges[a].bodyA, m.hinges[b].bodyA));
+  return { bodies, hinges };
+}
 
 function clamp(v: number, limit: number): number {
   return v < -limit ? -limit : v > limit ? limit : v;
