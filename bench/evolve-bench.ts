@@ -1,7 +1,7 @@
 /**
  * HyperNEAT decode and controller-tick benchmark: `npx tsx bench/evolve-bench.ts [--json]`.
  *
- * Measures, for the original champions (MultiNEAT files in the reference folder):
+ * Measures, for the original champions (MultiNEAT files, copied into tests/fixtures/original/):
  * - decode: 18,816 CPPN queries (Flush + 8 passes each) into the substrate network, per genome;
  * - tick: one control tick of the decoded walker (Flush, 56 inputs, 8 passes, 56 outputs);
  * and, in the same run, PyPI MultiNEAT (bench/multineat_bench.py) building and running the same
@@ -22,8 +22,7 @@ import { CompiledCppn } from '../src/evolve/cppn.js';
 import { decode, type DecodeStats } from '../src/evolve/decoder.js';
 import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../src/evolve/multineat.js';
 import type { Link } from '../src/evolve/substrate-network.js';
-
-const CHAMPIONS = '/work/shared/reference/champions/';
+import { ORIGINAL_DIR as CHAMPIONS } from '../tests/fixtures/original.js';
 const json = process.argv.includes('--json');
 
 function now(): number {

@@ -1,12 +1,16 @@
 /**
  * Regenerates src/sim/arachnoid-data.ts from the original model's decoded
- * physics (../shared/reference/spider_physics.json). Run once when the
- * reference changes: `npx tsx scripts/import-model.ts [path/to/spider_physics.json]`.
- * The project ships the generated module, never a link to ../shared.
+ * physics (spider_physics.json in the project's reference folder). Run once when the
+ * reference changes: `npx tsx scripts/import-model.ts path/to/spider_physics.json`.
+ * The project ships the generated module; nothing reads the reference folder at run or test time.
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 
-const src = process.argv[2] ?? '../shared/reference/spider_physics.json';
+const src = process.argv[2];
+if (!src) {
+  console.error('usage: npx tsx scripts/import-model.ts path/to/spider_physics.json');
+  process.exit(2);
+}
 const raw = JSON.parse(readFileSync(src, 'utf8'));
 
 const r = (v: number): number => Number(v.toPrecision(9));

@@ -4,8 +4,8 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { run as decodeRun } from '../../src/cli/decode.js';
 import { run as importRun } from '../../src/cli/import-multineat.js';
-
-const CH = '/work/shared/reference/champions/';
+import { ORIGINAL_DIR as CH } from '../fixtures/original.js';
+import { multiNeatDecode, ulpDistance } from '../fixtures/multineat-dump.js';
 const dir = mkdtempSync(join(tmpdir(), 'arachne-cli-'));
 
 /** Runs a CLI entry point, collecting what it writes to stdout and stderr. */
@@ -43,24 +43,33 @@ describe('arachne import-multineat / decode', () => {
     }
   });
 
-  it('walker: 9,646 links; --input gives the 56 outputs of one tick', async () => {
+  it("walker: --json gives MultiNEAT's 9,646 links, and --input the 56 outputs of one tick", async () => {
+    // The expectation is PyPI MultiNEAT's own decode and tick of the original champion files
+    // (tests/evolve/fixtures/multineat-0.12-links.json.gz), on the same inputs.
+    const want = multiNeatDecode('walker');
     const file = await importChampion('Walking', 'walk');
-    const inputs = Array.from({ length: 56 }, (_, i) => (i % 7) / 7 - 0.4).join(',');
-    const r = await capture(() => decodeRun([file, '--json', `--input=${inputs}`]));
+    const inputs = Array.from({ length: 56 }, (_, i) => (i % 7) / 7 - 0.4);
+    expect(inputs).toEqual(want.inputs);
+    const r = await capture(() => decodeRun([file, '--json', `--input=${inputs.join(',')}`]));
     expect(r.code).toBe(0);
     const json = JSON.parse(r.out);
     expect(json.linkCount).toBe(9646);
     expect(json.links.length).toBe(9646);
-    expect(json.links[0]).toEqual([json.links[0][0], 56, json.links[0][2]]);
+    // Every link: source and target exactly, weight within 1 ulp (docs/RESULTS.md).
+    expect(json.links.map((l: number[]) => [l[0], l[1]])).toEqual(want.links.map((l) => [l[0], l[1]]));
+    expect(json.links.flatMap((l: number[], k: number) => (ulpDistance(l[2], want.links[k][2]) > 1 ? [k] : []))).toEqual([]);
     expect(json.minMargin).toBeGreaterThan(0.002);
     expect(json.outputs.length).toBe(56);
-    expect(json.outputs.every((o: number) => o > -1 && o < 1 || Math.abs(o) === 1)).toBe(true);
+    json.outputs.forEach((o: number, k: number) => expect(Math.abs(o - want.outputs[k]), `output ${k}`).toBeLessThan(1e-13));
   });
 
   it('stander: only the tarsus joints receive links and move', async () => {
     const file = await importChampion('Standing', 'stand');
     const r = await capture(() => decodeRun([file, '--json', '--input', new Array(56).fill('0.3').join(',')]));
     const json = JSON.parse(r.out);
+    const want = multiNeatDecode('stander');
+    expect(json.links.map((l: number[]) => [l[0], l[1]])).toEqual(want.links.map((l) => [l[0], l[1]]));
+    expect(json.links.every((l: number[], k: number) => ulpDistance(l[2], want.links[k][2]) <= 1)).toBe(true);
     const targets = new Set<number>(json.links.map((l: number[]) => l[1]));
     for (let slot = 16; slot < 56; slot++) {
       const tarsus = slot >= 32 && slot < 40;

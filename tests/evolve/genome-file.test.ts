@@ -5,9 +5,10 @@ import {
 } from '../../src/evolve/genome-file.js';
 import { GENOME_LIMITS } from '../../src/evolve/genome-schema.js';
 import { parseMultiNeatGenome } from '../../src/evolve/multineat.js';
+import { readOriginal } from '../fixtures/original.js';
 import { walkSubstrate } from '../../src/evolve/substrate.js';
 
-const walkerGenome = () => parseMultiNeatGenome(readFileSync('/work/shared/reference/champions/WalkingChampion.genome', 'utf8')).genome;
+const walkerGenome = () => parseMultiNeatGenome(readOriginal('WalkingChampion.genome')).genome;
 
 function validFile(): GenomeFile {
   return createGenomeFile({

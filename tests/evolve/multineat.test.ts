@@ -4,9 +4,8 @@ import { decode, type DecodeStats } from '../../src/evolve/decoder.js';
 import { CompiledCppn } from '../../src/evolve/cppn.js';
 import { referenceTick } from './reference-network.js';
 import { MultiNeatParseError, parseMultiNeatGenome, parseMultiNeatSubstrate } from '../../src/evolve/multineat.js';
-
-const DIR = '/work/shared/reference/champions/';
-const read = (f: string) => readFileSync(DIR + f, 'utf8');
+import { readOriginal as read } from '../fixtures/original.js';
+import { multiNeatDecode, ulpDistance } from '../fixtures/multineat-dump.js';
 
 function champion(name: 'Walking' | 'Standing') {
   const { id, genome } = parseMultiNeatGenome(read(`${name}Champion.genome`));
@@ -120,3 +119,32 @@ describe('agreement with MultiNEAT itself (fixture from PyPI multineat 0.12, run
   }
 });
 
+describe('agreement with MultiNEAT itself, weight by weight (every link of PyPI multineat 0.12, 8 passes)', () => {
+  it('ulpDistance counts representable doubles', () => {
+    expect(ulpDistance(1, 1)).toBe(0);
+    expect(ulpDistance(1, 1 + Number.EPSILON)).toBe(1);
+    expect(ulpDistance(1, 1 - Number.EPSILON / 2)).toBe(1);
+    expect(ulpDistance(0, -0)).toBe(0);
+    expect(ulpDistance(Number.MIN_VALUE, -Number.MIN_VALUE)).toBe(2);
+    expect(ulpDistance(0.1 + 0.2, 0.3)).toBe(1);
+  });
+
+  for (const [name, key, links] of [['Walking', 'walker', 9646], ['Standing', 'stander', 2088]] as const) {
+    it(`${key}: the same ${links} links in the same order, every weight within 1 ulp of MultiNEAT's`, () => {
+      const want = multiNeatDecode(key);
+      const { net } = champion(name);
+      const got = net.links();
+      expect(want.links.length).toBe(links);
+      expect(got.map((l) => [l[0], l[1]])).toEqual(want.links.map((l) => [l[0], l[1]]));
+      const ulps = got.map((l, k) => ulpDistance(l[2], want.links[k][2]));
+      expect(Math.max(...ulps)).toBeLessThanOrEqual(1);
+      // Most are bit-identical (measured: 9,275 of 9,646 and 2,024 of 2,088); a sum order slip would show many more off.
+      expect(ulps.filter((u) => u === 0).length).toBeGreaterThan(0.9 * links);
+      // One tick on MultiNEAT's own inputs: outputs agree to 1e-13 (measured 0 and 4e-14: the 1-ulp weight
+      // differences carried through 8 passes).
+      const out = new Float64Array(56);
+      net.tick(want.inputs, out);
+      want.outputs.forEach((o, k) => expect(Math.abs(out[k] - o)).toBeLessThan(1e-13));
+    });
+  }
+});

@@ -1,14 +1,14 @@
-import { readFileSync } from 'node:fs';
 import neataptic from 'neataptic';
 import { describe, expect, it } from 'vitest';
 import { CompiledCppn } from '../../src/evolve/cppn.js';
 import type { CppnGenome } from '../../src/evolve/genome-types.js';
 import { parseMultiNeatGenome } from '../../src/evolve/multineat.js';
+import { readOriginal } from '../fixtures/original.js';
 import {
   SQUASH_NAMES, cppnToNetwork, cppnToNetworkJson, innovationDataOf, networkToCppn,
 } from '../../src/evolve/neataptic-cppn.js';
 
-const walker = (): CppnGenome => parseMultiNeatGenome(readFileSync('/work/shared/reference/champions/WalkingChampion.genome', 'utf8')).genome;
+const walker = (): CppnGenome => parseMultiNeatGenome(readOriginal('WalkingChampion.genome')).genome;
 
 describe('neataptic bridge', () => {
   it('round-trips the walking champion through a neataptic Network exactly', () => {

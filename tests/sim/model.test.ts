@@ -5,10 +5,10 @@
  * normalisation, checked on a real hinge of our build).
  */
 import { describe, expect, it, beforeAll } from 'vitest';
-import { existsSync, readFileSync } from 'node:fs';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import type { AmmoModule } from '../../src/sim/ammo-types.js';
 import { createSpiderModel, JOINT_KINDS, LEGS } from '../../src/sim/model.js';
+import { readOriginal } from '../fixtures/original.js';
 
 /**
  * Table 1 of the paper ("Limits of the joints of the character's legs in
@@ -22,7 +22,6 @@ const TABLE_1: Record<(typeof JOINT_KINDS)[number], [number, number]> = {
   Tibia: [-100, 5],
   Tarsus: [-35, 35],
 };
-const PAPER = '/work/shared/reference/paper.txt';
 const DEG = 180 / Math.PI;
 
 let ammo: AmmoModule;
@@ -72,12 +71,11 @@ describe('arachnoid model', () => {
     }
   });
 
-  it.skipIf(!existsSync(PAPER))('uses the table as printed in the paper', () => {
-    const text = readFileSync(PAPER, 'utf8');
-    const start = text.indexOf('Table 1.');
-    expect(start).toBeGreaterThanOrEqual(0);
+  it('uses the table as printed in the paper (tests/fixtures/original/paper-table-1.txt)', () => {
+    const text = readOriginal('paper-table-1.txt');
+    expect(text.startsWith('Table 1. Limits of the joints')).toBe(true);
     for (const kind of JOINT_KINDS) {
-      const row = new RegExp(`^${kind}\\s+(-?\\d+)\\s+(-?\\d+)\\s*$`, 'm').exec(text.slice(start, start + 400));
+      const row = new RegExp(`^${kind}\\s+(-?\\d+)\\s+(-?\\d+)\\s*$`, 'm').exec(text);
       expect(row, kind).not.toBeNull();
       expect([Number(row![1]), Number(row![2])]).toEqual(TABLE_1[kind]);
     }
