@@ -107,12 +107,36 @@ describe('mutations', () => {
   it('a genome splitting a link it already split gets a second node', () => {
     const db = InnovationDb.forSeed(A);
     const g = genome([node(1, 'input'), node(2, 'bias'), node(3, 'output')], [link(1, 1, 3, 1)]);
-    const first = db.splitLink(1, 3, () => false);
-    const again = db.splitLink(1, 3, (id) => id === first.nodeId);
-    expect(again.nodeId).not.toBe(first.nodeId);
-    expect(db.splitLink(1, 3, () => false)).toEqual(first);
-    expect(InnovationDb.fromJSON(JSON.parse(JSON.stringify(db))).toJSON()).toEqual(db.toJSON());
+    const has = (id: number): boolean => g.nodes.some((n) => n.id === id);
+    const split = (m: { nodeId: number; inInnovation: number; outInnovation: number }): void => {
+      g.nodes.push(node(m.nodeId, 'hidden'));
+      g.connections.push(link(m.inInnovation, 1, m.nodeId, 1), link(m.outInnovation, m.nodeId, 3, 1));
+      g.nodes.sort((a, b) => a.id - b.id);
+      g.connections.sort((a, b) => a.innovation - b.innovation);
+    };
+    // First split of 1->3: g gets the generation's node for it; the direct link 1->3 stays (as if re-added).
+    const first = db.splitLink(1, 3, has);
+    split(first);
     expect(genomeProblems(g)).toEqual([]);
+    // Splitting 1->3 again: g already has that node, so it must get a second one with its own two links,
+    // or g would hold the node and the links 1->h, h->3 twice.
+    const again = db.splitLink(1, 3, has);
+    expect(again.nodeId).not.toBe(first.nodeId);
+    expect([again.inInnovation, again.outInnovation]).not.toContain(first.inInnovation);
+    expect([again.inInnovation, again.outInnovation]).not.toContain(first.outInnovation);
+    split(again);
+    expect(genomeProblems(g)).toEqual([]);
+    expect(g.nodes.filter((n) => n.kind === 'hidden').map((n) => n.id)).toEqual([first.nodeId, again.nodeId]);
+    // The split a genome without either node would make is still the first one, and a second
+    // genome splitting twice gets the same second node (innovations shared within the generation).
+    expect(db.splitLink(1, 3, () => false)).toEqual(first);
+    expect(db.splitLink(1, 3, (id) => id === first.nodeId)).toEqual(again);
+    // Reusing the first marking for g would have been caught:
+    const dup = genome(g.nodes.map((n) => ({ ...n })), g.connections.map((c) => ({ ...c })));
+    dup.nodes.push(node(first.nodeId, 'hidden'));
+    dup.nodes.sort((a, b) => a.id - b.id);
+    expect(genomeProblems(dup)).toContain(`duplicate node id ${first.nodeId}`);
+    expect(InnovationDb.fromJSON(JSON.parse(JSON.stringify(db))).toJSON()).toEqual(db.toJSON());
   });
 
   it('add-link reuses the generation\'s innovation; remove-simple-neuron bypasses the neuron', () => {

@@ -16,11 +16,14 @@ function solveXor(seed: number, maxGenerations: number): number {
 
 describe('XOR', () => {
   // Sigmoid-only CPPN, population 150, otherwise the walking defaults.
-  // Measured: seed 1 -> generation 17, seed 2 -> 41, seed 3 -> 5 (and seeds 4..8: 109, 17, 23, 39, 11).
-  it.each([[1, 17], [2, 41], [3, 5]])('seed %i is solved (measured at generation %i), within 60 generations', (seed, measured) => {
+  // The check: each seed is solved within 60 generations.
+  // Golden: the exact generation pins this implementation's trajectory (measured: seed 1 -> 17,
+  // seed 2 -> 41, seed 3 -> 5; seeds 4..8: 109, 17, 23, 39, 11). It is not an external reference:
+  // regenerate it when NEAT changes intentionally (any change to the random draws moves it).
+  it.each([[1, 17], [2, 41], [3, 5]])('seed %i is solved within 60 generations (golden: at generation %i)', (seed, golden) => {
     const g = solveXor(seed, 60);
     expect(g).toBeGreaterThanOrEqual(0);
     expect(g).toBeLessThanOrEqual(60);
-    expect(g).toBe(measured); // fully deterministic given the seed
+    expect(g, 'golden: pins this implementation\'s trajectory, regenerate when NEAT changes intentionally').toBe(golden);
   });
 });
