@@ -12,6 +12,7 @@ const COMMANDS: Record<string, { help: string; load: () => Promise<{ run: Runner
   replay: { help: 'run a genome file and print its fitness', load: () => import('./replay.js') },
   rank: { help: 'rank genomes by mean fitness over several seeds (robustness)', load: () => import('./rank.js') },
   switch: { help: "the paper's walk/stand control-strategy experiment", load: () => import('./switch.js') },
+  drive: { help: 'play key schedules (fixed or random) on the page\'s controllers: falls, stalls, stop/start times, turn rates', load: () => import('./drive.js') },
   decode: { help: 'print the decoded substrate network of a genome file', load: () => import('./decode.js') },
   'import-multineat': { help: "convert the original's MultiNEAT champions", load: () => import('./import-multineat.js') },
 };

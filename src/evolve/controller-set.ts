@@ -1,0 +1,78 @@
+/**
+ * The controller set, version 1: which genome file drives each of the page's four controllers,
+ * and in which physics. The page reads its defaults from public/genomes/default-set.json and
+ * `arachne drive --set FILE` reads any set, so both run the same controllers. JSON:
+ *
+ *   format       "arachne-controller-set"
+ *   version      1 (a newer version is refused with a message saying so, never misread)
+ *   description  optional, shown nowhere but kept for people
+ *   controllers  { walk?, stand?, turn_left?, turn_right? }: genome file paths relative to the
+ *                set file (at least one); a missing one leaves its key doing nothing, as on the page
+ *   physics      optional: "training" (the default, the page's default: the defaults plus
+ *                TRAINING_SIM_PARAMS) or "file" (the parameters recorded in the first genome
+ *                file, in the order above), the page's two "physics" choices
+ *
+ * Parsing only: reading the files the paths name is the caller's (Node or fetch).
+ */
+import * as v from 'valibot';
+
+export const CONTROLLER_SET_FORMAT = 'arachne-controller-set';
+export const CONTROLLER_SET_VERSION = 1;
+/** The page's controller slots, in the order the page loads them (the first decides "file" physics). */
+export const SET_SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
+export type SetSlot = (typeof SET_SLOTS)[number];
+
+// A path names a file next to (or below) the set: no empty names, no NUL, bounded length.
+const path = v.pipe(v.string(), v.minLength(1), v.maxLength(500), v.check((s) => !s.includes('\0'), 'contains a NUL character'));
+
+const ControllerSetSchema = v.strictObject({
+  format: v.literal(CONTROLLER_SET_FORMAT),
+  version: v.literal(CONTROLLER_SET_VERSION),
+  description: v.optional(v.pipe(v.string(), v.maxLength(2000))),
+  controllers: v.pipe(
+    v.strictObject({ walk: v.optional(path), stand: v.optional(path), turn_left: v.optional(path), turn_right: v.optional(path) }),
+    v.check((c) => Object.keys(c).length > 0, 'names no controller (expected at least one of walk, stand, turn_left, turn_right)'),
+  ),
+  physics: v.optional(v.picklist(['training', 'file']), 'training'),
+});
+
+export type ControllerSet = v.InferOutput<typeof ControllerSetSchema>;
+
+export class ControllerSetError extends Error {
+  constructor(message: string) {
+    super(`controller set: ${message}`);
+    this.name = 'ControllerSetError';
+  }
+}
+
+/** Validates a parsed value; the first problem is reported with the path of its field. */
+export function validateControllerSet(raw: unknown): ControllerSet {
+  if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) throw new ControllerSetError('expected a JSON object');
+  const { format, version } = raw as Record<string, unknown>;
+  if (format !== CONTROLLER_SET_FORMAT) throw new ControllerSetError(`format: expected "${CONTROLLER_SET_FORMAT}", got ${JSON.stringify(format) ?? 'nothing'}`);
+  if (typeof version === 'number' && Number.isInteger(version) && version > CONTROLLER_SET_VERSION) {
+    throw new ControllerSetError(`version ${version} is newer than this Arachne supports (${CONTROLLER_SET_VERSION}); update Arachne to load it`);
+  }
+  const r = v.safeParse(ControllerSetSchema, raw);
+  if (!r.success) {
+    const issue = r.issues[0];
+    const at = v.getDotPath(issue);
+    throw new ControllerSetError(`${at ? `${at}: ` : ''}${issue.message}`);
+  }
+  return r.output;
+}
+
+export function parseControllerSet(text: string): ControllerSet {
+  let raw: unknown;
+  try {
+    raw = JSON.parse(text);
+  } catch (err) {
+    throw new ControllerSetError(`not valid JSON: ${(err as Error).message}`);
+  }
+  return validateControllerSet(raw);
+}
+
+/** The set's (slot, path) pairs in the page's loading order. */
+export function setEntries(set: ControllerSet): { slot: SetSlot; path: string }[] {
+  return SET_SLOTS.flatMap((slot) => (set.controllers[slot] ? [{ slot, path: set.controllers[slot] }] : []));
+}
