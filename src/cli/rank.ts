@@ -52,7 +52,7 @@ function fromCheckpoint(config: TrainConfig, genomes: RankCandidate['genome'][],
     oscillator: config.lead.file.controller.oscillator, secondsRange: config.lead.seconds,
   } : undefined;
   return genomes.map((genome, i) => ({
-    label: labels[i], genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task), task: config.task,
+    label: labels[i], genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io), task: config.task,
     sim: config.sim, seconds: config.seconds, ...(config.stallSeconds ? { stallSeconds: config.stallSeconds } : {}), ...(lead ? { lead } : {}),
   }));
 }

@@ -19,6 +19,8 @@
  * `--stall-stop S` (default: the file's `provenance.stallSeconds`, 0 = off) ends the episode once
  * the spider stalls, as training did; the output then says when (`stalled_at`).
  *
+ * The disturbances a file records (`provenance.kicks`) are replayed too; `--no-kicks` leaves them out.
+ *
  * `--rules N|current` scores with another task-rules version (tasks.ts) than the one the file
  * records (`fitness.rules`): e.g. a session-1 file under today's leap rule.
  */
@@ -53,6 +55,7 @@ export async function run(argv: string[]): Promise<number> {
       rules: { type: 'string' },
       'stall-stop': { type: 'string' },
       sim: { type: 'string' },
+      'no-kicks': { type: 'boolean', default: false },
     },
   });
   const path = positionals[0];
@@ -109,7 +112,8 @@ export async function run(argv: string[]): Promise<number> {
       const up = upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]);
       rows.push(`${(rows.length / hz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
     };
-    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, stallSeconds, io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick });
+    const kicks = values['no-kicks'] ? undefined : recorded.kicks;
+    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, stallSeconds, ...(kicks ? { kicks } : {}), io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick });
     if (values.trace !== undefined) writeFileAtomic(values.trace, rows.join('\n') + '\n');
     const elapsed = (performance.now() - t0) / 1000;
     const out = {

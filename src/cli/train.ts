@@ -19,6 +19,12 @@
  * of FILE are not used; a warning says when they differ). The checkpoint records the lead's
  * contents, so --resume needs no --lead; champion.json embeds it, so `arachne replay` needs none.
  *
+ * Robust controllers (issue 9): --io rhythm gives walkers and turners the evolved joint rhythm and
+ * every controller input rule 2 (src/sim/sensors.ts; --io paper, the default, is the original's
+ * scheme); --draws K scores each genome over K draws with derived seeds (perturbed starts with
+ * --sim restNoise=..., disturbances with --kicks N[,STRENGTH]), aggregated by --aggregate
+ * lowerHalfMean|mean and raced by successive halving unless --no-racing (src/evolve/robust.ts).
+ *
  * After every generation: DIR/stats.csv and DIR/stats.json (per-generation
  * statistics), DIR/champion.json (the best genome so far, a genome file) and
  * DIR/checkpoint.json (the whole population; --resume continues from it
@@ -41,6 +47,9 @@ import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
 import { championFile } from '../evolve/champion-file.js';
 import { intArg, numArg, simOverridesArg } from './args.js';
+import { IO_SCHEMES, type IoScheme } from '../evolve/controller.js';
+import { AGGREGATES, type Aggregate } from '../evolve/robust.js';
+import type { Kicks } from '../evolve/episode.js';
 
 export { simOverridesArg };
 
@@ -72,6 +81,11 @@ export async function run(argv: string[]): Promise<number> {
       'stall-stop': { type: 'string' },
       /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
       sim: { type: 'string' },
+      io: { type: 'string' },
+      draws: { type: 'string' },
+      aggregate: { type: 'string' },
+      'no-racing': { type: 'boolean', default: false },
+      kicks: { type: 'string' },
       /** No progress bar (for logs); the per-generation lines still print. */
       quiet: { type: 'boolean', default: false },
     },
@@ -104,7 +118,11 @@ export async function run(argv: string[]): Promise<number> {
       populationSize: intArg('population', values.population, 4, 10000),
       ...(values['stall-stop'] !== undefined ? { stallSeconds: intArg('stall-stop', values['stall-stop'], 1, 3600) } : {}),
       ...(leadFile ? { lead: { file: leadFile, seconds: leadSecondsArg(values['lead-seconds']), path: values.lead } } : {}),
+      ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
+      ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
+      ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
     });
+    if (values.draws === undefined && (values.aggregate !== undefined || values['no-racing'])) throw new Error('--aggregate / --no-racing need --draws K');
     if (values.sim !== undefined) config.sim = { ...config.sim, ...simOverridesArg(values.sim) };
     const simCheck = validateSimParams(config.sim);
     if (!simCheck.ok) throw new Error(`--sim: ${simCheck.errors.join('; ')}`);
@@ -149,13 +167,15 @@ export async function run(argv: string[]): Promise<number> {
       const last = trainer.records.at(-1);
       bar?.start(size, 0, { gen: trainer.generation, best: last ? last.best.toFixed(3) : '-', species: last ? last.species : '-' });
       const t0 = performance.now();
-      const record = await trainer.runGeneration(evaluator, (_r, done) => bar?.update(done));
+      let episodes = 0;
+      const record = await trainer.runGeneration(evaluator, (_r, done, total) => { episodes = done; bar?.setTotal(total); bar?.update(done); });
       const seconds = (performance.now() - t0) / 1000;
       bar?.stop();
-      timed.push({ ...record, seconds, evalsPerSecond: size / seconds });
+      // Episodes per second (with robust scoring a genome takes several).
+      timed.push({ ...record, seconds, evalsPerSecond: episodes / seconds });
       writeOutputs(out, trainer, timed);
       log(`gen ${record.generation}: best ${record.best.toFixed(4)} mean ${record.mean.toFixed(4)} species ${record.species} ` +
-        `(${(size / seconds).toFixed(1)} evals/s, ${seconds.toFixed(1)} s)${record.failures ? `, ${record.failures} failed` : ''}`);
+        `(${episodes} episodes, ${(episodes / seconds).toFixed(1)} evals/s, ${seconds.toFixed(1)} s)${record.failures ? `, ${record.failures} failed` : ''}`);
     }
   } finally {
     bar?.stop();
@@ -176,6 +196,23 @@ function writeOutputs(out: string, trainer: Trainer, timed: TimedRecord[]): void
 
 function log(msg: string): void {
   process.stdout.write(msg + '\n');
+}
+
+function ioArg(s: string): IoScheme {
+  if (!(IO_SCHEMES as readonly string[]).includes(s)) throw new Error(`--io must be one of ${IO_SCHEMES.join(', ')} (got ${s})`);
+  return s as IoScheme;
+}
+
+function aggregateArg(s: string | undefined): Aggregate {
+  if (s === undefined) return 'lowerHalfMean';
+  if (!(AGGREGATES as readonly string[]).includes(s)) throw new Error(`--aggregate must be one of ${AGGREGATES.join(', ')} (got ${s})`);
+  return s as Aggregate;
+}
+
+/** "N" or "N,STRENGTH" (strength in joint half ranges; default 0.5). */
+function kicksArg(s: string): Kicks {
+  const [n, strength] = s.split(',');
+  return { count: intArg('kicks', n, 0, 1000), strength: strength === undefined ? 0.5 : numArg('kicks strength', strength, 0, 2) };
 }
 
 /** "lo,hi" or one number (a fixed lead-in). */

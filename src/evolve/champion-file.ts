@@ -5,21 +5,22 @@
  */
 import { createGenomeFile, type GenomeFile } from './genome-file.js';
 import type { Champion, TrainConfig } from './trainer.js';
-import { TASK_RULES, baseTask } from './tasks.js';
+import { TASK_RULES } from './tasks.js';
+import { feedbackSlotsFor, oscillatorForTask } from './controller.js';
 import { drawLeadSeconds } from './lead.js';
 import { WASM_BUILD_ID } from '../sim/wasm-build-id.js';
 import { ARACHNE_VERSION } from '../core/version.js';
 
 export function championFile(config: TrainConfig, champion: Champion, createdAt: string): GenomeFile {
-  const stand = baseTask(config.task) === 'stand';
+  const oscillator = oscillatorForTask(config.task, config.io);
   const lead = config.lead;
   return createGenomeFile({
     task: config.task,
     genome: champion.genome,
     substrate: config.substrate,
-    controller: { feedbackSlots: stand ? [] : [4, 5, 6], oscillator: stand ? 'constant' : 'sincos' },
+    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator },
     params: { sim: { ...config.sim } as Record<string, number | string>, neat: config.neat as unknown as Record<string, number> },
-    fitness: { value: champion.fitness, rules: TASK_RULES, terms: champion.terms },
+    fitness: { value: champion.drawFitness ?? champion.fitness, rules: TASK_RULES, terms: champion.terms },
     provenance: {
       seed: config.seed,
       generation: champion.generation,
@@ -30,6 +31,9 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
       evalSeed: champion.seed,
       episodeSeconds: config.seconds,
       ...(config.stallSeconds ? { stallSeconds: config.stallSeconds } : {}),
+      ...(config.kicks ? { kicks: { ...config.kicks } } : {}),
+      ...(config.robust ? { robust: { ...config.robust } } : {}),
+      ...(config.robust ? { notes: `Scored over ${config.robust.draws} draws (${config.robust.aggregate}${config.robust.racing ? ', raced' : ''}): ${champion.fitness.toFixed(4)}; the recorded fitness is the median draw's (evalSeed), which replay reproduces.` } : {}),
     },
     ...(lead ? {
       lead: {

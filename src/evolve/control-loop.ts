@@ -7,8 +7,11 @@
  * The outputs persist between ticks and across a change of phenome: that is
  * the paper's switch (Controller.cpp), where nothing is reset, so the walker's
  * feedback slots and the oscillator clock (the world's control ticks) carry on.
+ * The one thing a new controller gets afresh is input rule 2's heading frame
+ * (sensors.ts): its heading input starts at 0 when it takes over, so "forward"
+ * is wherever the spider faces when a person presses W.
  */
-import { GRID_SIZE, JOINT_SLOT, observe, type Oscillator } from '../sim/sensors.js';
+import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../sim/sensors.js';
 import type { SpiderWorld } from '../sim/world.js';
 
 /** A controller as a black box (SharpNEAT's phenome): 56 inputs in, 56 outputs out. */
@@ -23,26 +26,34 @@ export class ControlLoop {
   /** The last tick's 56 outputs (zeros after reset). */
   readonly outputs = new Float64Array(GRID_SIZE);
   private readonly actions = new Float64Array(40);
+  private readonly headingFrame: HeadingFrame = { ref: 0, set: false };
+  private lastPhenome: Phenome | null = null;
 
   /** A fresh episode: no previous outputs. */
   reset(): void {
     this.outputs.fill(0);
+    this.headingFrame.set = false;
+    this.lastPhenome = null;
   }
 
   /** One control tick of `phenome` on `world` (which must be past its preparation). */
-  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator): void {
-    observe(world, this.inputs, { oscillator, previousOutputs: this.outputs });
+  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null): void {
+    if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; }
+    observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame });
     phenome.tick(this.inputs, this.outputs);
     for (let j = 0; j < 40; j++) {
       const o = this.outputs[JOINT_SLOT + j];
       // A phenome that emits NaN gets a neutral command instead of poisoning Bullet.
       this.actions[j] = Number.isFinite(o) ? o : 0;
     }
+    // A disturbance (episode.ts): offsets on the joint targets for a few ticks, as a shove would jolt them.
+    if (kick) for (let j = 0; j < 40; j++) this.actions[j] += kick[j];
     world.step(this.actions);
   }
 
   /** One tick with every actuated joint commanded to its rest angle (no controller selected). */
   holdStill(world: SpiderWorld): void {
+    this.lastPhenome = null;
     const m = world.model;
     for (let j = 0; j < 40; j++) this.actions[j] = (m.restRad[m.actuated[j]] - m.jointMid[j]) / m.jointHalf[j];
     world.step(this.actions);

@@ -21,12 +21,23 @@
  * has moved less than STALL_DISTANCE horizontally over the last `stallSeconds`
  * (checked at whole seconds): the rest would earn no progress, and a stalled
  * spider earns no more survival credit either. The terms record `stalledAt`.
+ * Under task rules 3, a stall also when the motor outputs go flat: every joint
+ * output within FLAT_OUTPUT_RANGE over each of the last `stallSeconds` whole seconds.
+ *
+ * Disturbances (`kicks`, off by default): robust training jolts the spider
+ * during its episode. The build binds no impulse API, so a kick is what the
+ * diagnosis found restarts a stopped gait and what a shove does to the legs:
+ * every joint target offset by a uniform draw in +-strength for KICK_TICKS
+ * ticks, at times drawn uniformly in [1 s, seconds - 1 s) from the episode
+ * seed (a stream of its own, so kicks never change the start's noise).
  */
 import { eulerAngles, type Oscillator } from '../sim/sensors.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
-import { createTracker, type TaskName, type TaskRules, type TickView } from './tasks.js';
+import { TASK_RULES, createTracker, type TaskName, type TaskRules, type TickView } from './tasks.js';
 import { makeFitness, type Fitness } from './fitness.js';
 import { ControlLoop, type Phenome } from './control-loop.js';
+import { Rng, deriveSeed } from '../core/rng.js';
+import { JOINT_SLOT } from '../sim/sensors.js';
 
 export type { Phenome } from './control-loop.js';
 
@@ -34,6 +45,17 @@ export type { Phenome } from './control-loop.js';
 export const LEAD_FALL_MARGIN = 0.5;
 /** Units the sternum must move horizontally per `stallSeconds` not to count as stalled. */
 export const STALL_DISTANCE = 0.1;
+/** A second whose joint outputs each stayed within this range counts as flat (rad-free units of half range). */
+export const FLAT_OUTPUT_RANGE = 0.01;
+/** Ticks a kick lasts (1/12 s). */
+export const KICK_TICKS = 5;
+
+/** Disturbances during an episode (see the header). */
+export interface Kicks {
+  count: number;
+  /** Joint-target offset bound, in units of the joint's half range. */
+  strength: number;
+}
 
 export interface ControllerIO {
   oscillator: Oscillator;
@@ -57,6 +79,8 @@ export interface EpisodeOptions {
   lead?: LeadIn;
   /** End the episode once the sternum moved < STALL_DISTANCE over this many whole seconds (0 or absent: never). */
   stallSeconds?: number;
+  /** Jolts during the candidate's part (see the header); absent: none. */
+  kicks?: Kicks;
   /** Keep stepping after a fall (the tracker stops counting at the fall either way). */
   continueAfterFall?: boolean;
   /** Called after every control tick of the candidate (for recording traces). */
@@ -85,6 +109,21 @@ export class EpisodeRunner {
   private readonly euler = new Float64Array(3);
   /** The stall stop's ring of sternum (x, z) at whole seconds; grown when a longer stop asks for it. */
   private stallRing = new Float64Array(0);
+  private readonly outMin = new Float64Array(40);
+  private readonly outMax = new Float64Array(40);
+
+  /** Kick start ticks (sorted) and their 40 offsets each, from the episode seed's own stream. */
+  private planKicks(k: Kicks, seed: number, total: number, hz: number): { at: number[]; offsets: Float64Array[] } {
+    if (!(Number.isInteger(k.count) && k.count >= 0 && k.count <= 1000) || !(k.strength >= 0 && k.strength <= 2)) {
+      throw new RangeError(`kicks: count must be a whole number in [0, 1000] and strength in [0, 2] (got ${k.count}, ${k.strength})`);
+    }
+    const rng = new Rng(deriveSeed(seed, 0x4b49434b)); // 'KICK'
+    const lo = hz;
+    const hi = Math.max(lo + 1, total - hz);
+    const at = Array.from({ length: k.count }, () => lo + Math.floor(rng.uniform(0, hi - lo))).sort((a, b) => a - b);
+    const offsets = at.map(() => Float64Array.from({ length: 40 }, () => rng.uniform(-k.strength, k.strength)));
+    return { at, offsets };
+  }
 
   run(world: SpiderWorld, phenome: Phenome, opts: EpisodeOptions): EpisodeResult {
     const hz = world.params.controlHz;
@@ -110,9 +149,28 @@ export class EpisodeRunner {
     const ring = stall > 0 ? this.stallRing : null;
     if (ring) { ring[0] = world.poses[s]; ring[1] = z0; }
     let stalledAt = -1;
+    const kicks = opts.kicks && opts.kicks.count > 0 ? this.planKicks(opts.kicks, opts.seed, total, hz) : null;
+    let kickIndex = 0;
+    // Per joint output, its range over the current whole second, and the count of flat seconds in a row.
+    this.outMin.fill(Infinity); this.outMax.fill(-Infinity);
+    let flatSeconds = 0;
+    const flatStall = (opts.rules ?? TASK_RULES) >= 3;
     for (let t = 0; t < total && !world.nan; t++) {
-      this.loop.tick(world, phenome, opts.io.oscillator);
+      let kick: Float64Array | null = null;
+      if (kicks) {
+        while (kickIndex < kicks.at.length && t >= kicks.at[kickIndex] + KICK_TICKS) kickIndex++;
+        if (kickIndex < kicks.at.length && t >= kicks.at[kickIndex]) kick = kicks.offsets[kickIndex];
+      }
+      this.loop.tick(world, phenome, opts.io.oscillator, kick);
       if (world.nan) break;
+      if (ring) {
+        const o = this.loop.outputs;
+        for (let j = 0; j < 40; j++) {
+          const v = o[JOINT_SLOT + j];
+          if (v < this.outMin[j]) this.outMin[j] = v;
+          if (v > this.outMax[j]) this.outMax[j] = v;
+        }
+      }
       opts.onTick?.(world, this.loop.outputs);
       if (world.fell && aliveTicks === t) {
         // The tracker saw up to the fall; the episode stops unless asked to go on.
@@ -130,6 +188,11 @@ export class EpisodeRunner {
         ring[now] = view.x; ring[now + 1] = view.z;
         const then = 2 * ((k + 1) % (stall + 1)); // second k - stall
         if (k >= stall && Math.hypot(view.x - ring[then], view.z - ring[then + 1]) < STALL_DISTANCE) { stalledAt = k; break; }
+        let flat = flatStall;
+        for (let j = 0; j < 40 && flat; j++) flat = this.outMax[j] - this.outMin[j] < FLAT_OUTPUT_RANGE;
+        flatSeconds = flat ? flatSeconds + 1 : 0;
+        this.outMin.fill(Infinity); this.outMax.fill(-Infinity);
+        if (flatSeconds >= stall) { stalledAt = k; break; }
       }
     }
     const alive = aliveTicks / hz;

@@ -13,7 +13,7 @@ import type { SimParams } from '../sim/params.js';
 import { SpiderWorld } from '../sim/world.js';
 import type { CppnGenome } from './genome-types.js';
 import type { SubstrateSettings } from './substrate.js';
-import { EpisodeRunner } from './episode.js';
+import { EpisodeRunner, type Kicks } from './episode.js';
 import type { Phenome } from './control-loop.js';
 import { buildPhenome } from './controller.js';
 import type { TaskName, TaskRules } from './tasks.js';
@@ -34,6 +34,8 @@ export interface EvalRequest {
   seed: number;
   /** End the episode once the spider stalls this many whole seconds (episode.ts); absent: never. */
   stallSeconds?: number;
+  /** Disturbances during the candidate's part (episode.ts); absent: none. */
+  kicks?: Kicks;
   /** Another controller that drives for lead.seconds first; the candidate takes over without a reset. */
   lead?: LeadRequest;
 }
@@ -66,7 +68,7 @@ export class EvalContext {
       const world = this.worldFor(req.sim);
       const phenome = buildPhenome(req);
       const lead = req.lead ? { phenome: this.leadPhenome(req.lead), oscillator: req.lead.oscillator, seconds: req.lead.seconds } : undefined;
-      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
+      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
       return {
         index: req.index,
         fitness: r.nan ? 0 : r.fitness.value,

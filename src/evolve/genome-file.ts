@@ -46,11 +46,13 @@ export interface RecordedEvaluation {
   seed: number;
   /** Stall stop in whole seconds; 0: none. */
   stallSeconds: number;
+  /** Disturbances (episode.ts), if the evaluation had them. */
+  kicks?: { count: number; strength: number };
 }
 
 export function recordedEvaluation(file: GenomeFile): RecordedEvaluation {
   const p = file.provenance;
-  return { rules: fileTaskRules(file), seconds: p.episodeSeconds ?? 10, seed: p.evalSeed ?? 0, stallSeconds: p.stallSeconds ?? 0 };
+  return { rules: fileTaskRules(file), seconds: p.episodeSeconds ?? 10, seed: p.evalSeed ?? 0, stallSeconds: p.stallSeconds ?? 0, ...(p.kicks ? { kicks: { ...p.kicks } } : {}) };
 }
 
 export class GenomeFileError extends Error {

@@ -10,6 +10,7 @@ import * as v from 'valibot';
 import { ACTIVATION_NAMES } from './activations.js';
 import { SQUASH_NAMES } from './neataptic-cppn.js';
 import { TASKS, TASK_RULES_VERSIONS } from './tasks.js';
+import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
 
 export const GENOME_FORMAT = 'arachne-genome';
 export const GENOME_VERSION = 1;
@@ -98,8 +99,8 @@ export const SubstrateSchema = v.strictObject({
 export const ControllerSchema = v.strictObject({
   /** Input slots that receive the previous tick's output of the same slot (walk: 4, 5, 6). */
   feedbackSlots: list(count(55), 56),
-  /** Misc slots 3 and 7: sin(2t)/cos(2t), or the constant 1 (stand). */
-  oscillator: v.picklist(['sincos', 'constant']),
+  /** The IO scheme (src/sim/sensors.ts): 'sincos' / 'constant' the original's walk / stand, 'rhythm' / 'steady' Arachne's input rule 2. */
+  oscillator: v.picklist(OSCILLATORS as Oscillator[], `unknown IO scheme (known: ${OSCILLATORS.join(', ')})`),
 });
 
 /** A parameter value: number, boolean, short string, or one level of named numbers (e.g. activation weights). */
@@ -123,6 +124,18 @@ export const ProvenanceSchema = v.strictObject({
   episodeSeconds: v.optional(v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(3600))),
   /** That evaluation's stall stop (whole seconds; src/evolve/episode.ts), when it had one. */
   stallSeconds: v.optional(v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(3600))),
+  /** That evaluation's disturbances (src/evolve/episode.ts), when it had them. */
+  kicks: v.optional(v.strictObject({
+    count: v.pipe(v.number(), v.integer(), v.minValue(0), v.maxValue(1000)),
+    strength: v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(2)),
+  })),
+  /** How the fitness was aggregated over draws in training (src/evolve/robust.ts), when it was. */
+  robust: v.optional(v.strictObject({
+    draws: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(64)),
+    aggregate: v.picklist(['mean', 'lowerHalfMean']),
+    racing: v.boolean(),
+    keep: v.pipe(v.number(), v.gtValue(0), v.maxValue(1)),
+  })),
   notes: v.optional(v.pipe(v.string(), v.maxLength(2000))),
 });
 

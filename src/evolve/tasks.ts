@@ -36,6 +36,8 @@
  * measured its fitness (`fitness.rules`), so a replay scores it the same way:
  *   1  session 1: no leap rule (those files name it, e.g. docs/data/session1-walker.json);
  *   2  leap windows earn nothing (walk and turn). Files without the field are version 2.
+ *   3  as 2, and with a stall stop an episode also ends once the motor outputs have gone flat
+ *      (episode.ts): scores differ from 2 only where that stop fires.
  */
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
@@ -67,9 +69,9 @@ export const SURVIVAL_CREDIT = 0.1;
 /** A window whose sternum height exceeded this times the starting height is a leap, not a step: no credit. */
 export const LEAP_FACTOR = 2;
 /** The rules every new evaluation uses (see the header). */
-export const TASK_RULES = 2;
+export const TASK_RULES = 3;
 /** Rules versions a file or request may name. */
-export const TASK_RULES_VERSIONS = [1, 2] as const;
+export const TASK_RULES_VERSIONS = [1, 2, 3] as const;
 export type TaskRules = (typeof TASK_RULES_VERSIONS)[number];
 /** The rules of a genome file that records none: the field came with version 2. */
 export const TASK_RULES_WHEN_ABSENT: TaskRules = 2;

@@ -19,10 +19,12 @@ import type { CppnGenome } from './genome-types.js';
 import type { Evaluator } from './evaluator.js';
 import type { EvalRequest, EvalResult } from './evaluate.js';
 import { substrateForTask, type SubstrateSettings } from './substrate.js';
-import { oscillatorForTask } from './controller.js';
+import { oscillatorForTask, type IoScheme } from './controller.js';
 import { baseTask, type TaskName } from './tasks.js';
 import { drawLeadSeconds, leadRangeProblems, type LeadRequest } from './lead.js';
 import { validateGenomeFile, type GenomeFile } from './genome-file.js';
+import { medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
+import type { Kicks } from './episode.js';
 
 export const CHECKPOINT_FORMAT = 'arachne-training-checkpoint';
 export const CHECKPOINT_VERSION = 1;
@@ -40,6 +42,12 @@ export interface TrainConfig {
   substrate: SubstrateSettings;
   /** A lead-in before every evaluation; absent: the candidate starts from the prepared pose. */
   lead?: LeadConfig;
+  /** Score each genome over several draws (robust.ts); absent: one draw per genome. */
+  robust?: RobustScoring;
+  /** Disturbances in every evaluation (episode.ts); absent: none. */
+  kicks?: Kicks;
+  /** The controllers' IO scheme (controller.ts); absent: 'paper', the original's. */
+  io?: IoScheme;
   /** Start the population from this genome (it, plus mutated copies) instead of the NEAT seed. */
   initialGenome?: CppnGenome;
 }
@@ -78,6 +86,11 @@ export interface Champion {
   index: number;
   /** Lead-in seconds of that evaluation (runs with a lead). */
   leadSeconds?: number;
+  /**
+   * With robust scoring `fitness` is the aggregate over the draws; this is the fitness of the
+   * median draw (the one `seed` reproduces), which a genome file records.
+   */
+  drawFitness?: number;
 }
 
 export interface TrainerCheckpoint {
@@ -114,7 +127,17 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     substrate: rest.substrate ?? substrateForTask(task),
     ...(rest.stallSeconds ? { stallSeconds: checkedStallSeconds(task, rest.stallSeconds, rest.seconds ?? 10) } : {}),
     ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
+    ...(rest.robust ? { robust: checkedRobust(rest.robust) } : {}),
+    ...(rest.kicks ? { kicks: rest.kicks } : {}),
+    ...(rest.io ? { io: rest.io } : {}),
+    ...(rest.initialGenome ? { initialGenome: rest.initialGenome } : {}),
   };
+}
+
+export function checkedRobust(r: RobustScoring): RobustScoring {
+  const problems = robustProblems(r);
+  if (problems.length) throw new Error(problems.join('; '));
+  return { draws: r.draws, aggregate: r.aggregate, racing: r.racing, keep: r.keep };
 }
 
 /** A stall stop is for walking (a stander or a turner on the spot stands still by design), whole seconds, shorter than the episode. */
@@ -156,6 +179,7 @@ export class Trainer {
     if (json.version > CHECKPOINT_VERSION) throw new Error(`checkpoint version ${json.version} is newer than this Arachne supports (${CHECKPOINT_VERSION})`);
     const config = json.config.lead ? { ...json.config, lead: checkedLead(json.config.lead) } : json.config;
     if (config.stallSeconds !== undefined) checkedStallSeconds(config.task, config.stallSeconds, config.seconds);
+    if (config.robust) checkedRobust(config.robust);
     return new Trainer(config, Population.fromJSON(json.population), [...json.records], json.champion);
   }
 
@@ -166,25 +190,58 @@ export class Trainer {
   /** The genomes of the generation the next runGeneration() evaluates (bred, not yet scored). */
   get nextGenomes(): readonly CppnGenome[] { return this.population.ask(); }
 
-  /** This generation's evaluation requests; seeds derive from (run seed, generation, index). */
+  /** This generation's evaluation requests (one draw each); seeds derive from (run seed, generation, index). */
   requests(): EvalRequest[] {
+    return this.population.ask().map((genome, index) => this.request(genome, index, null));
+  }
+
+  /** Genome `index`'s request; with robust scoring, its draw `draw` (seed from run seed, generation, index, draw). */
+  private request(genome: CppnGenome, index: number, draw: number | null): EvalRequest {
     const c = this.config;
-    const gen = this.generation;
-    const oscillator = oscillatorForTask(c.task);
-    return this.population.ask().map((genome, index) => {
-      const seed = deriveSeed(c.seed, gen, index);
-      return {
-        index, genome, substrate: c.substrate, oscillator, task: c.task, sim: c.sim, seconds: c.seconds, seed,
-        ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}),
-        ...(c.lead ? { lead: leadRequest(c.lead, seed) } : {}),
-      };
-    });
+    const seed = draw === null ? deriveSeed(c.seed, this.generation, index) : deriveSeed(c.seed, this.generation, index, draw);
+    return {
+      index, genome, substrate: c.substrate, oscillator: oscillatorForTask(c.task, c.io), task: c.task, sim: c.sim, seconds: c.seconds, seed,
+      ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}),
+      ...(c.kicks ? { kicks: c.kicks } : {}),
+      ...(c.lead ? { lead: leadRequest(c.lead, seed) } : {}),
+    };
   }
 
   async runGeneration(evaluator: Evaluator, onResult?: (r: EvalResult, done: number, total: number) => void): Promise<GenerationRecord> {
+    if (this.config.robust) return this.runRobustGeneration(evaluator, this.config.robust, onResult);
     const requests = this.requests();
     const results = await evaluator.evaluate(requests, (r, done) => onResult?.(r, done, requests.length));
     return this.tell(requests, results);
+  }
+
+  /** Scores every genome over its draws (robust.ts: racing, aggregate), then breeds the next generation. */
+  private async runRobustGeneration(evaluator: Evaluator, robust: RobustScoring, onResult?: (r: EvalResult, done: number, total: number) => void): Promise<GenerationRecord> {
+    const genomes = this.population.ask();
+    const runs = new Map<number, { req: EvalRequest; res: EvalResult }>();
+    const key = (i: number, k: number): number => i * 64 + k;
+    let done = 0;
+    // Progress counts episodes; the total is what racing at most needs, so it only ever finishes early.
+    const total = raceEpisodes(genomes.length, robust);
+    const outcome = await race(genomes.length, robust, async (pairs) => {
+      const reqs = pairs.map(([i, k], n) => ({ ...this.request(genomes[i], i, k), index: n }));
+      const res = await evaluator.evaluate(reqs, (r) => onResult?.(r, ++done, Math.max(total, done)));
+      pairs.forEach(([i, k], n) => runs.set(key(i, k), { req: reqs[n], res: res[n] }));
+      return res.map((r) => (Number.isFinite(r.fitness) && r.fitness >= 0 ? r.fitness : 0));
+    });
+    const gen = this.generation;
+    const stats = this.population.tell(outcome.scores);
+    const b = stats.bestIndex;
+    const med = runs.get(key(b, medianDraw(outcome.fitness[b])))!;
+    const score = outcome.scores[b];
+    const terms = { ...med.res.terms, robust: score, draws: outcome.fitness[b].length };
+    if (!this.championValue || score > this.championValue.fitness) {
+      this.championValue = {
+        genome: genomes[b], fitness: score, terms, generation: gen, seed: med.req.seed, index: b, drawFitness: med.res.fitness,
+        ...(med.req.lead ? { leadSeconds: med.req.lead.seconds } : {}),
+      };
+    }
+    const all = [...runs.values()];
+    return this.record(gen, stats, terms, all.filter((r) => r.res.error !== undefined).length);
   }
 
   /** Scores a generation evaluated elsewhere (results in request order) and breeds the next. */
@@ -204,6 +261,10 @@ export class Trainer {
         ...(requests[stats.bestIndex].lead ? { leadSeconds: requests[stats.bestIndex].lead!.seconds } : {}),
       };
     }
+    return this.record(gen, stats, best.terms, results.filter((r) => r.error !== undefined).length);
+  }
+
+  private record(gen: number, stats: ReturnType<Population['tell']>, bestTerms: Record<string, number>, failures: number): GenerationRecord {
     const record: GenerationRecord = {
       generation: gen,
       best: stats.bestFitness,
@@ -211,9 +272,9 @@ export class Trainer {
       species: stats.speciesCount,
       compatThreshold: stats.compatThreshold,
       bestIndex: stats.bestIndex,
-      bestTerms: best.terms,
-      bestEver: this.championValue.fitness,
-      failures: results.filter((r) => r.error !== undefined).length,
+      bestTerms,
+      bestEver: this.championValue?.fitness ?? stats.bestFitness,
+      failures,
       meanNodes: stats.meanNodes,
       meanConnections: stats.meanConnections,
     };

@@ -22,6 +22,20 @@
  * t is seconds since the end of preparation as the original counts it: its
  * first control tick sees t = 2/60 (duration is 1/60 after the preparation
  * loop and is advanced before the inputs are read).
+ *
+ * IO schemes (`Oscillator`, recorded per genome file as controller.oscillator):
+ *   'sincos'   Walking08, as above.
+ *   'constant' Standing0304, as above.
+ *   'rhythm'   Arachne's walkers and turners (input rule 2): slots 3 / 7 are sin / cos of
+ *              RHYTHM_OMEGA t, slots 4-6 feed back; the controller adds an evolved per-joint
+ *              rhythm to its outputs (evolve/rhythm.ts), which reads its clock from slots 3 / 7.
+ *   'steady'   Arachne's standers (input rule 2): slots 3-7 are 1, as 'constant'.
+ * Input rule 2 (rhythm, steady) changes two inputs that trapped the original's gaits:
+ *   slot 2     heading relative to a frame the control loop keeps (HeadingFrame): 0 when the
+ *              controller takes over, following the heading within +-HEADING_RANGE and dragged
+ *              along beyond it, so it is continuous and a turner sees a constant, not a jump at pi;
+ *   16-55      joint angles normalised without the original's 2 pi wrap (a joint just past its
+ *              limit read about -8 there), clamped to +-JOINT_INPUT_CLAMP: continuous at the limits.
  */
 import type { SpiderWorld } from './world.js';
 import { POSE_FLOATS } from './world.js';
@@ -29,12 +43,36 @@ import { POSE_FLOATS } from './world.js';
 export const GRID_SIZE = 56;
 export const JOINT_SLOT = 16;
 export const FOOT_SLOT = 8;
-export type Oscillator = 'sincos' | 'constant';
+export type Oscillator = 'sincos' | 'constant' | 'rhythm' | 'steady';
+export const OSCILLATORS: readonly Oscillator[] = ['sincos', 'constant', 'rhythm', 'steady'];
+/**
+ * Clock of the 'rhythm' scheme (rad/s): 2 pi x 1.2 Hz. Measured: the paper's walker steps at
+ * 1.16 Hz (every joint's dominant frequency over 20 s in the original's order), far from its
+ * 0.32 Hz sin(2t) input.
+ */
+export const RHYTHM_OMEGA = 2 * Math.PI * 1.2;
+/** Relative heading saturates here (rad); beyond, the frame is dragged along (input rule 2). */
+export const HEADING_RANGE = Math.PI / 2;
+/** Joint inputs are clamped to +- this under input rule 2. */
+export const JOINT_INPUT_CLAMP = 1.5;
+
+/** Whether a scheme uses input rule 2 (relative heading, continuous joint normalisation). */
+export function usesInputRule2(o: Oscillator): boolean {
+  return o === 'rhythm' || o === 'steady';
+}
+
+/** The heading reference of input rule 2; owned by the control loop, reset when a controller takes over. */
+export interface HeadingFrame {
+  ref: number;
+  set: boolean;
+}
 
 export interface ObserveOptions {
   oscillator: Oscillator;
   /** Previous tick's 56 outputs (zeros before the first tick). */
   previousOutputs: ArrayLike<number>;
+  /** Input rule 2's heading frame (updated here); required by 'rhythm' and 'steady'. */
+  headingFrame?: HeadingFrame;
 }
 
 /** Seconds since the end of preparation at the current control tick, as the original counts it. */
@@ -48,19 +86,54 @@ export function observe(world: SpiderWorld, out: Float64Array | Float32Array, op
   const pose = world.poses;
   const s = m.sternum * POSE_FLOATS;
   eulerAngles(pose[s + 3], pose[s + 4], pose[s + 5], pose[s + 6], out);
-  if (opts.oscillator === 'sincos') {
+  const osc = opts.oscillator;
+  if (osc === 'sincos' || osc === 'rhythm') {
     const t = controlTime(world);
-    out[3] = Math.sin(2 * t);
-    out[7] = Math.cos(2 * t);
+    const w = osc === 'sincos' ? 2 : RHYTHM_OMEGA;
+    out[3] = Math.sin(w * t);
+    out[7] = Math.cos(w * t);
   } else {
     for (let i = 3; i <= 7; i++) out[i] = 1;
+  }
+  const rule2 = usesInputRule2(osc);
+  if (rule2) {
+    if (!opts.headingFrame) throw new Error(`observe: the '${osc}' scheme needs a heading frame`);
+    out[2] = relativeHeading(out[2], opts.headingFrame);
   }
   const contacts = world.contacts;
   for (let l = 0; l < m.feet.length; l++) out[FOOT_SLOT + l] = contacts[m.feet[l]] !== 0 ? 1 : 0;
   const angles = world.angles;
   for (let j = 0; j < m.actuated.length; j++) {
-    out[JOINT_SLOT + j] = normalizeJointAngle(angles[m.actuated[j]], m.jointLower[j], m.jointUpper[j], m.jointMid[j]);
+    const a = angles[m.actuated[j]];
+    out[JOINT_SLOT + j] = rule2
+      ? continuousJointAngle(a, m.jointLower[j], m.jointUpper[j], m.jointMid[j])
+      : normalizeJointAngle(a, m.jointLower[j], m.jointUpper[j], m.jointMid[j]);
   }
+}
+
+/** Input rule 2's slot 2: heading relative to the frame, within +-HEADING_RANGE; the frame follows beyond. */
+export function relativeHeading(heading: number, frame: HeadingFrame): number {
+  if (!frame.set) { frame.ref = heading; frame.set = true; }
+  let rel = wrapAngle(heading - frame.ref);
+  if (rel > HEADING_RANGE || rel < -HEADING_RANGE) {
+    rel = rel > 0 ? HEADING_RANGE : -HEADING_RANGE;
+    frame.ref = wrapAngle(heading - rel);
+  }
+  return rel;
+}
+
+/** Input rule 2's joint input: the original's piecewise-linear map without its 2 pi wrap, clamped. */
+export function continuousJointAngle(angle: number, lo: number, hi: number, mid: number): number {
+  const v = angle >= mid ? (angle - mid) / (hi - mid) : -(angle - mid) / (lo - mid);
+  return v > JOINT_INPUT_CLAMP ? JOINT_INPUT_CLAMP : v < -JOINT_INPUT_CLAMP ? -JOINT_INPUT_CLAMP : v;
+}
+
+function wrapAngle(a: number): number {
+  const twoPi = 2 * Math.PI;
+  let x = a % twoPi;
+  if (x > Math.PI) x -= twoPi;
+  else if (x < -Math.PI) x += twoPi;
+  return x;
 }
 
 /** ExpUtil::normalizeAngle: wrap into [lo, hi] by 2 pi, then piecewise-linear to [-1, 1]. */

@@ -15,6 +15,7 @@ import type { EvalRequest, EvalResult } from '../evolve/evaluate.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import type { CppnGenome } from '../evolve/genome-types.js';
 import { MAX_LEAD_SECONDS } from '../evolve/lead.js';
+import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
 
 export const PROTOCOL_VERSION = 1;
 
@@ -29,7 +30,7 @@ const SubstrateShape = v.object({
   links: v.record(v.string(), v.boolean()),
   passesPerTick: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(64)),
 });
-const OscillatorShape = v.picklist(['sincos', 'constant']);
+const OscillatorShape = v.picklist(OSCILLATORS as Oscillator[]);
 
 const RequestSchema = v.object({
   index: v.pipe(v.number(), v.integer(), v.minValue(0)),
@@ -42,6 +43,10 @@ const RequestSchema = v.object({
   sim: v.record(v.string(), v.union([finite, v.string()])),
   seconds: v.pipe(v.number(), v.minValue(0), v.maxValue(3600)),
   seed: v.pipe(v.number(), v.integer()),
+  kicks: v.optional(v.object({
+    count: v.pipe(v.number(), v.integer(), v.minValue(0), v.maxValue(1000)),
+    strength: v.pipe(finite, v.minValue(0), v.maxValue(2)),
+  })),
   lead: v.optional(v.object({
     genome: GenomeShape,
     substrate: SubstrateShape,

@@ -10,7 +10,8 @@ import { POSE_FLOATS, SpiderWorld } from '../../src/sim/world.js';
 import { TRAINING_SIM_PARAMS } from '../../src/sim/params.js';
 import { parseGenomeFile, type GenomeFile } from '../../src/evolve/genome-file.js';
 import { EvalContext, type EvalRequest } from '../../src/evolve/evaluate.js';
-import { EpisodeRunner, STALL_DISTANCE } from '../../src/evolve/episode.js';
+import { EpisodeRunner, FLAT_OUTPUT_RANGE, STALL_DISTANCE } from '../../src/evolve/episode.js';
+import type { TaskRules } from '../../src/evolve/tasks.js';
 import { buildPhenome } from '../../src/evolve/controller.js';
 import { parseToWorker, PROTOCOL_VERSION } from '../../src/workers/protocol.js';
 
@@ -22,8 +23,8 @@ const ammo = await loadAmmoNode();
 const ctx = new EvalContext(ammo);
 afterAll(() => ctx.dispose());
 
-const request = (f: GenomeFile, seconds: number, stallSeconds?: number): EvalRequest => ({
-  index: 0, genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator,
+const request = (f: GenomeFile, seconds: number, stallSeconds?: number, rules: TaskRules = 2): EvalRequest => ({
+  index: 0, genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator, rules,
   task: 'walk', sim: { ...TRAINING_SIM_PARAMS }, seconds, seed: 7, ...(stallSeconds !== undefined ? { stallSeconds } : {}),
 });
 
@@ -53,6 +54,42 @@ describe('stall stop', () => {
     expect(stopped.terms.stalledAt).toBe(expected);
     expect(stopped.terms.lifespan).toBe(expected);
     expect(stopped.fitness).toBeLessThan(full.fitness); // no survival credit after the stall
+  });
+
+  it('under rules 3 also stops once every joint output has stayed flat for the stall seconds', () => {
+    // Per whole second: did every joint output stay within FLAT_OUTPUT_RANGE? Recorded independently.
+    const world = new SpiderWorld(ammo, TRAINING_SIM_PARAMS);
+    const flat: boolean[] = [false];
+    const moved: [number, number][] = [];
+    try {
+      const phenome = buildPhenome({ genome: stander.cppn.genome, substrate: stander.substrate, oscillator: stander.controller.oscillator });
+      let ticks = 0;
+      let lo = new Array(40).fill(Infinity);
+      let hi = new Array(40).fill(-Infinity);
+      const s = world.model.sternum * POSE_FLOATS;
+      new EpisodeRunner().run(world, phenome, {
+        task: 'walk', seconds: 10, seed: 7, io: stander.controller,
+        onTick: (w, out) => {
+          if (ticks === 0) moved.push([w.poses[s], w.poses[s + 2]]);
+          for (let j = 0; j < 40; j++) { lo[j] = Math.min(lo[j], out[16 + j]); hi[j] = Math.max(hi[j], out[16 + j]); }
+          if (++ticks % 60 === 0) {
+            flat.push(lo.every((l, j) => hi[j] - l < FLAT_OUTPUT_RANGE));
+            moved.push([w.poses[s], w.poses[s + 2]]);
+            lo = new Array(40).fill(Infinity); hi = new Array(40).fill(-Infinity);
+          }
+        },
+      });
+    } finally {
+      world.dispose();
+    }
+    const byDistance = moved.findIndex((p, k) => k >= 2 && Math.hypot(p[0] - moved[k - 2][0], p[1] - moved[k - 2][1]) < STALL_DISTANCE);
+    const byFlat = flat.findIndex((f, k) => k >= 2 && f && flat[k - 1]);
+    expect(byFlat).toBeGreaterThanOrEqual(2); // the stander holds still: its outputs do go flat
+    expect(byFlat).toBeLessThan(byDistance); // so the flat-output rule is what stops it first
+    const expected = byFlat;
+    const stopped = ctx.evaluate(request(stander, 10, 2, 3));
+    expect(stopped.terms.stalledAt).toBe(expected);
+    expect(ctx.evaluate(request(stander, 10, 2, 2)).terms.stalledAt).toBe(byDistance);
   });
 
   it('changes nothing for a spider that keeps moving', () => {

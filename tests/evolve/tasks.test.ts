@@ -54,7 +54,7 @@ describe('walk fitness', () => {
       expect(v1.terms.leaps).toBe(1);
       expect(v1.value - v2.value).toBeCloseTo(task === 'turn_left' ? 0.5 : 1.5, 6);
     }
-    expect(() => createTracker('walk', hz, 3 as TaskRules)).toThrow(/unknown task rules version 3/);
+    expect(() => createTracker('walk', hz, 4 as TaskRules)).toThrow(/unknown task rules version 4/);
   });
 
   it('subtracts the largest lateral drift and never goes below 0', () => {
