@@ -52,7 +52,8 @@ example:
   npx arachne drive --random 20 --minutes 3 --seed 1 --json
 `;
 
-function readSet(path: string): { list: NamedGenome[]; physics: 'training' | 'file' } {
+/** A controller set file and the genome files it names (paths relative to it). */
+export function readSet(path: string): { list: NamedGenome[]; physics: 'training' | 'file' } {
   let text: string;
   try {
     text = readFileSync(path, 'utf8');

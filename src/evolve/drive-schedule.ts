@@ -48,12 +48,12 @@ export const RANDOM_HOLD_SECONDS: readonly [number, number] = [0.5, 20];
 
 /**
  * A random session of `seconds`: holds one after another, each key uniform over W, S, A, D and
- * none (1/5 each), each duration uniform in [0.5, 20) s; the last hold is cut so the session
- * ends at `seconds` exactly (it may be shorter than 0.5 s). Draws: key, then duration, per hold.
+ * none (1/5 each), each duration uniform in [lo, hi) s (default [0.5, 20), what `arachne drive
+ * --random` plays); the last hold is cut so the session ends at `seconds` exactly (it may be
+ * shorter than lo). Draws: key, then duration, per hold.
  */
-export function randomSchedule(rng: Rng, seconds: number): Hold[] {
+export function randomSchedule(rng: Rng, seconds: number, [lo, hi]: readonly [number, number] = RANDOM_HOLD_SECONDS): Hold[] {
   const holds: Hold[] = [];
-  const [lo, hi] = RANDOM_HOLD_SECONDS;
   let t = 0;
   while (seconds - t > 1e-9) { // (not t < seconds: the last cut must not leave a rounding-error hold)
     const key = rng.pick(RANDOM_KEYS);

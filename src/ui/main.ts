@@ -11,7 +11,8 @@ import { Dock } from './dock.js';
 import { GenomeLibrary } from './library/store.js';
 import { LibraryPanel } from './library/panel.js';
 import { decodeShare, sharePayload } from './library/share.js';
-import { ControllerSlots, type Slot, SLOTS, slotForTask } from './controllers.js';
+import { ControllerSlots, type Slot, SLOTS } from './controllers.js';
+import { loadDefaultSet } from './library/default-set.js';
 import { DrivePanel } from './drive/panel.js';
 import { bindDriveKeys } from './drive/keys.js';
 import { playbackFolder } from './panels/playback.js';
@@ -36,6 +37,13 @@ async function main(): Promise<void> {
   await library.init();
   for (const w of library.warnings) toast(w, 'error');
   const slots = new ControllerSlots(library, live);
+  // Read before the playback controls, which show the physics choice it sets.
+  const defaultSet = await loadDefaultSet(library).catch((err: unknown) => {
+    toast(`Could not read the default controller set: ${errorText(err)}`, 'error');
+    return null;
+  });
+  for (const w of defaultSet?.warnings ?? []) toast(w, 'error');
+  if (defaultSet) slots.defaultPhysics = defaultSet.physics === 'training';
   const libraryPanel = new LibraryPanel(genomesPanel, library, slots);
   const drive = new DrivePanel(drivePanel, live);
   const insight = new InsightPanel(insightPanel, library, live, slots);
@@ -49,12 +57,8 @@ async function main(): Promise<void> {
   const use = (name: string): void => void live!.refresh(live!.api.use(name)).then((s) => drive.renderAuto(s.auto));
   bindDriveKeys(() => slots.loaded, use);
 
-  // Default controllers: the first shipped genome (index order) for each slot, unless a share link brings one.
-  const defaults: Partial<Record<Slot, string>> = {};
-  for (const slot of SLOTS) {
-    const e = library.entries.find((x) => x.source === 'shipped' && slotForTask(x.task) === slot);
-    if (e) defaults[slot] = e.id;
-  }
+  // Default controllers: public/genomes/default-set.json, unless a share link brings one.
+  const defaults: Partial<Record<Slot, string>> = { ...defaultSet?.slots };
   const shared = openShareLink(library);
   if (shared) Object.assign(defaults, { [shared.task]: shared.id });
   try {

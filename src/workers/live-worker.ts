@@ -14,16 +14,13 @@ import * as Comlink from 'comlink';
 import { instantiateAmmo } from '../sim/ammo.js';
 import type { AmmoModule } from '../sim/ammo-types.js';
 import { SpiderWorld } from '../sim/world.js';
-import { restPoseActions } from '../sim/rest-pose.js';
-import { TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../sim/params.js';
-import { JOINT_SLOT } from '../sim/sensors.js';
-import { SpiderDriver, type DriverController } from '../evolve/driver.js';
+import { TRAINING_SIM_PARAMS, validateSimParams } from '../sim/params.js';
+import type { DriverController } from '../evolve/driver.js';
+import { DriveSession, REST, driveControllers, drivePhysics } from '../evolve/drive-session.js';
 import { recordedEvaluation, validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
-import { buildPhenome } from '../evolve/controller.js';
 import { decode } from '../evolve/decoder.js';
 import { EvalContext, type EvalResult } from '../evolve/evaluate.js';
 import { TASK_RULES, type TaskName } from '../evolve/tasks.js';
-import type { Phenome } from '../evolve/episode.js';
 
 export interface LiveFrame {
   poses: Float32Array;
@@ -58,22 +55,13 @@ export interface LiveController {
 }
 
 /**
- * The built-in "rest" controller: it holds every joint at its rest angle and
- * leaves the other outputs alone, so the walker's feedback memory survives a
- * visit to it. It is what the page shows before a genome is driven.
- */
-function restPhenome(targets: Float64Array): Phenome {
-  return { tick: (_inputs, outputs) => outputs.set(targets, JOINT_SLOT) };
-}
-
-/**
- * One world and its named controllers, through the lead's SpiderDriver:
- * switching keeps the previous tick's 56 outputs and the oscillator clock (as
- * the paper's switching experiment did); a fall does not stop the world.
+ * One world and its named controllers, driven as `arachne drive` drives them (DriveSession):
+ * switching keeps the previous tick's 56 outputs and the oscillator clock (as the paper's
+ * switching experiment did); a fall does not stop the world.
  */
 class LiveSim {
   private world: SpiderWorld;
-  private driver!: SpiderDriver;
+  private session!: DriveSession;
   private tasks = new Map<string, string>();
 
   constructor(private readonly ammo: AmmoModule, public seed: number) {
@@ -86,60 +74,40 @@ class LiveSim {
   get fell(): boolean { return this.world.fell; }
   /** The physics produced a non-finite state; the run is void and must restart. */
   get nan(): boolean { return this.world.nan; }
-  get active(): string { return this.driver.current ?? 'rest'; }
+  get active(): string { return this.session.active; }
   get task(): string | null { return this.tasks.get(this.active) ?? null; }
-  get controllerNames(): string[] { return this.driver.names.filter((n) => n !== 'rest'); }
+  get controllerNames(): string[] { return this.session.names; }
   /** Horizontal sternum speed, windowed (the driver's measure, as `arachne switch` reports it). */
-  get speed(): number { return this.driver.speed(); }
+  get speed(): number { return this.session.speed(); }
   /** Sternum velocity along the world forward axis (+z, m/s). */
   get forwardVelocity(): number { return this.world.velocities[this.world.model.sternum * 6 + 2]; }
 
   reset(seed: number): void {
     this.seed = seed;
-    const active = this.active;
-    this.driver.reset(seed);
-    this.driver.use(active);
+    this.session.reset(seed);
   }
 
   /** Builds every controller before replacing any: a bad file leaves the running ones as they were. */
   load(list: LiveController[], first?: string, defaultPhysics = false): void {
-    const next = new Map<string, DriverController>();
-    const tasks = new Map<string, string>();
-    let sim: Partial<SimParams> | null = null;
-    for (const c of list) {
-      if (c.name === 'rest') throw new Error('"rest" is the built-in rest pose; name the controller otherwise');
-      const file = validateGenomeFile(c.file);
-      const checked = validateSimParams(file.params.sim);
-      if (!checked.ok) throw new Error(`${c.name}: ${checked.errors.join('; ')}`);
-      sim ??= defaultPhysics ? { ...TRAINING_SIM_PARAMS } : checked.params;
-      next.set(c.name, { phenome: buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator }), oscillator: file.controller.oscillator });
-      tasks.set(c.name, file.task);
-    }
-    const wanted = validateSimParams(sim ?? {});
-    if (wanted.ok && JSON.stringify(wanted.params) !== JSON.stringify(this.world.params)) {
+    const checked = list.map((c) => ({ name: c.name, file: validateGenomeFile(c.file) }));
+    const next = driveControllers(checked);
+    const wanted = drivePhysics(checked, defaultPhysics ? 'training' : 'file');
+    if (JSON.stringify(wanted) !== JSON.stringify(this.world.params)) {
       this.world.dispose();
-      this.world = new SpiderWorld(this.ammo, wanted.params);
+      this.world = new SpiderWorld(this.ammo, wanted);
     }
-    this.tasks = tasks;
-    this.install(next, first && (next.has(first) || first === 'rest') ? first : next.keys().next().value ?? 'rest');
+    this.tasks = new Map(checked.map((c) => [c.name, c.file.task]));
+    this.install(next, first && (next.has(first) || first === REST) ? first : next.keys().next().value ?? REST);
   }
 
-  use(name: string): boolean {
-    if (name === this.active || !this.driver.names.includes(name)) return false;
-    this.driver.use(name);
-    return true;
-  }
-
-  tick(): void { this.driver.tick(); }
+  use(name: string): boolean { return this.session.use(name); }
+  tick(): void { this.session.tick(); }
   frame(): Float32Array { return this.world.frame(); }
   dispose(): void { this.world.dispose(); }
 
-  private install(controllers: Map<string, DriverController>, first = 'rest'): void {
-    const all = new Map(controllers);
-    all.set('rest', { phenome: restPhenome(restPoseActions(this.world.model)), oscillator: 'constant' });
-    this.driver = new SpiderDriver(this.world, all);
-    this.driver.reset(this.seed);
-    this.driver.use(first);
+  private install(controllers: Map<string, DriverController>, first = REST): void {
+    this.session = new DriveSession(this.world, controllers);
+    this.session.reset(this.seed, first);
   }
 }
 

@@ -1,0 +1,90 @@
+/**
+ * A person driving the page: a random key schedule (seeded, uneven holds of 0.5-6 s, 36 s) typed
+ * on the keyboard, the live worker stepped tick by tick between the keys, against `arachne
+ * drive`'s own playing of the same schedule in Node (the same DriveSession, controllers and
+ * physics). Checks: the page's per-tick speeds equal Node's bit for bit, W moves the spider, S
+ * stops it, and the HUD's fall state is the world's at every key.
+ *
+ * Measured with the default set of this commit: the spider falls at 22.1 s (during the D hold
+ * after its second stand), so "never falls" is not asserted yet; the HUD must say so when it does.
+ */
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { RUN_E2E, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
+import { Rng } from '../../src/core/rng.js';
+import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
+import { POSE_FLOATS, SpiderWorld } from '../../src/sim/world.js';
+import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../../src/evolve/drive-session.js';
+import { KEY_CONTROLLER, randomSchedule, scheduleText } from '../../src/evolve/drive-schedule.js';
+import { DEFAULT_SET, readSet } from '../../src/cli/drive.js';
+
+const SEED = 4;
+const HZ = 60;
+const PREP = 61;
+let h: Harness;
+
+describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
+  beforeAll(async () => { h = await startHarness(); }, 180_000);
+  afterAll(async () => { await h?.close(); });
+
+  it('mirrors arachne drive tick for tick: W walks, S stops, the HUD shows falls', async () => {
+    const holds = randomSchedule(new Rng(SEED), 36, [0.5, 6]);
+    // Node: the CLI's code path on the default set.
+    const { list, physics } = readSet(DEFAULT_SET);
+    const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
+    const node = playSchedule(new DriveSession(world, driveControllers(list)), holds, SEED);
+    const p = world.poses;
+    const s = world.model.sternum * POSE_FLOATS;
+    const nodeEnd = { x: p[s], z: p[s + 2] };
+    world.dispose();
+
+    // The page: paused, a fresh world through its preparation, then each key at its first tick.
+    const { page, errors } = await openApp(h);
+    const api = 'window.__arachne.parts.live.api';
+    await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(${SEED})); await ${api}.step(${PREP}); })()`);
+    await waitSimTime(page, PREP / HZ - 1e-6);
+    const start = await simState(page);
+    const hud = page.locator('#hud .row', { hasText: 'state' }).locator('b');
+    const at: { key: string; start: number; end: number; x: number; z: number; fell: boolean; hud: string }[] = [];
+    let tick = 0;
+    let elapsed = 0;
+    for (const hold of holds) {
+      if (hold.key !== 'none') {
+        await page.keyboard.press(hold.key.toLowerCase());
+        const want = KEY_CONTROLLER[hold.key];
+        await page.waitForFunction((n) => (window as any).__arachne.parts.live.status.active === n, want);
+      }
+      elapsed += hold.seconds;
+      const end = Math.round(elapsed * HZ);
+      await page.evaluate(`${api}.step(${end - tick})`);
+      await waitSimTime(page, (PREP + end) / HZ - 1e-6);
+      const st = await simState(page) as Awaited<ReturnType<typeof simState>> & { fell: boolean };
+      at.push({ key: hold.key, start: tick, end, x: st.x, z: st.z, fell: st.fell, hud: (await hud.textContent()) ?? '' });
+      tick = end;
+    }
+    const trace = await page.evaluate(() => (window as any).__arachne.trace(0)) as { speed: number[] };
+    console.log(`drive e2e: ${scheduleText(holds)}; Node: fell at ${node.fellAt?.toFixed(2) ?? 'never'} s`);
+
+    // One code path: the page's speeds are Node's, rounded to the frames' float32.
+    expect(trace.speed.length).toBe(PREP + tick);
+    const pageSpeeds = trace.speed.slice(PREP);
+    expect(pageSpeeds).toEqual(node.trace.speed.map(Math.fround));
+    expect(at[at.length - 1].x).toBe(nodeEnd.x);
+    expect(at[at.length - 1].z).toBe(nodeEnd.z);
+
+    // W from rest moves the spider; the stand that follows brings it (nearly) to rest.
+    expect(holds.slice(0, 3).map((x) => x.key)).toEqual(['W', 'S', 'S']); // seed 4's schedule begins so
+    expect(Math.hypot(at[0].x - start.x, at[0].z - start.z)).toBeGreaterThan(1);
+    const lastSecond = (endTick: number) => mean(pageSpeeds.slice(endTick - HZ, endTick));
+    expect(lastSecond(at[0].end)).toBeGreaterThan(0.5);
+    expect(lastSecond(at[2].end)).toBeLessThan(0.1);
+
+    // The HUD's fall state is the world's at every key, and matches Node's.
+    for (const a of at) {
+      expect(a.hud).toBe(a.fell ? 'fallen' : 'upright');
+      expect(a.fell).toBe(node.fellAt !== null && node.fellAt <= a.end / HZ + 1e-9);
+    }
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+});
+
