@@ -195,7 +195,12 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     expect(messages.join('\n')).toMatch(/proto\.json is not a usable genome file/);
     expect(messages.join('\n')).toMatch(/newer/i);
     expect(await page.evaluate(() => JSON.stringify((window as any).__arachne.library()))).toBe(before);
-    expect(await page.evaluate(() => ({}) as any).then((o) => o.polluted)).toBeUndefined();
+    // Prototype pollution is checked where it would happen: in the page, on its own Object.prototype.
+    const pollution = () => ({
+      onNewObject: typeof ({} as Record<string, unknown>).polluted,
+      onPrototype: Object.prototype.hasOwnProperty.call(Object.prototype, 'polluted'),
+    });
+    expect(await page.evaluate(pollution)).toEqual({ onNewObject: 'undefined', onPrototype: false });
     // Drag and drop goes through the same door: a bad file is refused, a good one is added.
     const drop = (name: string, text: string) => page.evaluate(([n, t]) => {
       const dt = new DataTransfer();
@@ -219,6 +224,7 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     const { page: bad2 } = await openApp(h, `#genome=${evil}`);
     expect(await bad2.locator('.toast.error').first().textContent()).toMatch(/share link cannot be opened: genome file: .*__proto__/);
     expect((await bad2.evaluate(() => (window as any).__arachne.library())).some((e: { source: string }) => e.source === 'shared')).toBe(false);
+    expect(await bad2.evaluate(pollution)).toEqual({ onNewObject: 'undefined', onPrototype: false });
     await bad2.close();
     await page.close();
     rmSync(dir, { recursive: true, force: true });

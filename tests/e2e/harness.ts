@@ -1,11 +1,10 @@
 /**
- * Shared set-up for the browser tests: one build, one static server, one
- * Chromium per test file; each page collects its console errors and uncaught
- * exceptions so every test can assert there were none.
+ * Shared set-up for the browser tests: one build per test run (global-setup.ts),
+ * one static server and one Chromium per test file; each page collects its
+ * console errors and uncaught exceptions so every test can assert there were none.
  */
-import { rmSync } from 'node:fs';
 import type { Page } from 'playwright-core';
-import { buildOnce, serve } from './server.js';
+import { builtDist, serve } from './server.js';
 import { findChromium, launchBrowser, type LaunchedBrowser } from './browser.js';
 
 export interface Harness {
@@ -25,8 +24,7 @@ export const NO_BROWSER_MESSAGE = 'no Chrome/Chromium found for the e2e tests: i
 
 export async function startHarness(): Promise<Harness> {
   if (!HAVE_BROWSER) throw new Error(NO_BROWSER_MESSAGE);
-  const root = await buildOnce();
-  const server = await serve(root);
+  const server = await serve(builtDist());
   const browser = await launchBrowser();
   return {
     url: server.url,
@@ -34,8 +32,6 @@ export async function startHarness(): Promise<Harness> {
     async close() {
       await browser.close();
       await server.close();
-      // The build lives in a temp dir made for this process (unless ARACHNE_E2E_DIST points at a kept one).
-      if (!process.env.ARACHNE_E2E_DIST) rmSync(root, { recursive: true, force: true });
     },
   };
 }

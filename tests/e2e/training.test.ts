@@ -9,6 +9,8 @@ import { RUN_E2E, openApp, startHarness, type Harness } from './harness.js';
 let h: Harness;
 
 const TINY = { task: 'walk', populationSize: 6, seconds: 2, workers: 1 };
+/** Bound on any main-thread long task while a generation trains (measured: at most 915 ms; see the test). */
+const LONGEST_MAIN_THREAD_TASK_MS = 2000;
 
 describe.runIf(RUN_E2E)('training in Chromium', () => {
   beforeAll(async () => { h = await startHarness(); }, 180_000);
@@ -32,8 +34,15 @@ describe.runIf(RUN_E2E)('training in Chromium', () => {
     // The champion joined the library and plays live.
     const lib = await page.evaluate(() => (window as any).__arachne.library());
     expect(lib.some((e: { source: string }) => e.source === 'trained')).toBe(true);
+    // The generation is evaluated in the workers: the main thread only draws and charts. Its long
+    // tasks here are SwiftShader frames of the live view, one every ~150 ms; measured on this 2-core
+    // machine: 75-440 ms with this file alone, longest 564-915 ms with other e2e files and other
+    // work beside it; the bound leaves about 2x for a loaded CI machine. It catches the main thread
+    // blocked for seconds (one 2 s evaluation takes 120-400 ms in Node, so this generation's six run
+    // there in one go would come near or past it), not a slow frame.
     const longTasks: number[] = await page.evaluate(() => (window as any).__longTasks);
     console.log(`training: main-thread long tasks ${longTasks.length}, longest ${Math.round(Math.max(0, ...longTasks))} ms`);
+    expect(Math.max(0, ...longTasks)).toBeLessThan(LONGEST_MAIN_THREAD_TASK_MS);
     expect(errors).toEqual([]);
     await page.close();
   });
