@@ -125,9 +125,21 @@ export const ORIGINAL_SIM_PARAMS: Readonly<SimParams> = Object.freeze({
  * to a height of 9.9-10.1 and tumble (up axis to -1.0); clamped, at most 1.5.
  * Tipping past 90 degrees is a fall.
  */
-export const TRAINING_SIM_PARAMS: Readonly<Partial<SimParams>> = Object.freeze({
+export const JSON_ORDER_TRAINING_SIM_PARAMS: Readonly<Partial<SimParams>> = Object.freeze({
   maxMotorVelocity: 4.8,
   fallUpright: 0,
+});
+
+/**
+ * Since session 4 new runs also use the original's insertion order. Measured (walk task from
+ * NEAT's seed, 60 genomes, 15 generations, 10 s episodes, seeds 1-3): champions of fitness 3.14,
+ * 1.80, 2.82 (3.5, 1.8, 3.7 units) in the original order against 1.06, 0.84, 0.89 (1.3, 0.9, 1.1
+ * units) in JSON order; and the rest pose stands higher (sternum 0.93 against 0.79 at gain 16).
+ * Files trained before record JSON_ORDER_TRAINING_SIM_PARAMS (no insertionOrder: 'json').
+ */
+export const TRAINING_SIM_PARAMS: Readonly<Partial<SimParams>> = Object.freeze({
+  ...JSON_ORDER_TRAINING_SIM_PARAMS,
+  insertionOrder: 'original',
 });
 
 const RANGES: Record<Exclude<keyof SimParams, 'massPreset' | 'insertionOrder' | 'fallRule'>, [number, number]> = {

@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { afterAll, describe, expect, it } from 'vitest';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { POSE_FLOATS, SpiderWorld } from '../../src/sim/world.js';
-import { TRAINING_SIM_PARAMS } from '../../src/sim/params.js';
+import { JSON_ORDER_TRAINING_SIM_PARAMS } from '../../src/sim/params.js';
 import { parseGenomeFile, type GenomeFile } from '../../src/evolve/genome-file.js';
 import { EvalContext, type EvalRequest } from '../../src/evolve/evaluate.js';
 import { EpisodeRunner, FLAT_OUTPUT_RANGE, STALL_DISTANCE } from '../../src/evolve/episode.js';
@@ -25,13 +25,13 @@ afterAll(() => ctx.dispose());
 
 const request = (f: GenomeFile, seconds: number, stallSeconds?: number, rules: TaskRules = 2): EvalRequest => ({
   index: 0, genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator, rules,
-  task: 'walk', sim: { ...TRAINING_SIM_PARAMS }, seconds, seed: 7, ...(stallSeconds !== undefined ? { stallSeconds } : {}),
+  task: 'walk', sim: { ...JSON_ORDER_TRAINING_SIM_PARAMS }, seconds, seed: 7, ...(stallSeconds !== undefined ? { stallSeconds } : {}),
 });
 
 describe('stall stop', () => {
   it('ends a walk episode of a spider that stands still, at the first second it had moved < 0.1 over the last 2', () => {
     // The sternum (x, z) at every whole second of the full episode, recorded independently.
-    const world = new SpiderWorld(ammo, TRAINING_SIM_PARAMS);
+    const world = new SpiderWorld(ammo, JSON_ORDER_TRAINING_SIM_PARAMS);
     const at: [number, number][] = [];
     try {
       const phenome = buildPhenome({ genome: stander.cppn.genome, substrate: stander.substrate, oscillator: stander.controller.oscillator });
@@ -58,7 +58,7 @@ describe('stall stop', () => {
 
   it('under rules 3 also stops once every joint output has stayed flat for the stall seconds', () => {
     // Per whole second: did every joint output stay within FLAT_OUTPUT_RANGE? Recorded independently.
-    const world = new SpiderWorld(ammo, TRAINING_SIM_PARAMS);
+    const world = new SpiderWorld(ammo, JSON_ORDER_TRAINING_SIM_PARAMS);
     const flat: boolean[] = [false];
     const moved: [number, number][] = [];
     try {
@@ -101,7 +101,7 @@ describe('stall stop', () => {
   });
 
   it('is rejected unless whole seconds, in the episode and in a worker message', () => {
-    const world = new SpiderWorld(ammo, TRAINING_SIM_PARAMS);
+    const world = new SpiderWorld(ammo, JSON_ORDER_TRAINING_SIM_PARAMS);
     try {
       const phenome = buildPhenome({ genome: walker.cppn.genome, substrate: walker.substrate, oscillator: walker.controller.oscillator });
       expect(() => new EpisodeRunner().run(world, phenome, { task: 'walk', seconds: 2, seed: 1, io: walker.controller, stallSeconds: 1.5 }))
