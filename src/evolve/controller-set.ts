@@ -8,9 +8,9 @@
  *   description  optional, shown nowhere but kept for people
  *   controllers  { walk?, stand?, turn_left?, turn_right? }: genome file paths relative to the
  *                set file (at least one); a missing one leaves its key doing nothing, as on the page
- *   physics      optional: "training" (the default, the page's default: the defaults plus
- *                TRAINING_SIM_PARAMS) or "file" (the parameters recorded in the first genome
- *                file, in the order above), the page's two "physics" choices
+ *   physics      optional: "training" (the default, the page's default: Arachne's training
+ *                physics as drivePhysics in drive-session.ts defines it) or "file" (the parameters
+ *                recorded in the first genome file, in the order above): the page's two choices
  *
  * Parsing only: reading the files the paths name is the caller's (Node or fetch).
  */
