@@ -6,13 +6,13 @@
  * - the controllers are the genome files by name plus the built-in "rest" (every joint held at
  *   its rest angle), through one SpiderDriver: a switch resets nothing (driver.ts);
  * - the physics is the first file's recorded parameters, or the training physics (the defaults
- *   plus TRAINING_SIM_PARAMS, the page's default);
+ *   plus JSON_ORDER_TRAINING_SIM_PARAMS, the page's default);
  * - a key selects its controller; one already running, or not loaded, changes nothing; releasing
  *   a key changes nothing (a switch holds until the next key); a fall never stops the world.
  */
 import { Rng, deriveSeed } from '../core/rng.js';
 import { restPoseActions } from '../sim/rest-pose.js';
-import { TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../sim/params.js';
+import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../sim/params.js';
 import { JOINT_SLOT, eulerAngles } from '../sim/sensors.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
 import { buildPhenome } from './controller.js';
@@ -29,7 +29,7 @@ export interface NamedGenome {
   file: GenomeFile;
 }
 
-/** 'training': the defaults plus TRAINING_SIM_PARAMS; 'file': the first genome file's recorded parameters. */
+/** 'training': the defaults plus JSON_ORDER_TRAINING_SIM_PARAMS; 'file': the first genome file's recorded parameters. */
 export type DrivePhysics = 'training' | 'file';
 
 /**
@@ -41,7 +41,7 @@ export function drivePhysics(list: readonly NamedGenome[], physics: DrivePhysics
   for (const c of list) {
     const checked = validateSimParams(c.file.params.sim);
     if (!checked.ok) throw new Error(`${c.name}: ${checked.errors.join('; ')}`);
-    sim ??= physics === 'training' ? { ...TRAINING_SIM_PARAMS } : checked.params;
+    sim ??= physics === 'training' ? { ...JSON_ORDER_TRAINING_SIM_PARAMS } : checked.params;
   }
   const wanted = validateSimParams(sim ?? {});
   if (!wanted.ok) throw new Error(wanted.errors.join('; '));

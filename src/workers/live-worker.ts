@@ -14,7 +14,7 @@ import * as Comlink from 'comlink';
 import { instantiateAmmo } from '../sim/ammo.js';
 import type { AmmoModule } from '../sim/ammo-types.js';
 import { SpiderWorld } from '../sim/world.js';
-import { TRAINING_SIM_PARAMS, validateSimParams } from '../sim/params.js';
+import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams } from '../sim/params.js';
 import type { DriverController } from '../evolve/driver.js';
 import { DriveSession, REST, driveControllers, drivePhysics } from '../evolve/drive-session.js';
 import { recordedEvaluation, validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
@@ -280,7 +280,7 @@ const api = {
    */
   evaluate(raw: GenomeFile, seconds: number, seed: number, defaultPhysics: boolean): EvalResult {
     const file = validateGenomeFile(raw);
-    const simParams = validateSimParams(defaultPhysics ? { ...TRAINING_SIM_PARAMS } : file.params.sim);
+    const simParams = validateSimParams(defaultPhysics ? { ...JSON_ORDER_TRAINING_SIM_PARAMS } : file.params.sim);
     if (!simParams.ok) throw new Error(simParams.errors.join('; '));
     const recorded = recordedEvaluation(file);
     const ctx = new EvalContext(ammo!);
