@@ -12,7 +12,7 @@ import { GenomeLibrary } from './library/store.js';
 import { LibraryPanel } from './library/panel.js';
 import { decodeShare, sharePayload } from './library/share.js';
 import { ControllerSlots, type Slot, SLOTS } from './controllers.js';
-import { loadDefaultSet } from './library/default-set.js';
+import { SHIPPED_SETS, loadDefaultSet } from './library/default-set.js';
 import { DrivePanel } from './drive/panel.js';
 import { bindDriveKeys } from './drive/keys.js';
 import { playbackFolder } from './panels/playback.js';
@@ -52,7 +52,17 @@ async function main(): Promise<void> {
   slots.onChange(() => hud.setControllers(slots.loaded));
 
   const gui = new GUI({ title: 'Arachne' });
-  playbackFolder(gui, live, view.stage, slots, () => {});
+  playbackFolder(gui, live, view.stage, slots, () => {}, {
+    labels: SHIPPED_SETS.map((s) => s.label),
+    current: SHIPPED_SETS[0].label,
+    // A set replaces all four slots (one it does not name is emptied) and starts from the rest pose.
+    choose: async (label) => {
+      const set = await loadDefaultSet(library, './genomes/', SHIPPED_SETS.find((s) => s.label === label)!.file);
+      for (const w of set.warnings) toast(w, 'error');
+      slots.defaultPhysics = set.physics === 'training';
+      await slots.assign(Object.fromEntries(SLOTS.map((s) => [s, set.slots[s] ?? null])), 'rest');
+    },
+  });
   const train = new TrainPanel(trainPanel, gui, { champion: (file, task) => void showChampion(library, slots, file, task) });
   const use = (name: string): void => void live!.refresh(live!.api.use(name)).then((s) => drive.renderAuto(s.auto));
   bindDriveKeys(() => slots.loaded, use);

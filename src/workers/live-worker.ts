@@ -34,6 +34,11 @@ export interface LiveFrame {
   /** Increments whenever the world restarts (reset, new controllers): earlier samples belong to another run. */
   epoch: number;
   fell: boolean;
+  /**
+   * A vital part touches the ground in a world whose fall rule is 'never' (the paper's walker is
+   * scored that way): the HUD says "touching", not "fallen".
+   */
+  touching: boolean;
   active: string;
   /** Measured stepping rate over the last second of wall time (control ticks per second). */
   ticksPerSecond: number;
@@ -72,6 +77,7 @@ class LiveSim {
   get controlHz(): number { return this.world.params.controlHz; }
   get time(): number { return this.world.time; }
   get fell(): boolean { return this.world.fell; }
+  get touching(): boolean { return this.world.params.fallRule === 'never' && this.world.vitalContact; }
   /** The physics produced a non-finite state; the run is void and must restart. */
   get nan(): boolean { return this.world.nan; }
   get active(): string { return this.session.active; }
@@ -192,6 +198,7 @@ function postFrame(s: LiveSim): void {
     time: s.time,
     epoch,
     fell: s.fell,
+    touching: s.touching,
     active: s.active,
     ticksPerSecond: rateWindow.rate,
   };

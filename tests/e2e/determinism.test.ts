@@ -20,7 +20,8 @@ describe.runIf(RUN_E2E)('determinism across Node and the browser', () => {
   beforeAll(async () => { h = await startHarness(); }, 180_000);
   afterAll(async () => { await h?.close(); });
 
-  for (const name of ['arachne-walker.json', 'original-stander.json']) {
+  // JSON order (arachne-walker), the original's order (original-stander) and its walker without fall termination.
+  for (const name of ['arachne-walker.json', 'original-stander.json', 'original-walker.json']) {
     it(`${name}: the same hash and fitness in a browser worker as in Node`, async () => {
       const text = readFileSync(`public/genomes/${name}`, 'utf8');
       const file = parseGenomeFile(text);

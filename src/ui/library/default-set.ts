@@ -1,7 +1,8 @@
 /**
- * The page's default controllers: public/genomes/default-set.json, the controller set that
- * `arachne drive` runs by default too (one source of truth). Its paths must be files the shipped
- * index lists; one that is not is reported and left out, the others still load.
+ * The page's controller sets: public/genomes/default-set.json (the default, and `arachne drive`'s
+ * default too: one source of truth) and the other shipped sets in SHIPPED_SETS, e.g. the paper's
+ * own champions. Their paths must be files the shipped index lists; one that is not is reported
+ * and left out, the others still load.
  */
 import { parseControllerSet, setEntries } from '../../evolve/controller-set.js';
 import type { Slot } from '../controllers.js';
@@ -14,15 +15,21 @@ export interface DefaultSet {
   warnings: string[];
 }
 
-export async function loadDefaultSet(library: GenomeLibrary, base = './genomes/'): Promise<DefaultSet> {
-  const res = await fetch(`${base}default-set.json`);
-  if (!res.ok) throw new Error(`${base}default-set.json: HTTP ${res.status}`);
+/** The shipped controller sets the page offers, by label; the first is the default. */
+export const SHIPPED_SETS: readonly { label: string; file: string }[] = [
+  { label: 'Arachne controllers', file: 'default-set.json' },
+  { label: "The paper's champions", file: 'paper-set.json' },
+];
+
+export async function loadDefaultSet(library: GenomeLibrary, base = './genomes/', file = SHIPPED_SETS[0].file): Promise<DefaultSet> {
+  const res = await fetch(`${base}${file}`);
+  if (!res.ok) throw new Error(`${base}${file}: HTTP ${res.status}`);
   const set = parseControllerSet(await res.text());
   const out: DefaultSet = { slots: {}, physics: set.physics, warnings: [] };
   for (const { slot, path } of setEntries(set)) {
     const id = `shipped:${path}`; // the id GenomeLibrary gives a shipped file
     if (library.get(id)) out.slots[slot] = id;
-    else out.warnings.push(`default-set.json: ${path} (${slot}) is not among the shipped genomes`);
+    else out.warnings.push(`${file}: ${path} (${slot}) is not among the shipped genomes`);
   }
   return out;
 }

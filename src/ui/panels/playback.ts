@@ -12,8 +12,16 @@ import { errorText, toast } from '../toast.js';
 
 export const SPEEDS: Record<string, number> = { '0.25x': 0.25, '0.5x': 0.5, '1x (real time)': 1, '2x': 2, '4x': 4, '8x': 8, max: Infinity };
 
-export function playbackFolder(gui: GUI, live: LiveClient, stage: Stage, slots: ControllerSlots, onReset: () => void): GUI {
+/** The shipped controller sets to offer; choosing one loads it and returns the physics it asks for. */
+export interface SetChoice {
+  labels: string[];
+  current: string;
+  choose: (label: string) => Promise<void>;
+}
+
+export function playbackFolder(gui: GUI, live: LiveClient, stage: Stage, slots: ControllerSlots, onReset: () => void, sets?: SetChoice): GUI {
   const state = {
+    set: sets?.current ?? '',
     paused: false,
     speed: '1x (real time)',
     camera: stage.cameraMode,
@@ -31,9 +39,19 @@ export function playbackFolder(gui: GUI, live: LiveClient, stage: Stage, slots: 
   f.add(state, 'reset').name('reset spider');
   f.add(state, 'camera', ['follow', 'orbit']).name('camera').onChange((m: 'follow' | 'orbit') => { stage.cameraMode = m; stage.recentre(); });
   f.add(state, 'recentre').name('recentre camera');
-  f.add(state, 'physics', ['from genome file', 'Arachne training physics']).name('physics').onChange(async (v: string) => {
+  const physics = f.add(state, 'physics', ['from genome file', 'Arachne training physics']).name('physics').onChange(async (v: string) => {
     slots.defaultPhysics = v === 'Arachne training physics';
     try { await slots.reload(); onReset(); } catch (err) { toast(errorText(err), 'error'); }
   });
+  if (sets) {
+    f.add(state, 'set', sets.labels).name('controller set').onChange(async (label: string) => {
+      try {
+        await sets.choose(label);
+        state.physics = slots.defaultPhysics ? 'Arachne training physics' : 'from genome file';
+        physics.updateDisplay();
+        onReset();
+      } catch (err) { toast(errorText(err), 'error'); }
+    });
+  }
   return f;
 }
