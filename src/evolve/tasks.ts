@@ -36,8 +36,10 @@
  * measured its fitness (`fitness.rules`), so a replay scores it the same way:
  *   1  session 1: no leap rule (those files name it, e.g. docs/data/session1-walker.json);
  *   2  leap windows earn nothing (walk and turn). Files without the field are version 2.
- *   3  as 2, and with a stall stop an episode also ends once the motor outputs have gone flat
- *      (episode.ts): scores differ from 2 only where that stop fires.
+ *   3  a leap is a window whose sternum rose above max(LEAP_FACTOR x its start, LEAP_HEIGHT):
+ *      in the original's insertion order the prepared spider sits at 0.93 and stands tall at
+ *      1.5-2.0 on its own legs (measured), which version 2 counted as a leap in nearly every
+ *      window; and with a stall stop an episode also ends once the motor outputs go flat (episode.ts).
  */
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
@@ -68,6 +70,8 @@ export const WALK_WINDOW_CAP = 2;
 export const SURVIVAL_CREDIT = 0.1;
 /** A window whose sternum height exceeded this times the starting height is a leap, not a step: no credit. */
 export const LEAP_FACTOR = 2;
+/** Rules 3: a sternum below this height (units) is never a leap; the session-1 leapers reached 10, clamped ones 1.5. */
+export const LEAP_HEIGHT = 2.5;
 /** The rules every new evaluation uses (see the header). */
 export const TASK_RULES = 3;
 /** Rules versions a file or request may name. */
@@ -106,13 +110,14 @@ export interface TaskTracker {
 export function createTracker(task: TaskName, hz: number, rules: TaskRules = TASK_RULES): TaskTracker {
   if (!isTaskRules(rules)) throw new RangeError(`unknown task rules version ${String(rules)} (known: ${TASK_RULES_VERSIONS.join(', ')})`);
   const leapRule = rules >= 2;
+  const leapFloor = rules >= 3 ? LEAP_HEIGHT : 0;
   switch (task) {
-    case 'walk': return new WalkTracker(hz, leapRule);
+    case 'walk': return new WalkTracker(hz, leapRule, leapFloor);
     case 'stand': return new StandTracker(hz);
-    case 'turn_left': return new TurnTracker(hz, +1, leapRule);
-    case 'turn_right': return new TurnTracker(hz, -1, leapRule);
+    case 'turn_left': return new TurnTracker(hz, +1, leapRule, leapFloor);
+    case 'turn_right': return new TurnTracker(hz, -1, leapRule, leapFloor);
     case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand');
-    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule), hz, 'stand->walk');
+    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor), hz, 'stand->walk');
   }
 }
 
@@ -168,7 +173,7 @@ class WalkTracker implements TaskTracker {
   private lastZ = 0; private lastX = 0;
   private maxLateral = 0;
   private readonly leap: LeapWatch;
-  constructor(private readonly hz: number, leapRule: boolean) { this.leap = new LeapWatch(leapRule); }
+  constructor(private readonly hz: number, leapRule: boolean, leapFloor: number) { this.leap = new LeapWatch(leapRule, leapFloor); }
   tick(v: TickView): void {
     if (this.ticks === 0) { this.x0 = v.x; this.z0 = v.z; this.windowStart = v.z; }
     this.leap.tick(v.y);
@@ -227,7 +232,7 @@ class TurnTracker implements TaskTracker {
   private credit = 0;
   private uprightSum = 0;
   private readonly leap: LeapWatch;
-  constructor(private readonly hz: number, private readonly direction: 1 | -1, leapRule: boolean) { this.leap = new LeapWatch(leapRule); }
+  constructor(private readonly hz: number, private readonly direction: 1 | -1, leapRule: boolean, leapFloor: number) { this.leap = new LeapWatch(leapRule, leapFloor); }
   tick(v: TickView): void {
     this.leap.tick(v.y);
     if (this.ticks > 0) {
@@ -263,10 +268,11 @@ class LeapWatch {
   private y0 = NaN;
   private high = false;
   leaps = 0;
-  constructor(private readonly enforced: boolean) {}
+  /** `floor`: heights up to this are never a leap (rules 3; 0 before). */
+  constructor(private readonly enforced: boolean, private readonly floor: number) {}
   tick(y: number): void {
     if (Number.isNaN(this.y0)) this.y0 = y;
-    if (y > LEAP_FACTOR * this.y0) this.high = true;
+    if (y > Math.max(LEAP_FACTOR * this.y0, this.floor)) this.high = true;
   }
   /** Ends a window: true if it contained a leap (then counted). */
   closeWindow(): boolean {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, LEAP_FACTOR, type TaskRules, type TickView } from '../../src/evolve/tasks.js';
+import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, LEAP_FACTOR, LEAP_HEIGHT, type TaskRules, type TickView } from '../../src/evolve/tasks.js';
 import { switchResponses, meanResponseTimes } from '../../src/evolve/response.js';
 
 const view = (z: number, x = 0): TickView => ({ x, y: 0.8, z, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 });
@@ -30,13 +30,27 @@ describe('walk fitness', () => {
       return t.finish(3, 3);
     };
     for (const task of ['walk', 'turn_left'] as const) {
-      const clean = run(task, null);
-      const leapt = run(task, hz + 10); // one tick of the second window, above LEAP_FACTOR x the start height
+      const clean = run(task, null, 2);
+      const leapt = run(task, hz + 10, 2); // one tick of the second window, above LEAP_FACTOR x the start height
       expect(clean.terms.leaps).toBe(0);
       expect(leapt.terms.leaps).toBe(1);
       // The second window's 1.5 units (0.5 rad) are lost; the others count as before.
       expect(clean.terms.progress - leapt.terms.progress).toBeCloseTo(task === 'walk' ? 1.5 : 0.5, 6);
     }
+  });
+
+  it('rules 3: standing tall (up to LEAP_HEIGHT) is no leap; above it, and above LEAP_FACTOR x the start, it is', () => {
+    const hz = 60;
+    const run = (peak: number, rules: TaskRules) => {
+      const t = createTracker('walk', hz, rules);
+      for (let k = 0; k < 3 * hz; k++) t.tick({ ...view((1.5 * k) / hz), y: k === hz + 10 ? peak : 0.8 });
+      return t.finish(3, 3);
+    };
+    expect(run(2.4, 2).terms.leaps).toBe(1); // 3 x the start: a leap by version 2
+    expect(run(2.4, 3).terms.leaps).toBe(0); // below LEAP_HEIGHT
+    expect(run(2.4, 3).terms.progress).toBeCloseTo(1.5 * 179 / 60, 6); // z at the last tick
+    expect(run(LEAP_HEIGHT + 0.01, 3).terms.leaps).toBe(1);
+    expect(run(LEAP_HEIGHT + 0.01, 3).terms.progress).toBeCloseTo(1.5 * 179 / 60 - 1.5, 6); // the second window's 1.5 lost
   });
 
   it('scores by the rules version asked for: version 1 (session 1) counts the leap but still credits it', () => {
@@ -47,10 +61,12 @@ describe('walk fitness', () => {
       return t.finish(3, 3);
     };
     for (const task of ['walk', 'turn_left', 'walk_after_stand'] as const) {
-      const today = run(task);
+      const v3 = run(task, 3);
       const v2 = run(task, 2);
       const v1 = run(task, 1);
-      expect(v2.value).toBe(today.value);
+      expect(run(task).value).toBe(v3.value); // the current rules
+      expect(v3.terms.leaps).toBe(0); // 1.6 is below LEAP_HEIGHT
+      expect(v3.value).toBe(v1.value);
       expect(v1.terms.leaps).toBe(1);
       expect(v1.value - v2.value).toBeCloseTo(task === 'turn_left' ? 0.5 : 1.5, 6);
     }
