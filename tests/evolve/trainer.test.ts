@@ -53,7 +53,8 @@ describe('Trainer', () => {
   it('passes the stall stop through the worker protocol: pool and serial agree, and the stop happened', async () => {
     // Started from the tandem walker, whose gait runs down at about 10 s: its own copy stalls (at 13 s).
     const walker = parseGenomeFile(readFileSync('public/genomes/arachne-walker-robust.json', 'utf8'));
-    const config = { ...defaultTrainConfig('walk', { populationSize: 6, seconds: 16, seed: 4, generations: 1, stallSeconds: 3 }), initialGenome: walker.cppn.genome };
+    // In the physics it was trained in (JSON order): in the original's order this gait falls instead.
+    const config = { ...defaultTrainConfig('walk', { populationSize: 6, seconds: 16, seed: 4, generations: 1, stallSeconds: 3, sim: { insertionOrder: 'json' } }), initialGenome: walker.cppn.genome };
     const serial = new SerialEvaluator(await loadAmmoNode());
     const pool = createNodePool(2);
     try {
