@@ -30,9 +30,15 @@ noisy=(--seeds 8 --seed 2 --sim restNoise=0.05 --stall-stop 0 --workers 2)
 run walkers-noisy-60s rank $g/arachne-walker.json $g/arachne-walker-robust.json "${noisy[@]}" --seconds 60
 run standers-noisy-60s rank $g/arachne-stander.json $g/arachne-stander-robust.json "${noisy[@]}" --seconds 60
 run turners-noisy-30s rank $g/arachne-turn-left.json $g/arachne-turn-right.json "${noisy[@]}" --seconds 30
+# The paper's champions in paper mode (their files record it: the original's insertion order, its
+# masses and gain 1; the walker without fall termination), and in JSON order for comparison.
 run original-walker-10s replay $g/original-walker.json --seconds 10
+run original-walker-60s replay $g/original-walker.json --seconds 60
+run original-walker-json-order-60s replay $g/original-walker.json --seconds 60 --sim insertionOrder=json
+run original-walker-noisy-60s rank $g/original-walker.json --seeds 4 --seed 2 --sim restNoise=0.01 --seconds 60 --workers 2
 run original-stander-60s replay $g/original-stander.json --seconds 60
+run original-stander-json-order-60s replay $g/original-stander.json --seconds 60 --sim insertionOrder=json
 run switch-independent switch --stand $g/arachne-stander.json --walk $g/arachne-walker.json --interval 5 --duration 65 --trace docs/data/switch-independent.csv
 run switch-robust switch --stand $g/arachne-stander.json --walk $g/arachne-walker-robust.json --interval 5 --duration 65 --trace docs/data/switch-robust.csv
-run switch-original switch --stand $g/original-stander.json --walk $g/original-walker.json --interval 5 --duration 60 --trace docs/data/switch-original.csv
+run switch-paper-mode switch --stand $g/original-stander.json --walk $g/original-walker.json --interval 5 --duration 65 --trace docs/data/switch-paper-mode.csv
 echo "wrote $out ($(wc -l < "$out") measurements)"
