@@ -15,6 +15,7 @@ export async function run(argv: string[]): Promise<number> {
       seconds: { type: 'string', default: '10' },
       gain: { type: 'string' },
       masses: { type: 'string' },
+      order: { type: 'string' },
       seed: { type: 'string', default: '0' },
       json: { type: 'boolean', default: false },
     },
@@ -24,6 +25,7 @@ export async function run(argv: string[]): Promise<number> {
   const params: Record<string, unknown> = {};
   if (values.gain !== undefined) params.motorGain = Number(values.gain);
   if (values.masses !== undefined) params.massPreset = values.masses as MassPreset;
+  if (values.order !== undefined) params.insertionOrder = values.order; // json | original (validated by SpiderWorld)
   const ammo = await loadAmmoNode();
   const world = new SpiderWorld(ammo, params);
   try {
@@ -49,6 +51,7 @@ export async function run(argv: string[]): Promise<number> {
       fell_at: world.fell ? world.fellAtTick / world.params.controlHz : null,
       motor_gain: world.params.motorGain,
       masses: world.params.massPreset,
+      insertion_order: world.params.insertionOrder,
       ticks,
       ticks_per_s: Math.round(ticks / elapsed),
       hash: world.hash(),
