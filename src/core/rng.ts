@@ -65,14 +65,6 @@ export class Rng {
     return this.next() < p;
   }
 
-  /** Standard normal (Box-Muller; one value per call, no cached state). */
-  gaussian(): number {
-    let u = this.next();
-    while (u <= 0) u = this.next();
-    const v = this.next();
-    return Math.sqrt(-2 * Math.log(u)) * Math.cos(2 * Math.PI * v);
-  }
-
   pick<T>(items: readonly T[]): T {
     if (items.length === 0) throw new RangeError('Rng.pick: empty list');
     return items[this.int(items.length)];

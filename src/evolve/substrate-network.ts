@@ -25,7 +25,7 @@
  */
 import { ACTIVATION_CODE, activate } from './activations.js';
 import type { ActivationName } from './genome-types.js';
-import { NEURON_COUNT, OUTPUT_OFFSET, SLOT_COUNT, SUBSTRATE_PASSES } from './substrate.js';
+import { NEURON_COUNT, SLOT_COUNT, SUBSTRATE_PASSES } from './substrate.js';
 
 export type Link = [source: number, target: number, weight: number];
 
@@ -246,9 +246,4 @@ function codeOf(name: ActivationName): number {
   const code = ACTIVATION_CODE[name];
   if (code === undefined) throw new RangeError(`unknown substrate activation ${String(name)}`);
   return code;
-}
-
-/** The neuron index of output slot `slot` (0..55). */
-export function outputNeuron(slot: number): number {
-  return OUTPUT_OFFSET + slot;
 }

@@ -63,9 +63,6 @@ export const OUTPUT_OFFSET = SLOT_COUNT;
 export const HIDDEN_OFFSET = 2 * SLOT_COUNT;
 export const NEURON_COUNT = 3 * SLOT_COUNT;
 
-/** First slot of the 40 joint slots (femur row); slots 16..55 drive the actuated joints. */
-export const FIRST_JOINT_SLOT = 16;
-
 /** A readable name per slot, e.g. "misc.3", "touch.L1", "femur.R4". */
 export const SLOT_NAMES: readonly string[] = ROWS.flatMap((row, r) =>
   COLUMN_NAMES.map((c, k) => (r === 0 ? `misc.${k}` : `${row.name}.${c}`)),

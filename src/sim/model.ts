@@ -47,12 +47,6 @@ export interface SpiderModel {
   readonly restRad: Float64Array;
 }
 
-export function bodyIndex(model: Pick<SpiderModel, 'bodies'>, name: string): number {
-  const i = model.bodies.findIndex((b) => b.name === name);
-  if (i < 0) throw new Error(`arachnoid has no body named ${name}`);
-  return i;
-}
-
 export function createSpiderModel(massPreset: MassPreset = 'paper'): SpiderModel {
   const bodies = ARACHNOID_BODIES.map((b) => ({ ...b, mass: MASSES[massPreset][b.name] ?? 1 }));
   const names = new Map(bodies.map((b, i) => [b.name, i]));

@@ -39,7 +39,6 @@ def derive(*parts):
     h ^= h >> 13; h = (h * 0xc2b2ae35) & M
     h ^= h >> 16
     return h
-import math
 g = X([1, 2, 3, 4]); print('state1234', [g.next() for _ in range(10)], 'then state', g.s)
 for seed in [0, 1, 42, 0xffffffff, 123456789]:
     st = seed_state(seed); g = X(st)
@@ -49,9 +48,3 @@ g = X(seed_state(7)); print('int7_10', [int(next_double(g) * 10) for _ in range(
 for parts in [(), (0,), (1,), (1, 2, 3), (7, 12, 3), (-1,), (0xffffffff,), (2**32 + 5,), (5,), (3.9,), (-3.9,), (-3,), (1, 2), (2, 1), (0, 0)]:
     print('derive', parts, derive(*parts))
 g = X(seed_state(7)); print('uniform7', [repr(-2 + 5 * next_double(g)) for _ in range(3)])
-def gaussian(g):
-    u = next_double(g)
-    while u <= 0: u = next_double(g)
-    v = next_double(g)
-    return math.sqrt(-2 * math.log(u)) * math.cos(2 * math.pi * v)
-g = X(seed_state(99)); print('gaussian99', [repr(gaussian(g)) for _ in range(4)])

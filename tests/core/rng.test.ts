@@ -65,12 +65,6 @@ describe('derived draws', () => {
     expect(() => r.int(0)).toThrow(RangeError);
     expect(() => r.int(2.5)).toThrow(RangeError);
   });
-
-  it('gaussian(): Box-Muller on two doubles (to 1e-12: log and cos may differ in the last bit between libms)', () => {
-    const r = new Rng(99);
-    const want = [0.5530918248844952, 0.8539141414433432, 0.04174033873984224, -1.8769582798642004];
-    for (const w of want) expect(r.gaussian()).toBeCloseTo(w, 12);
-  });
 });
 
 describe('deriveSeed (FNV-1a over little-endian uint32 parts, then fmix32)', () => {

@@ -9,7 +9,7 @@ export {
   type NeatParams, PARAM_SPECS, DEFAULT_NEAT_PARAMS, DEFAULT_ACTIVATION_PROBS, WALKING_PRESET, STANDING_PRESET,
   makeNeatParams, validateNeatParams,
 } from './params.js';
-export { Population, type GenerationStats, type BestGenome } from './population.js';
+export { Population, type GenerationStats } from './population.js';
 export { type PopulationJson, POPULATION_FORMAT, POPULATION_VERSION } from './population-json.js';
 export { type Species, type SpeciesReport } from './species.js';
 export { InnovationDb, type InnovationDbJson, type InnovationRecord, type SplitMarking } from './innovation.js';

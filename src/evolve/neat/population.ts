@@ -41,13 +41,6 @@ export interface GenerationStats {
   meanConnections: number;
 }
 
-export interface BestGenome {
-  genome: CppnGenome;
-  fitness: number;
-  genomeId: number;
-  generation: number;
-}
-
 export class Population {
   private constructor(private readonly s: PopulationState, private readonly rng: Rng, private readonly db: InnovationDb) {}
 
@@ -99,27 +92,8 @@ export class Population {
   /** Index of the generation that ask() returns (0 = initial). */
   get generation(): number { return this.s.generation; }
 
-  get params(): Readonly<NeatParams> { return this.s.params; }
-
-  /** The current threshold (it changes when dynamicCompatibility is on). */
-  get compatThreshold(): number { return this.s.compatThreshold; }
-
   /** The current generation's CPPNs; the index is the genome index tell() expects. Frozen. */
   ask(): readonly CppnGenome[] { return this.s.genomes; }
-
-  /** Stable ids of the current genomes, parallel to ask(). */
-  genomeIds(): readonly number[] { return this.s.ids; }
-
-  /** Best genome ever told, or null before the first tell(). */
-  best(): BestGenome | null { return this.s.bestEver ? structuredClone(this.s.bestEver) : null; }
-
-  /** Species of the current (not yet evaluated) generation. */
-  speciesSummary(): Array<{ id: number; size: number; age: number; gensNoImprovement: number; bestFitness: number; members: number[] }> {
-    return this.s.species.map((sp) => ({
-      id: sp.id, size: sp.members.length, age: sp.age, gensNoImprovement: sp.gensNoImprovement,
-      bestFitness: sp.bestFitness, members: [...sp.members],
-    }));
-  }
 
   /** Score the current generation (one finite fitness >= 0 per genome, maximised) and breed the next. */
   tell(fitness: readonly number[]): GenerationStats {

@@ -19,9 +19,10 @@ describe('Population (ask/tell)', () => {
     const pop = Population.create(SMALL, new Rng(1));
     expect(pop.generation).toBe(0);
     expect(pop.ask()).toHaveLength(60);
-    expect(pop.best()).toBeNull();
+    const state = pop.toJSON();
+    expect(state.bestEver).toBeNull();
     for (const g of pop.ask()) expect(genomeProblems(g)).toEqual([]);
-    const members = pop.speciesSummary().flatMap((s) => s.members).sort((a, b) => a - b);
+    const members = state.species.flatMap((s) => s.members).sort((a, b) => a - b);
     expect(members).toEqual([...Array(60).keys()]);
     expect(Object.isFrozen(pop.ask()[0].connections[0])).toBe(true);
   });
@@ -50,9 +51,7 @@ describe('Population (ask/tell)', () => {
 
     expect([...firstStats, ...resumedStats]).toEqual(straightStats);
     expect(resumed.ask()).toEqual(straight.ask());
-    expect(resumed.genomeIds()).toEqual(straight.genomeIds());
-    expect(resumed.speciesSummary()).toEqual(straight.speciesSummary());
-    expect(resumed.best()).toEqual(straight.best());
+    // The whole state: genome ids, species, the best genome ever, the rng and the innovations.
     expect(resumed.toJSON()).toEqual(straight.toJSON());
   });
 
@@ -88,7 +87,7 @@ describe('Population (ask/tell)', () => {
       expect(s.species.reduce((n, sp) => n + sp.offspring, 0)).toBe(60);
       expect(s.species.reduce((n, sp) => n + sp.size, 0)).toBe(60);
     }
-    const b = pop.best()!;
+    const b = pop.toJSON().bestEver!;
     expect(b.fitness).toBe(best);
     expect(evaluateXor(b.genome).fitness).toBe(best);
     expect(pop.ask()).toHaveLength(60);
