@@ -3,7 +3,8 @@
  * JSON from the project's model (src/sim/model.ts, the chosen mass preset and
  * SimParams), builds bench/native/spider_bench.cpp against Debian's
  * libbullet-dev (g++ -O3, flags from `pkg-config bullet`, no -march) into a
- * cache directory keyed by the source hash, runs it, parses its JSON line.
+ * cache directory keyed by the source hash, runs it, parses its JSON line. Without g++,
+ * pkg-config or libbullet-dev, buildNative() says which one is missing.
  */
 import { execFileSync } from 'node:child_process';
 import { createHash } from 'node:crypto';
@@ -59,6 +60,22 @@ export function nativeCompileArgs(out: string): string[] {
   return ['-O3', '-std=c++17', ...pc('--cflags'), SOURCE, '-o', out, ...libs];
 }
 
+/** What this machine lacks to build the harness (null: nothing). */
+export function nativeMissing(): string | null {
+  const runs = (cmd: string, args: string[]): boolean => {
+    try {
+      execFileSync(cmd, args, { stdio: 'ignore' });
+      return true;
+    } catch {
+      return false;
+    }
+  };
+  if (!runs('g++', ['--version'])) return 'g++ is not installed';
+  if (!runs('pkg-config', ['--version'])) return 'pkg-config is not installed';
+  if (!runs('pkg-config', ['--exists', 'bullet'])) return "pkg-config finds no package 'bullet' (Debian's libbullet-dev, Bullet 3.24, is not installed)";
+  return null;
+}
+
 /** Builds the harness once per source version; returns the executable's path. */
 export function buildNative(): string {
   const key = createHash('sha256').update(readFileSync(SOURCE)).update(readFileSync(IO_HEADER)).digest('hex').slice(0, 16);
@@ -66,6 +83,8 @@ export function buildNative(): string {
   mkdirSync(dir, { recursive: true });
   const exe = join(dir, `spider_bench-${key}`);
   if (!existsSync(exe)) {
+    const missing = nativeMissing();
+    if (missing) throw new Error(`cannot build the native harness: ${missing}`);
     try {
       execFileSync('g++', nativeCompileArgs(exe + '.tmp'), { stdio: ['ignore', 'inherit', 'pipe'] });
     } catch (err) {

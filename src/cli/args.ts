@@ -24,3 +24,16 @@ export function numArg(name: string, s: string | undefined, lo: number, hi: numb
   if (!Number.isFinite(n) || n < lo || n > hi) throw new Error(`--${name} must be a number in [${lo}, ${hi}] (got ${s})`);
   return n;
 }
+
+/**
+ * `--help` / `-h` among a command's arguments (before any `--`): prints the command's help text to
+ * stdout and returns true, so the command returns 0 at once. Checked before the options are parsed,
+ * so a missing or unknown option never hides the help.
+ */
+export function printHelp(argv: readonly string[], help: string): boolean {
+  const end = argv.indexOf('--');
+  const args = end < 0 ? argv : argv.slice(0, end);
+  if (!args.includes('--help') && !args.includes('-h')) return false;
+  process.stdout.write(help.endsWith('\n') ? help : help + '\n');
+  return true;
+}

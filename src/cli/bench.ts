@@ -18,28 +18,59 @@
  * when other processes share the cores; the targets are about wall time).
  * The load average is printed with the figures.
  *
- * `arachne bench --evolve ...` delegates to bench/evolve-bench.ts when present
- * (its exported run function if it has one, else the module runs as a script).
+ * Without g++, pkg-config or Debian's libbullet-dev the native row is skipped with what to
+ * install, and the other rows still run.
+ *
+ * `arachne bench --evolve [--json]` runs bench/evolve-bench.ts (a script that reads its options
+ * from process.argv).
  */
-import { existsSync } from 'node:fs';
 import { availableParallelism, loadavg, cpus } from 'node:os';
 import { parseArgs } from 'node:util';
-import { fileURLToPath, pathToFileURL } from 'node:url';
-import { Worker } from 'node:worker_threads';
+import type { Worker } from 'node:worker_threads';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SpiderWorld, POSE_FLOATS } from '../sim/world.js';
 import { restPoseActions } from '../sim/rest-pose.js';
 import { WASM_BUILD_ID } from '../sim/ammo.js';
+import { startTsWorker } from '../workers/node-pool.js';
+import { printHelp } from './args.js';
 
-const BENCH_DIR = new URL('../../bench/', import.meta.url);
-const EVOLVE_BENCH = new URL('evolve-bench.ts', BENCH_DIR);
-const WORKER_BOOTSTRAP = new URL('worker-bootstrap.mjs', BENCH_DIR);
-const WORKER_ENTRY = new URL('parallel-worker.ts', BENCH_DIR);
+const WORKER_ENTRY = new URL('../../bench/parallel-worker.ts', import.meta.url);
+
+const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P] [--max-workers W]
+                     [--no-native] [--no-stock] [--json]
+       arachne bench --evolve [--json]
+
+Control ticks per second (one tick: read the state, set the motors, two 1/120 s substeps) of the
+spider holding its rest pose, for Arachne's Bullet 3.24 wasm build on one thread, native Bullet 3.24
+(Debian's libbullet-dev, built here with g++ -O3 on first use), stock ammo.js (npm ammojs-typed), and
+Arachne with 1..W worker threads started together. The engines' rounds are interleaved; the ratios
+use each engine's best round. The native row needs g++, pkg-config and libbullet-dev
+(apt-get install g++ pkg-config libbullet-dev); without them it is skipped and says so.
+
+options:
+  --ticks N            timed control ticks per round, 1-1000000 (default 1200)
+  --rounds R           rounds per engine, 1-100 (default 5)
+  --parallel-rounds P  rounds per worker count (the best is kept), 1-100 (default 3)
+  --max-workers W      up to W workers, 1-256 (default: the cores, ${availableParallelism()} here)
+  --no-native          leave out native Bullet
+  --no-stock           leave out stock ammo.js
+  --json               after the tables, one line of JSON with every figure
+  --evolve             instead: HyperNEAT decode and network-tick times, against PyPI MultiNEAT
+                       when python3 with multineat and numpy is installed
+  -h, --help           this text
+
+example:
+  npx arachne bench --rounds 3 --json
+`;
+
+/** What to install for the native row. */
+export const NATIVE_INSTALL = 'apt-get install g++ pkg-config libbullet-dev (Debian/Ubuntu: Bullet 3.24)';
 
 interface Series { rates: number[]; best: number; median: number; cpuBest: number; height: number; fell: boolean }
 
 export async function run(argv: string[]): Promise<number> {
-  if (argv.includes('--evolve')) return runEvolve(argv.filter((a) => a !== '--evolve'));
+  if (printHelp(argv, HELP)) return 0;
+  if (argv.includes('--evolve')) return runEvolve();
   const { values } = parseArgs({
     args: argv,
     options: {
@@ -62,10 +93,17 @@ export async function run(argv: string[]): Promise<number> {
   const loadBefore = loadavg()[0];
 
   // Load every engine before timing anything.
-  const native = values['no-native'] ? null : await import('../../bench/native/native-bench.js');
+  let native = values['no-native'] ? null : await import('../../bench/native/native-bench.js');
+  let nativeSkipped: string | null = values['no-native'] ? '--no-native' : null;
   if (native) {
     log('building the native harness (g++ -O3, pkg-config bullet) ...');
-    native.buildNative();
+    try {
+      native.buildNative();
+    } catch (err) {
+      nativeSkipped = (err as Error).message.split('\n')[0];
+      log(`native Bullet row skipped: ${nativeSkipped}\n  to include it: ${NATIVE_INSTALL}; or pass --no-native`);
+      native = null;
+    }
   }
   const stock = values['no-stock'] ? null : await import('../../bench/stock-ammo.js');
   if (stock) await stock.loadStockAmmo();
@@ -140,6 +178,8 @@ export async function run(argv: string[]): Promise<number> {
     ticks_per_s: round1(oursS.best),
     ticks_per_s_median: round1(oursS.median),
     native_ticks_per_s: natS ? round1(natS.best) : null,
+    /** Why there is no native row (null: there is). */
+    native_skipped: nativeSkipped,
     native_ticks_per_s_median: natS ? round1(natS.median) : null,
     stock_ammo_ticks_per_s: stkS ? round1(stkS.best) : null,
     stock_ammo_ticks_per_s_median: stkS ? round1(stkS.median) : null,
@@ -217,7 +257,7 @@ interface WorkersResult {
 
 /** `n` workers, each warmed up and prepared, then released together. */
 async function timeWorkers(n: number, ticks: number): Promise<WorkersResult> {
-  const workers = Array.from({ length: n }, () => new Worker(WORKER_BOOTSTRAP, { workerData: { entry: WORKER_ENTRY.href, ticks } }));
+  const workers = Array.from({ length: n }, () => startTsWorker(WORKER_ENTRY, { ticks }));
   try {
     const ready = workers.map((w) => waitFor(w, 'ready'));
     await Promise.all(ready);
@@ -252,19 +292,10 @@ function waitFor(w: Worker, type: string): Promise<unknown> {
   });
 }
 
-async function runEvolve(argv: string[]): Promise<number> {
-  if (!existsSync(fileURLToPath(EVOLVE_BENCH))) {
-    process.stderr.write('arachne bench --evolve: unavailable (bench/evolve-bench.ts is not in this tree)\n');
-    return 2;
-  }
-  const mod = (await import(pathToFileURL(fileURLToPath(EVOLVE_BENCH)).href)) as Record<string, unknown>;
-  const fn = [mod.run, mod.runEvolveBench, mod.evolveBench, mod.default, ...Object.values(mod)].find((f) => typeof f === 'function') as
-    ((argv: string[]) => unknown) | undefined;
-  // A module without an exported function is a script: importing it ran it
-  // (it reads its options from process.argv, which still holds ours).
-  if (!fn) return typeof process.exitCode === 'number' ? process.exitCode : 0;
-  const r = await fn(argv);
-  return typeof r === 'number' ? r : 0;
+/** bench/evolve-bench.ts is a script: importing it runs it (it reads --json from process.argv, which still holds ours). */
+async function runEvolve(): Promise<number> {
+  await import('../../bench/evolve-bench.js');
+  return typeof process.exitCode === 'number' ? process.exitCode : 0;
 }
 
 function series(rates: number[], cpuRates: number[], height: number, fell: boolean): Series {

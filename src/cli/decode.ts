@@ -8,6 +8,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
+import { printHelp } from './args.js';
 import { decode, type DecodeStats } from '../evolve/decoder.js';
 import { parseGenomeFile } from '../evolve/genome-file.js';
 import type { CppnGenome } from '../evolve/genome-types.js';
@@ -15,6 +16,20 @@ import { OUTPUT_OFFSET, SLOT_COUNT, SLOT_NAMES } from '../evolve/substrate.js';
 
 const USAGE = 'usage: arachne decode FILE [--json] [--input=v1,...,v56]\n'
   + '  (write --input=... when the first value is negative)\n';
+
+const HELP = `${USAGE}
+Decodes a genome file's CPPN into its substrate network (the paper's three 7 x 8 grids) and prints a
+summary: queries, links per layer pair, the smallest |CPPN link output| that made a link.
+
+options:
+  --json             one line of JSON: every link as [source, target, weight] in MultiNEAT's numbering
+                     ([0..55] inputs, [56..111] outputs, [112..167] hidden) and order
+  --input=V1,...     also the 56 outputs after one control tick (flush, these 56 inputs, 8 passes)
+  -h, --help         this text
+
+example:
+  npx arachne decode public/genomes/original-walker.json --json
+`;
 
 function parseInputs(text: string): number[] {
   const parts = text.split(',').map((s) => s.trim());
@@ -29,6 +44,7 @@ function parseInputs(text: string): number[] {
 const layer = (n: number): string => (n < OUTPUT_OFFSET ? 'input' : n < 2 * SLOT_COUNT ? 'output' : 'hidden');
 
 export async function run(argv: string[]): Promise<number> {
+  if (printHelp(argv, HELP)) return 0;
   let args;
   try {
     args = parseArgs({
@@ -42,7 +58,7 @@ export async function run(argv: string[]): Promise<number> {
   }
   const { values, positionals } = args;
   if (values.help) {
-    process.stdout.write(USAGE);
+    process.stdout.write(HELP);
     return 0;
   }
   if (positionals.length !== 1) {

@@ -8,6 +8,7 @@
  */
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
+import { printHelp } from './args.js';
 import { decode, type DecodeStats } from '../evolve/decoder.js';
 import { createGenomeFile, serializeGenomeFile } from '../evolve/genome-file.js';
 import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../evolve/multineat.js';
@@ -19,6 +20,25 @@ import { ARACHNE_VERSION } from '../core/version.js';
 const USAGE = 'usage: arachne import-multineat GENOME --substrate SUBSTRATE --task walk|stand --out FILE\n'
   + '         [--generation N] [--created-at ISO-TIMESTAMP]\n';
 
+const HELP = `${USAGE}
+Converts one of the original's MultiNEAT champions (.genome + .substrate) into an Arachne genome
+file, with the original's controller wiring (walk: feedback slots 4-6 and the sin/cos oscillator;
+stand: constant inputs, no feedback) and physics (the code's masses, motor gain 1, its insertion
+order; the walker without fall termination). The decode is run once as a check.
+
+options:
+  --substrate FILE        the champion's MultiNEAT .substrate file (required)
+  --task walk|stand       which controller it is (required)
+  --out FILE              the genome file to write (required)
+  --generation N          the generation to record in provenance (default: none)
+  --created-at TIMESTAMP  provenance.createdAt (default: now; fixed, the output is reproducible)
+  -h, --help              this text
+
+example:
+  npx arachne import-multineat tests/fixtures/original/WalkingChampion.genome \\
+    --substrate tests/fixtures/original/WalkingChampion.substrate --task walk --out walker.json
+`;
+
 /** The original's I/O wiring per task (original-implementation.md section 3). */
 const CONTROLLER = {
   walk: { feedbackSlots: [4, 5, 6], oscillator: 'sincos' as const },
@@ -26,6 +46,7 @@ const CONTROLLER = {
 };
 
 export async function run(argv: string[]): Promise<number> {
+  if (printHelp(argv, HELP)) return 0;
   let args;
   try {
     args = parseArgs({
@@ -46,7 +67,7 @@ export async function run(argv: string[]): Promise<number> {
   }
   const { values, positionals } = args;
   if (values.help) {
-    process.stdout.write(USAGE);
+    process.stdout.write(HELP);
     return 0;
   }
   const task = values.task;

@@ -19,16 +19,19 @@ const COMMANDS: Record<string, { help: string; load: () => Promise<{ run: Runner
 
 function usage(): string {
   const lines = Object.entries(COMMANDS).map(([name, c]) => `  ${name.padEnd(18)} ${c.help}`);
-  return `usage: arachne <command> [options]\n\ncommands:\n${lines.join('\n')}\n`;
+  return `usage: arachne <command> [options]\n\ncommands:\n${lines.join('\n')}\n\n` +
+    '`arachne <command> --help` (or `arachne help <command>`) prints a command\'s usage, options and an example.\n';
 }
 
 async function main(argv: string[]): Promise<number> {
-  const [name, ...rest] = argv;
+  const [first, ...more] = argv;
+  // `arachne help CMD` is `arachne CMD --help`.
+  const [name, ...rest] = first === 'help' && more[0] !== undefined && Object.hasOwn(COMMANDS, more[0]) ? [more[0], '--help'] : [first, ...more];
   if (!name || name === '--help' || name === '-h' || name === 'help') {
     process.stdout.write(usage());
     return name ? 0 : 2;
   }
-  const command = COMMANDS[name];
+  const command = Object.hasOwn(COMMANDS, name) ? COMMANDS[name] : undefined;
   if (!command) {
     process.stderr.write(`arachne: unknown command "${name}"\n\n${usage()}`);
     return 2;

@@ -24,7 +24,7 @@ import { championFile } from '../evolve/champion-file.js';
 import { parseGenomeFile, recordedEvaluation, type GenomeFile } from '../evolve/genome-file.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { writeGenomeFile } from './genome-io.js';
-import { intArg, simOverridesArg } from './args.js';
+import { intArg, printHelp, simOverridesArg } from './args.js';
 
 /** Index of the lower median of `xs` (ties: the first). */
 function medianIndex(xs: readonly number[]): number {
@@ -68,7 +68,34 @@ function fromFile(path: string, file: GenomeFile): RankCandidate {
   };
 }
 
+const HELP = `usage: arachne rank CHECKPOINT.json [--out BEST.json] [options]
+       arachne rank FILE.json... [options]
+
+Re-evaluates controllers on the same N seeds and ranks them by mean fitness. A training checkpoint
+ranks its run's champion and every genome of its next generation, evaluated as the run evaluates
+them (task, physics, episode, stall stop, lead); genome files are each evaluated as recorded.
+With --sim restNoise=0.05 every seed starts from a perturbed pose: the way to tell a robust gait
+from one that only works from the exact rest pose.
+
+options:
+  --seeds N            seeds per candidate, 1-1000 (default 8)
+  --seed S             the seeds derive from S, 0-4294967295 (default 1)
+  --seconds T          control seconds, (0, 3600] (default: each candidate's recorded episode)
+  --sim K=V[,K=V...]   physics overrides on top of each candidate's, e.g. restNoise=0.05
+  --stall-stop S       stall stop in whole seconds for all, 0-3600 (0: off; default: as recorded)
+  --workers N          evaluation worker threads, 1-256 (default: cores - 1)
+  --top K              print the first K, 1-100000 (default 10)
+  --out BEST.json      (checkpoint only) write the first as a genome file; its recorded fitness is
+                       its median seed's, so replay reproduces it, and its notes give the mean
+  --json               one line of JSON: the seeds and the entries shown
+  -h, --help           this text
+
+example:
+  npx arachne rank training/walk-noise-s6/checkpoint.json --seeds 6 --sim restNoise=0.05 --out walker.json
+`;
+
 export async function run(argv: string[]): Promise<number> {
+  if (printHelp(argv, HELP)) return 0;
   const { values, positionals } = parseArgs({
     args: argv,
     allowPositionals: true,

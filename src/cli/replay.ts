@@ -29,15 +29,45 @@ import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { POSE_FLOATS, SpiderWorld, upAxisY } from '../sim/world.js';
 import { EpisodeRunner } from '../evolve/episode.js';
 import { buildPhenome } from '../evolve/controller.js';
-import { TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evolve/tasks.js';
+import { TASKS, TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evolve/tasks.js';
 import { recordedEvaluation } from '../evolve/genome-file.js';
 import { validateSimParams } from '../sim/params.js';
 import { readGenomeFile, writeFileAtomic } from './genome-io.js';
-import { simOverridesArg } from './args.js';
+import { printHelp, simOverridesArg } from './args.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS, drawLeadSeconds } from '../evolve/lead.js';
 import type { LeadIn } from '../evolve/episode.js';
 
+const HELP = `usage: arachne replay FILE [--seconds T] [--seed S] [--task TASK] [--rules N|current] [options] [--json]
+
+Runs a genome file headless and prints its task, fitness (and the recorded one), distance, fall and
+the final state hash. By default it uses what the file records (physics, evaluation seed, episode
+length, task rules, stall stop, lead-in, kicks), so a champion replays to exactly its recorded fitness.
+
+options:
+  --seconds T           control seconds, (0, 3600] (default: the recorded episode length)
+  --seed S              evaluation seed (default: the recorded one)
+  --task TASK           score on another task: ${TASKS.join(', ')}
+  --rules N|current     task-rules version ${TASK_RULES_VERSIONS.join(', ')} or current (default: the file's fitness.rules)
+  --gain G              motor gain override (1/s)
+  --masses M            mass preset override: paper or original
+  --sim K=V[,K=V...]    physics overrides on top of the file's, e.g. restNoise=0.05 (a perturbed start)
+  --stall-stop S        end the episode once the spider stalls for S whole seconds, 0-3600 (0: off;
+                        default: the file's provenance.stallSeconds)
+  --lead FILE           put FILE's controller in front for the lead-in (default: the recorded lead)
+  --lead-seconds S      lead-in seconds, 0-${MAX_LEAD_SECONDS} (default: the recorded one, else drawn from the seed
+                        in ${DEFAULT_LEAD_SECONDS.join('-')} s)
+  --no-lead             run the candidate alone from the prepared pose
+  --no-kicks            leave out the disturbances the file records
+  --trace OUT.csv       the sternum at every control tick: t, x, y (height), z (forward), upright, fell
+  --json                one line of JSON (with distance_per_10s: forward distance per whole 10 s)
+  -h, --help            this text
+
+example:
+  npx arachne replay public/genomes/arachne-walker.json --seconds 60 --json
+`;
+
 export async function run(argv: string[]): Promise<number> {
+  if (printHelp(argv, HELP)) return 0;
   const { values, positionals } = parseArgs({
     args: argv,
     allowPositionals: true,

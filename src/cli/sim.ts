@@ -7,8 +7,28 @@ import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SpiderWorld, POSE_FLOATS } from '../sim/world.js';
 import { restPoseActions } from '../sim/rest-pose.js';
 import type { MassPreset } from '../sim/params.js';
+import { printHelp } from './args.js';
+
+const HELP = `usage: arachne sim [--seconds 10] [--gain G] [--masses paper|original] [--seed S] [--json]
+
+Prepares the spider (1 s into the rest pose), holds the rest pose for the given time in the default
+physics and prints the sternum's height (final and lowest), whether it fell and when, control ticks
+per second and the final state hash.
+
+options:
+  --seconds T    seconds to hold the rest pose, (0, 3600] (default 10)
+  --gain G       joint motor gain (1/s; default 16, the paper's is 1)
+  --masses M     body masses: paper (default) or original (the original code's)
+  --seed S       world reset seed (default 0)
+  --json         one line of JSON: sternum_height, min_sternum_height, fell, fell_at, ticks_per_s, hash, ...
+  -h, --help     this text
+
+example:
+  npx arachne sim --seconds 60 --gain 1 --masses original --json
+`;
 
 export async function run(argv: string[]): Promise<number> {
+  if (printHelp(argv, HELP)) return 0;
   const { values } = parseArgs({
     args: argv,
     options: {

@@ -12,8 +12,34 @@ import { buildPhenome } from '../evolve/controller.js';
 import { runSwitchExperiment } from '../evolve/switching.js';
 import type { GenomeFile } from '../evolve/genome-file.js';
 import { readGenomeFile } from './genome-io.js';
+import { printHelp } from './args.js';
+
+const HELP = `usage: arachne switch --stand FILE --walk FILE [--interval 5] [--duration 60] [--seed S] [--trace OUT.csv] [--json]
+
+The paper's control-strategy experiment (section 3.3): one spider, walking first, its controller
+switched between the walker and the stander every --interval seconds of simulation time. Both
+controllers run in the walker's physics (the walk file's params.sim; a warning says when the stand
+file records other physics). Prints the mean response times at the paper's thresholds (walk -> stand:
+speed below 1 and below 0.1; stand -> walk: above 0.5 and above 1.5; speed: the horizontal sternum
+speed over 1/6 s windows), how many switches reached each, the paper's figures, falls and switches.
+A run of D seconds has ceil(D / interval) - 1 switches: 60 s gives 11, 65 s gives 12.
+
+options:
+  --stand FILE     the standing controller (a genome file; required)
+  --walk FILE      the walking controller (a genome file; required); its physics are used for both
+  --interval S     seconds between switches, > 0 (default 5)
+  --duration D     seconds of control, (0, 3600] (default 60)
+  --seed S         world reset seed (default 0)
+  --trace OUT.csv  the speed at every control tick: t, speed, mode
+  --json           one line of JSON (otherwise the same, indented)
+  -h, --help       this text
+
+example:
+  npx arachne switch --stand public/genomes/arachne-stander.json --walk public/genomes/arachne-walker.json --interval 5 --duration 65 --json
+`;
 
 export async function run(argv: string[]): Promise<number> {
+  if (printHelp(argv, HELP)) return 0;
   const { values } = parseArgs({
     args: argv,
     options: {

@@ -6,8 +6,18 @@ import { WorkerPool, type PoolOptions, type PoolWorker } from './pool.js';
 const ENTRY = new URL('./eval-worker-node.ts', import.meta.url);
 const BOOTSTRAP = new URL('./node-worker-bootstrap.mjs', import.meta.url);
 
+/**
+ * A worker thread running the TypeScript module `entry`. worker_threads cannot start from a .ts
+ * file, so every TypeScript worker (this pool's, the benchmark's, the tests') starts through the
+ * one bootstrap, which registers tsx in the thread and imports `entry`; `data` goes along in
+ * workerData (with `entry`).
+ */
+export function startTsWorker(entry: URL, data: Record<string, unknown> = {}): Worker {
+  return new Worker(BOOTSTRAP, { workerData: { ...data, entry: entry.href } });
+}
+
 export function spawnNodeWorker(entry: URL = ENTRY): PoolWorker {
-  const w = new Worker(BOOTSTRAP, { workerData: { entry: entry.href } });
+  const w = startTsWorker(entry);
   return {
     postMessage: (m) => w.postMessage(m),
     terminate: () => void w.terminate(),

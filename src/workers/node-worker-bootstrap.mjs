@@ -1,5 +1,5 @@
-// worker_threads cannot start from a .ts file: this plain module registers tsx's
-// loader inside the worker thread, then imports the TypeScript entry named in workerData.
+// worker_threads cannot start from a .ts file: this plain module (the project's one bootstrap, started by
+// startTsWorker in node-pool.ts) registers tsx's loader in the thread, then imports workerData.entry.
 import { register } from 'tsx/esm/api';
 import { workerData } from 'node:worker_threads';
 

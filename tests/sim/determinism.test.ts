@@ -9,7 +9,7 @@ import { execFile } from 'node:child_process';
 import { createRequire } from 'node:module';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { promisify } from 'node:util';
-import { Worker } from 'node:worker_threads';
+import { startTsWorker } from '../../src/workers/node-pool.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import type { AmmoModule } from '../../src/sim/ammo-types.js';
 import { SpiderWorld } from '../../src/sim/world.js';
@@ -18,7 +18,6 @@ import { runSequence } from './fixtures/hash-run.js';
 
 const require = createRequire(import.meta.url);
 const FIXTURE = fileURLToPath(new URL('./fixtures/hash-run.ts', import.meta.url));
-const BOOTSTRAP = new URL('./fixtures/worker-bootstrap.mjs', import.meta.url);
 const SEED = 11;
 const TICKS = 300; // 5 s of control after the 1 s preparation
 
@@ -30,8 +29,8 @@ beforeAll(async () => {
 });
 
 function inWorker(seed: number, ticks: number): Promise<string> {
-  // worker_threads cannot start from .ts: the bootstrap registers tsx inside the thread first.
-  const w = new Worker(BOOTSTRAP, { workerData: { entry: pathToFileURL(FIXTURE).href, hashRun: true, seed, ticks } });
+  // worker_threads cannot start from .ts: the project's one bootstrap registers tsx inside the thread first.
+  const w = startTsWorker(pathToFileURL(FIXTURE), { hashRun: true, seed, ticks });
   return new Promise<string>((resolve, reject) => {
     w.once('message', (m: { hash: string }) => resolve(m.hash));
     w.once('error', reject);
