@@ -46,7 +46,7 @@ import { createNodePool } from '../workers/node-pool.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
 import { championFile } from '../evolve/champion-file.js';
-import { intArg, numArg, simOverridesArg } from './args.js';
+import { intArg, numArg, printHelp, simOverridesArg } from './args.js';
 import { IO_SCHEMES, type IoScheme } from '../evolve/controller.js';
 import { AGGREGATES, type Aggregate } from '../evolve/robust.js';
 import type { Kicks } from '../evolve/episode.js';
@@ -60,8 +60,52 @@ interface TimedRecord extends GenerationRecord {
 
 const CSV_COLUMNS: (keyof TimedRecord)[] = ['generation', 'best', 'mean', 'species', 'compatThreshold', 'bestEver', 'failures', 'meanNodes', 'meanConnections', 'seconds', 'evalsPerSecond'];
 
+const HELP = `usage: arachne train --out DIR [--task TASK] [--population N] [--generations G] [--workers N]
+                     [--seed S] [--seconds T] [options]
+       arachne train --out DIR --resume [--generations G]
+       arachne train --recipe NAME|FILE --out DIR [--seed S] [--workers N] [--resume]
+
+HyperNEAT training: Arachne's NEAT evolves CPPNs, each decoded onto the paper's substrate and scored
+on TASK in the training physics (the defaults plus TRAINING_SIM_PARAMS, then --sim; recorded in the
+genome files written). After every generation DIR holds stats.csv and stats.json (per-generation
+statistics), champion.json (the best genome so far, a genome file) and checkpoint.json (the whole
+population). Ctrl-C stops after the running generation (a second Ctrl-C at once); the last
+checkpoint is kept.
+
+options:
+  --out DIR             output directory (required)
+  --task TASK           ${TASKS.join(', ')} (default walk)
+  --population N        genomes per generation, 4-10000 (default 150)
+  --generations G       generations to run, 1-1000000 (default 300); with --resume, the new total
+  --workers N           evaluation worker threads, 1-256 (default: cores - 1; 1 evaluates in this thread)
+  --seed S              run seed, 0-4294967295 (default 1): evaluation seeds derive from it
+  --seconds T           control seconds per episode, 0.1-600 (default 10)
+  --resume              continue from DIR/checkpoint.json exactly as if never stopped (its config,
+                        lead and stall stop are recorded there)
+  --init FILE           start from FILE's CPPN (it, plus mutated copies) instead of NEAT's minimal seed
+  --lead FILE           every episode starts after FILE's controller has driven for a lead-in; the
+                        candidate takes over without a reset (lead-in tasks: stand_after_walk,
+                        walk_after_stand)
+  --lead-seconds LO,HI  lead-in seconds, drawn per evaluation (one number: fixed; default ${DEFAULT_LEAD_SECONDS.join(',')})
+  --stall-stop S        walking tasks: end an episode once the sternum moved < 0.1 units over the last
+                        S whole seconds (cheap long episodes); replay applies it too
+  --sim K=V[,K=V...]    physics overrides, e.g. restNoise=0.05 (perturbed starts)
+  --io SCHEME           controller I/O: ${IO_SCHEMES.join(' or ')} (default paper: the original's)
+  --draws K             score each genome over K derived-seed draws (robust scoring, 1-64)
+  --aggregate A         with --draws: ${AGGREGATES.join(' or ')} (default lowerHalfMean)
+  --no-racing           with --draws: run every draw (no successive-halving racing)
+  --kicks N[,S]         N joint-target jolts per episode, of strength S joint half ranges (default 0.5)
+  --recipe NAME|FILE    run a training recipe (public/recipes/NAME.json, e.g. walker) from NEAT's minimal
+                        seed through its stages; DIR/stage-K-NAME.json is each stage's champion
+  --quiet               no progress bar (the per-generation lines still print)
+  -h, --help            this text
+
+example:
+  npx arachne train --task walk --population 150 --generations 300 --workers 2 --seed 1 --out training/walk-s1
+`;
 
 export async function run(argv: string[]): Promise<number> {
+  if (printHelp(argv, HELP)) return 0;
   const { values } = parseArgs({
     args: argv,
     options: {
