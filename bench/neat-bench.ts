@@ -1,0 +1,83 @@
+/**
+ * `arachne bench --neat [--json] [--task xor|pole|both] [--xor-runs 100] [--pole-runs 120]
+ *   [--generations 100]`: NEAT on its own benchmarks (src/evolve/neat/benchmarks.ts), XOR over
+ * seeds 1..100 and double-pole balancing with velocities over seeds 1..120, population 150 and the
+ * paper's parameters, next to the paper's figures. Deterministic: the same build prints the same
+ * figures (only the seconds vary). With --json, one line at the end: {xor: summary, pole: summary}.
+ */
+import { parseArgs } from 'node:util';
+import { BENCH_TASKS, type BenchSummary, type BenchTask, PAPER_FIGURES, type RunResult, runBenchmark, summarize } from '../src/evolve/neat/benchmarks.js';
+
+const LABEL: Record<BenchTask, string> = { xor: 'XOR', pole: 'double pole, velocities' };
+
+export async function run(argv: string[]): Promise<number> {
+  const { values } = parseArgs({
+    args: argv,
+    options: {
+      json: { type: 'boolean', default: false },
+      task: { type: 'string', default: 'both' },
+      'xor-runs': { type: 'string', default: '100' },
+      'pole-runs': { type: 'string', default: '120' },
+      generations: { type: 'string', default: '100' },
+    },
+  });
+  const int = (name: string, s: string, lo: number, hi: number): number => {
+    const n = Number(s);
+    if (!Number.isInteger(n) || n < lo || n > hi) throw new Error(`--${name} must be an integer in [${lo}, ${hi}] (got ${s})`);
+    return n;
+  };
+  const task = values.task;
+  if (task !== 'xor' && task !== 'pole' && task !== 'both') throw new Error(`--task must be xor, pole or both (got ${task})`);
+  const runs: Record<BenchTask, number> = { xor: int('xor-runs', values['xor-runs']!, 1, 10000), pole: int('pole-runs', values['pole-runs']!, 1, 10000) };
+  const generations = int('generations', values.generations!, 1, 100000);
+  const tasks: BenchTask[] = task === 'both' ? ['xor', 'pole'] : [task];
+  const out: Record<string, unknown> = { generations };
+  const lines: string[] = [];
+  for (const t of tasks) {
+    const t0 = performance.now(); // benchmarks may read the clock; src/evolve may not
+    const results: RunResult[] = [];
+    for (let seed = 1; seed <= runs[t]; seed++) {
+      results.push(runBenchmark(BENCH_TASKS[t].evaluate, BENCH_TASKS[t].params, seed, generations));
+      if (seed % 10 === 0) process.stderr.write(`${t}: ${seed}/${runs[t]} runs\r`);
+    }
+    const seconds = (performance.now() - t0) / 1000;
+    const s = summarize(results);
+    out[t] = { ...round(s), seconds: Math.round(seconds * 10) / 10, paper: PAPER_FIGURES[t],
+      failed_seeds: results.filter((r) => !r.solved).map((r) => r.seed) };
+    lines.push(...table(t, s, seconds));
+  }
+  process.stderr.write('\n');
+  process.stdout.write(lines.join('\n') + '\n');
+  if (values.json) process.stdout.write(JSON.stringify(out) + '\n');
+  return 0;
+}
+
+function table(t: BenchTask, s: BenchSummary, seconds: number): string[] {
+  const p = PAPER_FIGURES[t];
+  const f = (v: number | null, d = 0): string => (v === null ? '-' : v.toLocaleString('en-US', { maximumFractionDigits: d, minimumFractionDigits: d }));
+  const rows = [
+    ['', 'Arachne', 'paper'],
+    ['evaluations, mean', f(s.evaluations.mean), f(p.evaluations)],
+    ['evaluations, median', f(s.evaluations.median), '-'],
+    ['evaluations, worst', f(s.evaluations.worst), f(p.worst)],
+    ['failures', `${s.failures} of ${s.runs}`, `${p.failures} of ${p.runs}`],
+    ['hidden nodes (solutions)', f(s.hiddenMean, 2), f(p.hidden, 2)],
+    ['enabled links (solutions)', f(s.enabledLinksMean, 2), t === 'xor' ? '7.48' : '-'],
+    ['evaluations, mean of solved runs', f(s.solvedEvaluationsMean), '-'],
+    ['genomes bred, mean (copies included)', f(s.genomesMean), '-'],
+    ['generations, mean', f(s.generationsMean, 1), '-'],
+  ];
+  const w0 = Math.max(...rows.map((r) => r[0].length));
+  const w1 = Math.max(...rows.map((r) => r[1].length));
+  return [`${LABEL[t]} (${s.runs} runs, ${seconds.toFixed(1)} s)`,
+    ...rows.map((r) => `  ${r[0].padEnd(w0)}  ${r[1].padStart(w1)}  ${r[2].padStart(8)}`), ''];
+}
+
+function round(s: BenchSummary): BenchSummary {
+  const r = (v: number | null): number | null => (v === null ? null : Math.round(v * 100) / 100);
+  return {
+    ...s, evaluations: { mean: r(s.evaluations.mean)!, median: s.evaluations.median, worst: s.evaluations.worst },
+    solvedEvaluationsMean: r(s.solvedEvaluationsMean), genomesMean: r(s.genomesMean)!, generationsMean: r(s.generationsMean)!,
+    hiddenMean: r(s.hiddenMean), enabledLinksMean: r(s.enabledLinksMean),
+  };
+}
