@@ -3,6 +3,7 @@
 # when one exists, and commits DIR (checkpoint, stats, champion) to git every
 # COMMIT_EVERY seconds so that a later session can resume exactly.
 #   [POPULATION=150] [EPISODE_SECONDS=10] scripts/train-long.sh TASK SEED DIR [WORKERS] [-- EXTRA TRAIN ARGS, e.g. --lead FILE]
+#   RECIPE=walker scripts/train-long.sh walker SEED DIR [WORKERS]     (a training recipe, public/recipes/)
 set -uo pipefail
 task="$1"; seed="$2"; dir="$3"; workers="${4:-2}"
 shift $(( $# < 4 ? $# : 4 )); [ "${1:-}" = "--" ] && shift
@@ -10,8 +11,14 @@ extra=("$@")
 every="${COMMIT_EVERY:-600}"
 cd "$(dirname "$0")/.."
 mkdir -p "$dir"
-args=(train --task "$task" --seed "$seed" --population "${POPULATION:-150}" --generations 300 --seconds "${EPISODE_SECONDS:-10}" --workers "$workers" --out "$dir" --quiet)
-if [ -f "$dir/checkpoint.json" ]; then args+=(--resume); else args+=("${extra[@]}"); fi
+if [ -n "${RECIPE:-}" ]; then
+  # A recipe run (public/recipes/$RECIPE.json or a file): TASK is only a label for the commits.
+  args=(train --recipe "$RECIPE" --seed "$seed" --workers "$workers" --out "$dir" --quiet)
+  [ -f "$dir/checkpoint.json" ] && args=(train --resume --workers "$workers" --out "$dir" --quiet)
+else
+  args=(train --task "$task" --seed "$seed" --population "${POPULATION:-150}" --generations 300 --seconds "${EPISODE_SECONDS:-10}" --workers "$workers" --out "$dir" --quiet)
+  if [ -f "$dir/checkpoint.json" ]; then args+=(--resume); else args+=("${extra[@]}"); fi
+fi
 node bin/arachne.mjs "${args[@]}" >> "$dir/train.log" 2>&1 &
 pid=$!
 commit() {

@@ -50,6 +50,7 @@ import { intArg, numArg, printHelp, simOverridesArg } from './args.js';
 import { IO_SCHEMES, type IoScheme } from '../evolve/controller.js';
 import { AGGREGATES, type Aggregate } from '../evolve/robust.js';
 import type { Kicks } from '../evolve/episode.js';
+import { isRecipeCheckpoint, runRecipe } from './train-recipe.js';
 
 export { simOverridesArg };
 
@@ -106,6 +107,8 @@ example:
 
 export async function run(argv: string[]): Promise<number> {
   if (printHelp(argv, HELP)) return 0;
+  const outAt = argv.indexOf('--out');
+  if (argv.includes('--recipe') || (argv.includes('--resume') && outAt >= 0 && isRecipeCheckpoint(join(argv[outAt + 1] ?? '', 'checkpoint.json')))) return runRecipe(argv);
   const { values } = parseArgs({
     args: argv,
     options: {
