@@ -15,6 +15,7 @@
  * - turn rate: heading change (unwrapped, per tick) over the ticks a turning controller ran,
  *   divided by their time; positive when turning the way the key asks.
  */
+import { STARTS_FROM } from './response.js';
 
 export interface DriveTrace {
   hz: number;
@@ -33,8 +34,6 @@ export const STOP_BELOW = 0.1;
 export const START_ABOVE = 1.5;
 export const STALL = Object.freeze({ minHoldSeconds: 3, skipSeconds: 2, windowSeconds: 1, below: 0.5 });
 export const FALL_CLEAR_SECONDS = 1;
-/** A walk switch is timed only from a standing spider, as the page's table does (src/ui/drive/response.ts). */
-export const STARTS_FROM: readonly string[] = ['stand', 'rest'];
 
 export interface ResponseEvent {
   /** Seconds into the trace of the switch. */

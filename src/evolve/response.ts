@@ -7,6 +7,10 @@
  * Speed is the horizontal sternum speed over a short window of positions
  * (SpeedMeter), the same in the switching experiment and in the tasks that
  * reward a fast response (tasks.ts: stand_after_walk, walk_after_stand).
+ *
+ * switchResponses() times a whole recorded trace (arachne switch); ResponseMeter
+ * times switches as they happen, tick by tick (the page's Drive table), with
+ * the same thresholds.
  */
 export interface SpeedSample {
   /** Seconds since the experiment began. */
@@ -128,4 +132,55 @@ export function meanResponseTimes(responses: readonly SwitchResponse[]): Record<
     }
   }
   return Object.fromEntries(Object.entries(acc).map(([k, a]) => [k, { mean: a.reached ? a.sum / a.reached : null, reached: a.reached, switches: a.switches }]));
+}
+
+/** Controllers a start is timed from: a switch from one of them to a moving controller gets the start thresholds. */
+export const STARTS_FROM: readonly string[] = ['stand', 'rest'];
+
+export type ResponseThreshold = { below?: number; above?: number };
+
+/**
+ * The thresholds a switch from `from` to `to` is timed against, for any controllers (the page's
+ * turners too): to stand, the stop thresholds (walk->stand); from stand or the rest pose to
+ * anything else, the start thresholds (stand->walk); otherwise none.
+ */
+export function thresholdsFor(from: string, to: string): readonly ResponseThreshold[] {
+  if (to === 'stand') return RESPONSE_THRESHOLDS['walk->stand'];
+  if (STARTS_FROM.includes(from)) return RESPONSE_THRESHOLDS['stand->walk'];
+  return [];
+}
+
+export interface SwitchRecord {
+  /** Sim time (s) the switch took effect. */
+  at: number;
+  from: string;
+  to: string;
+  /** Per threshold: seconds from the switch to the first tick past it; null while not reached. */
+  thresholds: { threshold: ResponseThreshold; label: string; after: number | null }[];
+}
+
+/** Response times measured online: switches and per-tick speeds as they happen, on sim time. */
+export class ResponseMeter {
+  readonly records: SwitchRecord[] = [];
+  private current = 'rest';
+
+  /** A switch took effect at sim time `at` (a switch to the running controller is none). */
+  switched(at: number, to: string): void {
+    if (to === this.current) return;
+    const thresholds = thresholdsFor(this.current, to).map((threshold) => ({ threshold, label: thresholdLabel(threshold), after: null }));
+    this.records.push({ at, from: this.current, to, thresholds });
+    this.current = to;
+  }
+
+  /** One tick's speed at sim time t; samples from before the last switch are ignored. */
+  sample(t: number, speed: number): void {
+    const r = this.records[this.records.length - 1];
+    if (!r || t < r.at) return;
+    for (const th of r.thresholds) if (th.after === null && crossed(th.threshold, speed)) th.after = t - r.at;
+  }
+
+  reset(active = 'rest'): void {
+    this.records.length = 0;
+    this.current = active;
+  }
 }

@@ -113,8 +113,8 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     expect(auto[1].at - auto[0].at).toBeCloseTo(5, 1);
     expect(auto[2].at - auto[1].at).toBeCloseTo(5, 1);
     // Stand after walking: the thresholds are the paper's (< 1, < 0.1); walking from stand: (> 0.5, > 1.5).
-    expect(auto[1].th.map((t: { value: number }) => t.value)).toEqual([1, 0.1]);
-    expect(auto[2].th.map((t: { value: number }) => t.value)).toEqual([0.5, 1.5]);
+    expect(auto[1].th.map((t: { threshold: object }) => t.threshold)).toEqual([{ below: 1 }, { below: 0.1 }]);
+    expect(auto[2].th.map((t: { threshold: object }) => t.threshold)).toEqual([{ above: 0.5 }, { above: 1.5 }]);
     expect(await page.locator('#response-table tbody tr').count()).toBeGreaterThanOrEqual(3);
     expect(errors).toEqual([]);
     await page.close();

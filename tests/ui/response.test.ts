@@ -1,14 +1,16 @@
 /** The drive mode's pure parts: response times at the paper's thresholds, and share-link encoding. */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { ResponseMeter, thresholdsFor } from '../../src/ui/drive/response.js';
+import { ResponseMeter, thresholdsFor } from '../../src/evolve/response.js';
 import { decodeShare, encodeShare, sharePayload, ShareLinkError } from '../../src/ui/library/share.js';
 import { parseGenomeFile, serializeGenomeFile } from '../../src/evolve/genome-file.js';
 
 describe('ResponseMeter', () => {
   it('uses the paper thresholds: to stand < 1 and < 0.1, from stand > 0.5 and > 1.5', () => {
-    expect(thresholdsFor('walk', 'stand').map((t) => [t.kind, t.value])).toEqual([['below', 1], ['below', 0.1]]);
-    expect(thresholdsFor('stand', 'walk').map((t) => [t.kind, t.value])).toEqual([['above', 0.5], ['above', 1.5]]);
+    expect(thresholdsFor('walk', 'stand')).toEqual([{ below: 1 }, { below: 0.1 }]);
+    expect(thresholdsFor('turn_left', 'stand')).toEqual([{ below: 1 }, { below: 0.1 }]);
+    expect(thresholdsFor('stand', 'walk')).toEqual([{ above: 0.5 }, { above: 1.5 }]);
+    expect(thresholdsFor('rest', 'turn_right')).toEqual([{ above: 0.5 }, { above: 1.5 }]);
     expect(thresholdsFor('walk', 'turn_left')).toEqual([]);
   });
 

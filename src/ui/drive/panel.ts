@@ -6,7 +6,7 @@
 import type { LiveClient, LiveFrame } from '../live-client.js';
 import { errorText, toast } from '../toast.js';
 import { VelocityPlot } from './plot.js';
-import { ResponseMeter, type SwitchRecord } from './response.js';
+import { ResponseMeter, type SwitchRecord } from '../../evolve/response.js';
 
 export class DrivePanel {
   readonly meter = new ResponseMeter();
@@ -92,7 +92,7 @@ export class DrivePanel {
 }
 
 function row(r: SwitchRecord): string {
-  const cells = r.thresholds.map((t) => `<td>${t.kind === 'below' ? '<' : '>'} ${t.value}</td><td>${t.after === null ? '…' : t.after.toFixed(2)}</td>`).join('');
+  const cells = r.thresholds.map((t) => `<td>${t.threshold.below !== undefined ? `< ${t.threshold.below}` : `> ${t.threshold.above}`}</td><td>${t.after === null ? '…' : t.after.toFixed(2)}</td>`).join('');
   const pad = '<td></td><td></td>'.repeat(2 - r.thresholds.length);
   return `<tr data-from="${r.from}" data-to="${r.to}"><td>${r.at.toFixed(2)}</td><td>${r.from} → ${r.to}</td>${cells}${pad}</tr>`;
 }
