@@ -276,6 +276,8 @@ export class SpiderWorld {
   }
 
   private refreshViews(): void {
+    // The views point into memory dispose() freed: the getters throw rather than hand it out.
+    this.assertLive();
     const ep = this.episode;
     const heap = this.ammo.HEAPF32.buffer;
     if (!ep || heap === this.heap) return;

@@ -57,6 +57,18 @@ describe('SpiderWorld', () => {
     expect(w.fell).toBe(true);
   });
 
+  it('refuses every use after dispose(), the view getters and frame() included (their memory is freed)', () => {
+    const w = new SpiderWorld(ammo);
+    w.reset(0);
+    w.prepare();
+    expect(w.poses.length).toBe(w.bodyCount * POSE_FLOATS);
+    w.dispose();
+    for (const use of [() => w.poses, () => w.velocities, () => w.angles, () => w.contacts, () => w.frame(), () => w.hash(), () => w.step(null), () => w.reset(0)]) {
+      expect(use).toThrow('SpiderWorld: used after dispose()');
+    }
+    w.dispose(); // a second dispose() is harmless
+  });
+
   it('rejects non-finite actions before they reach Bullet', () => {
     const w = new SpiderWorld(ammo);
     w.reset(0);
