@@ -43,16 +43,21 @@ export function mutateGenome(g: CppnGenome, p: P, db: InnovationDb, rng: Rng): b
   return false;
 }
 
-/** Split a random link a->b into a->new (weight 1) and new->b (old weight); the old link is removed. */
+/**
+ * Split a random enabled link a->b into a->new (weight 1) and new->b (the old weight); the old link
+ * stays in the genome, disabled (NEAT: the split gene is disabled, not deleted, so the child still
+ * lines up with its parent gene for gene and stays within the compatibility threshold of it).
+ */
 export function mutateAddNeuron(g: CppnGenome, p: P, db: InnovationDb, rng: Rng): boolean {
   const links = g.connections;
-  if (links.length === 0) return false;
   const byId = new Map(g.nodes.map((n) => [n.id, n]));
+  const candidates = links.filter((c) => c.enabled);
+  if (candidates.length === 0) return false;
   let chosen: ConnectionGene | undefined;
   for (let tries = 0; tries < 32 && !chosen; tries++) {
-    const c = links[rng.int(links.length)];
+    const c = candidates[rng.int(candidates.length)];
     if (byId.get(c.from)?.kind === 'bias') {
-      if (links.length === 1) return false;
+      if (candidates.length === 1) return false;
       continue; // splitting a bias link would only put a constant through a neuron
     }
     if (c.recurrent && !p.splitRecurrent) continue;
@@ -66,8 +71,9 @@ export function mutateAddNeuron(g: CppnGenome, p: P, db: InnovationDb, rng: Rng)
   const slope = rng.uniform(0, 1) * (p.maxActivationA - p.minActivationA) + p.minActivationA;
   const shift = rng.uniform(0, 1) * (p.maxActivationB - p.minActivationB) + p.minActivationB;
   g.nodes.push({ id: m.nodeId, kind: 'hidden', activation: randomActivation(p, rng), slope, shift, splitY });
-  g.connections = links.filter((c) => c !== chosen);
-  const base = { enabled: chosen.enabled, recurrent: chosen.recurrent };
+  const split = chosen;
+  g.connections = links.map((c) => (c === split ? { ...c, enabled: false } : c));
+  const base = { enabled: true, recurrent: chosen.recurrent };
   g.connections.push({ innovation: m.inInnovation, from, to: m.nodeId, weight: 1, ...base });
   g.connections.push({ innovation: m.outInnovation, from: m.nodeId, to, weight: chosen.weight, ...base });
   sortGenes(g);
@@ -131,7 +137,11 @@ export function mutateRemoveLink(g: CppnGenome, rng: Rng): boolean {
   return false;
 }
 
-/** Replace a hidden neuron that has exactly one link in (a->n) and one out (n->b) by a link a->b. */
+/**
+ * Replace a hidden neuron that has exactly one link in (a->n) and one out (n->b) by a link a->b. If
+ * the genome holds a->b disabled (typically the link the neuron was split from), it is enabled again
+ * with its own weight, undoing the split; otherwise a new a->b gets the in-link's weight.
+ */
 export function mutateRemoveSimpleNeuron(g: CppnGenome, db: InnovationDb, rng: Rng): boolean {
   const simple = g.nodes.filter((n) => n.kind === 'hidden'
     && g.connections.filter((c) => c.to === n.id).length === 1
@@ -142,9 +152,11 @@ export function mutateRemoveSimpleNeuron(g: CppnGenome, db: InnovationDb, rng: R
   const outLink = g.connections.find((c) => c.from === n.id)!;
   const from = inLink.from;
   const to = outLink.to;
-  const bypass = from !== n.id && !g.connections.some((c) => c.from === from && c.to === to);
+  const existing = g.connections.find((c) => c.from === from && c.to === to);
+  const bypass = from !== n.id && !existing;
   g.nodes = g.nodes.filter((x) => x !== n);
-  g.connections = g.connections.filter((c) => c.from !== n.id && c.to !== n.id);
+  g.connections = g.connections.filter((c) => c.from !== n.id && c.to !== n.id)
+    .map((c) => (c === existing && !c.enabled ? { ...c, enabled: true } : c));
   if (bypass) {
     g.connections.push({
       innovation: db.linkInnovation(from, to), from, to, weight: inLink.weight, enabled: true,
