@@ -1,32 +1,34 @@
 /**
  * Training survives a reload: the trainer's JSON checkpoint is written to
  * IndexedDB after every generation (one slot: the current run), with the
- * charts' timing so the ETA and the plots come back too.
+ * charts' timing so the ETA and the plots come back too. What comes back is
+ * checked whole (parseSavedRun: the checkpoint's config, population, records
+ * and champion, the worker count and the timestamp), not only its format.
  */
 import { createStore, del, get, set } from 'idb-keyval';
-import { CHECKPOINT_FORMAT, type TrainerCheckpoint } from '../evolve/trainer.js';
+import { parseSavedRun, type SavedRun } from './train-protocol.js';
+
+export type { SavedRun };
 
 const store = createStore('arachne-training', 'checkpoints');
 const KEY = 'current';
-
-export interface SavedRun {
-  checkpoint: TrainerCheckpoint;
-  workers: number;
-  savedAt: string;
-}
 
 export async function saveRun(run: SavedRun): Promise<void> {
   await set(KEY, run, store);
 }
 
-/** The saved run, or null (also for a record that is not a checkpoint at all). */
+/**
+ * The saved run, or null when there is none (or IndexedDB cannot be read). A record that is there
+ * but not a valid run throws, naming what is wrong, so the page can say so and offer to discard it.
+ */
 export async function loadRun(): Promise<SavedRun | null> {
+  let raw: unknown;
   try {
-    const run = await get<SavedRun>(KEY, store);
-    return run && run.checkpoint?.format === CHECKPOINT_FORMAT ? run : null;
+    raw = await get(KEY, store);
   } catch {
     return null;
   }
+  return raw === undefined ? null : parseSavedRun(raw);
 }
 
 export async function clearRun(): Promise<void> {

@@ -10,17 +10,19 @@ import { championFile } from '../evolve/champion-file.js';
 import { WorkerPool, type PoolWorker } from './pool.js';
 import { PROTOCOL_VERSION } from './protocol.js';
 import { saveRun } from './train-store.js';
-import type { FromTrainWorker, RunState, ToTrainWorker } from './train-protocol.js';
+import { parseToTrainWorker, type FromTrainWorker, type RunState, type ToTrainWorker } from './train-protocol.js';
 
-const scope = self as unknown as { postMessage(m: FromTrainWorker): void; onmessage: ((e: MessageEvent<ToTrainWorker>) => void) | null };
+const scope = self as unknown as { postMessage(m: FromTrainWorker): void; onmessage: ((e: MessageEvent<unknown>) => void) | null };
 let state: RunState = 'idle';
 let resumeWaiter: (() => void) | null = null;
 const genSeconds: number[] = [];
 
 function post(m: FromTrainWorker): void { scope.postMessage(m); }
+/** Messages stay within what the page accepts (train-protocol: 2000 characters). */
+const clip = (s: string): string => (s.length > 1000 ? `${s.slice(0, 999)}…` : s);
 function setState(s: RunState, message?: string): void {
   state = s;
-  post({ v: 1, type: 'state', state: s, ...(message ? { message } : {}) });
+  post({ v: 1, type: 'state', state: s, ...(message ? { message: clip(message) } : {}) });
 }
 
 function spawnEvalWorker(): PoolWorker {
@@ -92,7 +94,16 @@ async function run(trainer: Trainer, workers: number, wasmModule: WebAssembly.Mo
 }
 
 scope.onmessage = (e) => {
-  const m = e.data;
+  let m: ToTrainWorker;
+  try {
+    m = parseToTrainWorker(e.data);
+  } catch (err) {
+    // Nothing changes: before a run this start cannot happen (failed), during one the run goes on.
+    const message = err instanceof Error ? err.message : String(err);
+    if (state === 'idle') setState('failed', message);
+    else post({ v: 1, type: 'state', state, message: clip(`ignored: ${message}`) });
+    return;
+  }
   try {
     switch (m.type) {
       case 'start':

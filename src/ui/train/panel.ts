@@ -82,7 +82,21 @@ export class TrainPanel {
   }
 
   private async offerResume(): Promise<void> {
-    const saved = await loadRun();
+    let saved;
+    try {
+      saved = await loadRun();
+    } catch (err) {
+      // A record that is not a valid run: say why, and let it be discarded.
+      this.resumeBox.innerHTML = '';
+      const msg = document.createElement('p');
+      msg.textContent = `A saved training run cannot be resumed (${errorText(err)}).`;
+      const discard = document.createElement('button');
+      discard.className = 'small';
+      discard.textContent = 'Discard';
+      discard.addEventListener('click', () => { void clearRun(); this.resumeBox.innerHTML = ''; });
+      this.resumeBox.append(msg, discard);
+      return;
+    }
     if (!saved) return;
     const c = saved.checkpoint;
     const next = c.records.length;

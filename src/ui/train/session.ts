@@ -13,7 +13,7 @@ import { defaultTrainConfig, type GenerationRecord, type TrainConfig } from '../
 import type { TaskName } from '../../evolve/tasks.js';
 import type { GenomeFile } from '../../evolve/genome-file.js';
 import { clearRun, type SavedRun } from '../../workers/train-store.js';
-import type { FromTrainWorker, Progress, RunState, ToTrainWorker } from '../../workers/train-protocol.js';
+import { parseFromTrainWorker, type Progress, type RunState, type ToTrainWorker } from '../../workers/train-protocol.js';
 import { ammoModule } from '../wasm.js';
 
 export type { Progress, RunState } from '../../workers/train-protocol.js';
@@ -104,7 +104,7 @@ export class TrainingSession {
     this.worker?.terminate();
     const w = new Worker(new URL('../../workers/train-worker.ts', import.meta.url), { type: 'module', name: 'arachne-train' });
     this.worker = w;
-    w.addEventListener('message', (e: MessageEvent<FromTrainWorker>) => { if (this.worker === w) this.handle(e.data); });
+    w.addEventListener('message', (e: MessageEvent<unknown>) => { if (this.worker === w) this.handle(e.data); });
     w.addEventListener('error', (e) => {
       e.preventDefault();
       if (this.worker !== w) return;
@@ -115,7 +115,17 @@ export class TrainingSession {
     w.postMessage(msg);
   }
 
-  private handle(m: FromTrainWorker): void {
+  private handle(raw: unknown): void {
+    let m;
+    try {
+      m = parseFromTrainWorker(raw);
+    } catch (err) {
+      // A report the page cannot trust: stop the run (its last checkpoint stays for a resume).
+      this.worker?.terminate();
+      this.worker = null;
+      this.setState('failed', err instanceof Error ? err.message : String(err));
+      return;
+    }
     switch (m.type) {
       case 'state':
         this.setState(m.state, m.message);
