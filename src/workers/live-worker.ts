@@ -21,6 +21,7 @@ import { recordedEvaluation, validateGenomeFile, type GenomeFile } from '../evol
 import { decode } from '../evolve/decoder.js';
 import { EvalContext, type EvalResult } from '../evolve/evaluate.js';
 import { TASK_RULES, type TaskName } from '../evolve/tasks.js';
+import { liveArg } from './live-args.js';
 
 export interface LiveFrame {
   poses: Float32Array;
@@ -223,9 +224,14 @@ function status(s: LiveSim): LiveStatus {
   return { controllers: s.controllerNames, active: s.active, task: s.task, auto: auto !== null, epoch };
 }
 
+/**
+ * Every argument is checked first (live-args.ts): a bad one throws, naming it, and nothing changes.
+ */
 const api = {
   /** Instantiates Bullet from a module the page compiled once, and starts standing at the rest pose. */
   async init(wasmModule: WebAssembly.Module, seed = 1): Promise<LiveStatus> {
+    liveArg('init', 'wasmModule', 'wasmModule', wasmModule);
+    liveArg('init', 'seed', 'seed', seed);
     ammo ??= await instantiateAmmo({ wasmModule });
     sim?.dispose();
     sim = new LiveSim(ammo, seed);
@@ -233,23 +239,26 @@ const api = {
     return status(sim);
   },
   subscribe(cb: (f: LiveFrame) => Promise<void>): void {
+    if (typeof cb !== 'function') throw new Error('live worker subscribe(cb): expected a callback (a Comlink proxy)');
     listener = cb;
   },
   /** Ticks per second of wall time = 60 x speed; Infinity steps as fast as the worker can. */
   setSpeed(x: number): void {
-    speed = x > 0 ? x : 1;
+    speed = liveArg('setSpeed', 'x', 'speed', x);
     carry = 0;
   },
   setPaused(p: boolean): void {
-    paused = p;
+    paused = liveArg('setPaused', 'p', 'flag', p);
     carry = 0;
   },
   /** Advances exactly n ticks while paused (single-stepping, and tests that must not depend on timers). */
   step(n: number): void {
+    liveArg('step', 'n', 'ticks', n);
     const s = requireSim();
     for (let i = 0; i < n; i++) tickOnce(s);
   },
   reset(seed: number): LiveStatus {
+    liveArg('reset', 'seed', 'seed', seed);
     const s = requireSim();
     s.reset(seed);
     restarted(s);
@@ -257,12 +266,16 @@ const api = {
   },
   /** Replaces the controllers (genome files by name). Throws, changing nothing, if one does not decode. */
   load(specs: LiveController[], first?: string, defaultPhysics = false): LiveStatus {
+    liveArg('load', 'specs', 'specs', specs);
+    liveArg('load', 'first', 'optionalName', first);
+    liveArg('load', 'defaultPhysics', 'flag', defaultPhysics);
     const s = requireSim();
     s.load(specs, first, defaultPhysics);
     restarted(s);
     return status(s);
   },
   use(name: string): LiveStatus {
+    liveArg('use', 'name', 'name', name);
     const s = requireSim();
     auto = null;
     switchTo(s, name);
@@ -270,6 +283,8 @@ const api = {
   },
   /** Alternates the named controllers every `period` s of sim time, starting now; an empty list stops. */
   setAuto(names: string[], period = 5): LiveStatus {
+    liveArg('setAuto', 'names', 'names', names);
+    liveArg('setAuto', 'period', 'period', period);
     const s = requireSim();
     auto = names.length ? { names, period, next: s.time, index: 0 } : null;
     return status(s);
@@ -286,11 +301,15 @@ const api = {
    * seed), for the Insight tab's fitness terms. Runs here, between live ticks, never on the page.
    */
   evaluate(raw: GenomeFile, seconds: number, seed: number, defaultPhysics: boolean): EvalResult {
+    liveArg('evaluate', 'seconds', 'seconds', seconds);
+    liveArg('evaluate', 'seed', 'seed', seed);
+    liveArg('evaluate', 'defaultPhysics', 'flag', defaultPhysics);
+    if (!ammo) throw new Error('live worker: call init() first');
     const file = validateGenomeFile(raw);
     const simParams = validateSimParams(defaultPhysics ? { ...JSON_ORDER_TRAINING_SIM_PARAMS } : file.params.sim);
     if (!simParams.ok) throw new Error(simParams.errors.join('; '));
     const recorded = recordedEvaluation(file);
-    const ctx = new EvalContext(ammo!);
+    const ctx = new EvalContext(ammo);
     try {
       return ctx.evaluate({
         index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,

@@ -33,6 +33,35 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     await page.close();
   });
 
+  it('the live worker refuses bad API arguments with a clear error, changing nothing', async () => {
+    const { page, errors } = await openApp(h);
+    const api = 'window.__arachne.parts.live.api';
+    await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(1)); await ${api}.step(61); })()`);
+    await waitSimTime(page, 61 / 60 - 1e-6);
+    const before = await page.evaluate(`${api}.status()`);
+    const t0 = (await simState(page)).time;
+    const calls = ['setSpeed(-1)', 'setSpeed(NaN)', 'step(1e9)', 'step(-1)', 'reset(-5)', 'reset(1.5)', "setAuto(['walk', 'stand'], 0)", "use('')",
+      "setPaused('yes')", 'evaluate({}, 0, 1, false)', "load([{ name: 'walk', file: {} }])"];
+    const answers = await page.evaluate(`(async () => {
+      const out = [];
+      for (const c of ${JSON.stringify(calls)}) {
+        try { await new Function('api', 'return api.' + c)(${api}); out.push('resolved'); } catch (e) { out.push(String(e && e.message)); }
+      }
+      return out;
+    })()`) as string[];
+    const want = [/setSpeed\(x\): speed must be a number in \(0, 1000\] or Infinity \(got -1\)/, /setSpeed\(x\): .*\(got NaN\)/,
+      /step\(n\): ticks must be a whole number in \[0, 36000\] \(got 1000000000\)/, /step\(n\): ticks/, /reset\(seed\): seed must be a whole number/,
+      /reset\(seed\)/, /setAuto\(period\): period must be in \[0\.1, 3600\] s/, /use\(name\): a controller name must not be empty/,
+      /setPaused\(p\): expected true or false/, /evaluate\(seconds\): seconds must be in \(0, 3600\]/, /genome file/];
+    answers.forEach((a, i) => expect(a, calls[i]).toMatch(want[i]));
+    // Nothing changed: same world (epoch), controllers, active one, no experiment running, still paused at the same time.
+    expect(await page.evaluate(`${api}.status()`)).toEqual(before);
+    await page.waitForTimeout(200);
+    expect((await simState(page)).time).toBe(t0);
+    expect(errors).toEqual([]);
+    await page.close();
+  });
+
   it('steers with the shipped turning controllers: A turns left, D turns right', async () => {
     const { page, errors } = await openApp(h);
     expect((await simState(page)).controllers).toEqual(expect.arrayContaining(['turn_left', 'turn_right']));
