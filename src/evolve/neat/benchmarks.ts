@@ -231,9 +231,12 @@ export function runBenchmark(
   let genomes = 0;
   for (let gen = 0; gen < maxGenerations; gen++) {
     const gs = pop.ask();
-    const fitness: number[] = [];
+    const repeats = pop.repeats();
+    const scores: (number | undefined)[] = [];
     for (let i = 0; i < gs.length; i++) {
       genomes++;
+      // A repeat was scored before (or is a copy of an earlier genome of this generation): no evaluation, and not a new solution.
+      if (repeats[i] !== null) { scores.push(undefined); continue; }
       evaluations++;
       const r = evaluate(gs[i]);
       if (r.solved) {
@@ -243,9 +246,9 @@ export function runBenchmark(
           hidden: g.nodes.filter((n) => n.kind === 'hidden').length, enabledLinks: g.connections.filter((c) => c.enabled).length,
         };
       }
-      fitness.push(r.fitness);
+      scores.push(r.fitness);
     }
-    pop.tell(fitness);
+    pop.tell(pop.fillRepeats(scores));
   }
   return { seed, solved: false, generations: maxGenerations, evaluations, genomes, hidden: null, enabledLinks: null };
 }

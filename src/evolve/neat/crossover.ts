@@ -7,6 +7,10 @@
  * "fitter" (smaller networks preferred), and on equal size a coin decides. An interspecies mating
  * keeps the disjoint and excess genes of both parents.
  *
+ * Disabled genes (NEAT's rule, not MultiNEAT's): a matching gene disabled in either parent is
+ * disabled in the baby with probability `disableInheritanceProb` (the paper's 0.75) and enabled
+ * otherwise, so a link disabled by a split can come back; a disjoint or excess gene keeps its state.
+ *
  * Inputs and the bias come from the mother; each output neuron from a random parent (so its
  * activation and slope are inherited); a hidden neuron is taken, from a random parent when both
  * have it, the first time an inherited link needs it. A link whose from->to pair the baby already
@@ -27,6 +31,8 @@ export interface CrossoverOptions {
   average: boolean;
   /** Mother and father are from different species: inherit disjoint/excess genes from both. */
   interspecies: boolean;
+  /** Probability that a matching gene disabled in either parent is disabled in the baby. @default 0.75 */
+  disableInheritanceProb?: number;
 }
 
 export function crossover(mum: Parent, dad: Parent, opts: CrossoverOptions, rng: Rng): CppnGenome {
@@ -65,6 +71,7 @@ export function crossover(mum: Parent, dad: Parent, opts: CrossoverOptions, rng:
     inherit(gene.to);
   };
 
+  const disableProb = opts.disableInheritanceProb ?? 0.75;
   const cm = m.connections;
   const cd = d.connections;
   let i = 0;
@@ -76,6 +83,7 @@ export function crossover(mum: Parent, dad: Parent, opts: CrossoverOptions, rng:
       let gene: ConnectionGene;
       if (opts.average) gene = { ...cm[i], weight: (cm[i].weight + cd[j].weight) / 2 };
       else gene = rng.chance(0.5) ? cm[i] : cd[j];
+      if (!cm[i].enabled || !cd[j].enabled) gene = { ...gene, enabled: !rng.chance(disableProb) };
       take(gene, true);
       i++;
       j++;

@@ -46,6 +46,20 @@ export function cloneGenome(g: CppnGenome): CppnGenome {
   return { nodes: g.nodes.map((n) => ({ ...n })), connections: g.connections.map((c) => ({ ...c })) };
 }
 
+/**
+ * A string that two genomes share iff they are exact copies: every node (id, kind, activation,
+ * slope, shift, splitY) and every link (innovation, ends, weight to the bit, enabled, recurrent), in
+ * list order. Numbers are written shortest-round-trip, which is exact for doubles; -0 is kept apart.
+ */
+export function genomeKey(g: CppnGenome): string {
+  const num = (x: number): string => (Object.is(x, -0) ? '-0' : String(x));
+  let k = '';
+  for (const n of g.nodes) k += `${n.id} ${n.kind} ${n.activation} ${num(n.slope)} ${num(n.shift)} ${num(n.splitY)};`;
+  k += '|';
+  for (const c of g.connections) k += `${c.innovation} ${c.from} ${c.to} ${num(c.weight)} ${c.enabled ? 1 : 0}${c.recurrent ? 1 : 0};`;
+  return k;
+}
+
 /** Freeze a genome deeply: the current generation is shared with callers and must not change under them. */
 export function freezeGenome(g: CppnGenome): CppnGenome {
   for (const n of g.nodes) Object.freeze(n);

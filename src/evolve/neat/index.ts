@@ -7,14 +7,14 @@
  */
 export {
   type NeatParams, PARAM_SPECS, DEFAULT_NEAT_PARAMS, DEFAULT_ACTIVATION_PROBS, WALKING_PRESET, STANDING_PRESET,
-  makeNeatParams, validateNeatParams,
+  makeNeatParams, validateNeatParams, NEW_PARAM_KEYS, withNewParamDefaults,
 } from './params.js';
-export { Population, type GenerationStats } from './population.js';
+export { Population, type Repeat, type GenerationStats } from './population.js';
 export { type PopulationJson, POPULATION_FORMAT, POPULATION_VERSION } from './population-json.js';
 export { type Species, type SpeciesReport } from './species.js';
 export { InnovationDb, type InnovationDbJson, type InnovationRecord, type SplitMarking } from './innovation.js';
 export {
-  seedGenome, randomizeWeights, cloneGenome, sortGenes, freezeGenome, hasDeadEnds, compatibilityDistance, genomeProblems,
+  seedGenome, randomizeWeights, cloneGenome, genomeKey, sortGenes, freezeGenome, hasDeadEnds, compatibilityDistance, genomeProblems,
 } from './genome-ops.js';
 export {
   mutateGenome, mutateAddNeuron, mutateAddLink, mutateRemoveLink, mutateRemoveSimpleNeuron, mutateActivationType,

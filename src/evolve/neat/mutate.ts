@@ -167,12 +167,17 @@ export function mutateRemoveSimpleNeuron(g: CppnGenome, db: InnovationDb, rng: R
   return true;
 }
 
-/** A random non-input neuron (outputs included, as in MultiNEAT) gets a random activation. */
+/**
+ * A random non-input neuron (outputs included, as in MultiNEAT) gets a random activation. Drawing
+ * the one it has changes nothing and counts as a failure, so mutateGenome draws again.
+ */
 export function mutateActivationType(g: CppnGenome, p: P, rng: Rng): boolean {
   const candidates = g.nodes.filter((n) => !isInputKind(n));
   if (candidates.length === 0) return false;
-  rng.pick(candidates).activation = randomActivation(p, rng);
-  return true;
+  const n = rng.pick(candidates);
+  const old = n.activation;
+  n.activation = randomActivation(p, rng);
+  return n.activation !== old;
 }
 
 /**

@@ -11,8 +11,13 @@
  *
  * MultiNEAT fields left out because they do nothing in this batch, non-leaky CPPN setting:
  * AllowClones (both branches behave alike in Species::Reproduce), time constants and neuron biases
- * (CompiledCppn ignores them, as MultiNEAT's Activate() does), phased search, delta coding, novelty
- * search, ES-HyperNEAT and LEO fields, and the uninitialised AllowLoops / NeuronTries.
+ * (CompiledCppn ignores them, as MultiNEAT's Activate() does), phased search, novelty search,
+ * ES-HyperNEAT and LEO fields, and the uninitialised AllowLoops / NeuronTries. Delta coding is
+ * NEAT's population-stagnation rule here (populationStagnationGenerations).
+ *
+ * Added since checkpoint version 1 (NEAT's mechanisms, not MultiNEAT's): disableInheritanceProb,
+ * populationStagnationGenerations, populationStagnationSpecies. A version-1 checkpoint lacks them and
+ * loads with these defaults (NEW_PARAM_KEYS).
  */
 import { ACTIVATION_NAMES, isActivationName } from '../activations.js';
 import type { ActivationName } from '../genome-types.js';
@@ -64,8 +69,18 @@ export const PARAM_SPECS = {
   youngAgeFitnessBoost: real(1.1, 1e-6, 100),
   /** Generations without improvement after which a species gets no offspring (unless it is the best). Default 15. */
   speciesMaxStagnation: int(15, 0),
-  /** Minimum jump of the best-ever fitness that counts as population progress (reported only). Default 0. */
+  /** Minimum jump of the best-ever fitness that counts as population progress (for populationStagnationGenerations). Default 0. */
   stagnationDelta: real(0, 0, BIG),
+  /**
+   * Population-level stagnation (NEAT's rule, its "delta coding"; not in MultiNEAT's defaults):
+   * once the best-ever fitness has not risen by stagnationDelta for this many generations, only
+   * the populationStagnationSpecies best species (by this generation's best) get offspring, in equal
+   * shares, their stagnation counters restart, and so does this count. 0 = off. Default 20 (NEAT
+   * 1.2: dropoff_age 15 + 5).
+   */
+  populationStagnationGenerations: int(20, 0),
+  /** How many species reproduce when the population stagnates. Default 2 (the paper's). */
+  populationStagnationSpecies: int(2, 1),
   /** Species older than this (generations) get oldAgePenalty. Default 30. */
   oldAgeThreshold: int(30, 0),
   /**
@@ -90,6 +105,11 @@ export const PARAM_SPECS = {
   interspeciesCrossoverRate: prob(0.0001),
   /** Probability that matching genes come from a random parent (else their weights are averaged). Default 0.65. */
   multipointCrossoverRate: prob(0.65),
+  /**
+   * Probability that a matching gene disabled in either parent is disabled in the crossover baby
+   * (else it is enabled). Default 0.75 (the NEAT paper's; MultiNEAT genomes have no disabled links).
+   */
+  disableInheritanceProb: prob(0.75),
   /** Select parents by fitness-proportional roulette instead of tournament. Default false. */
   rouletteWheelSelection: bool(false),
   /** Extra contestants in a parent tournament among the survivors; 0 = uniform pick (truncation selection). Default 4. */
@@ -188,6 +208,22 @@ const SPEC_ENTRIES = Object.entries(PARAM_SPECS) as [keyof NeatParams, Spec][];
 export const DEFAULT_NEAT_PARAMS: Readonly<NeatParams> = freeze(
   Object.fromEntries(SPEC_ENTRIES.map(([k, s]) => [k, s.kind === 'probs' ? { ...s.def } : s.def])) as NeatParams,
 );
+
+/** Parameters added after checkpoint version 1, in the order they were added. */
+export const NEW_PARAM_KEYS: readonly (keyof NeatParams)[] = [
+  'disableInheritanceProb', 'populationStagnationGenerations', 'populationStagnationSpecies',
+];
+
+/**
+ * Parameters saved before NEW_PARAM_KEYS existed, completed with their defaults (a copy; other keys
+ * untouched, so validation still reports anything else that is wrong).
+ */
+export function withNewParamDefaults(obj: unknown): unknown {
+  if (typeof obj !== 'object' || obj === null || Array.isArray(obj)) return obj;
+  const o = { ...(obj as Record<string, unknown>) };
+  for (const k of NEW_PARAM_KEYS) if (o[k] === undefined) o[k] = DEFAULT_NEAT_PARAMS[k];
+  return o;
+}
 
 /** Walking08: the defaults with 8 CPPN activations enabled. */
 export const WALKING_PRESET: Readonly<NeatParams> = freeze({

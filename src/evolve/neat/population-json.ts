@@ -5,15 +5,27 @@
  *
  * Versioned: a newer version is rejected with a clear message rather than misread. The shape is
  * checked here, once, so Population itself can trust its state.
+ *
+ * Version 2 added `repeats` (which current genomes are exact copies of scored ones) and the
+ * parameters in NEW_PARAM_KEYS. A version-1 checkpoint still loads: its parameters get those
+ * defaults, and its current generation has no repeats (every genome is evaluated once more). It
+ * continues under today's NEAT, so not as the build that wrote it would have.
  */
 import type { CppnGenome } from '../genome-types.js';
 import type { InnovationDbJson } from './innovation.js';
 import { freezeGenome, genomeProblems } from './genome-ops.js';
-import { type NeatParams, validateNeatParams } from './params.js';
+import { type NeatParams, validateNeatParams, withNewParamDefaults } from './params.js';
 import type { Species } from './species.js';
 
 export const POPULATION_FORMAT = 'arachne-neat-population';
-export const POPULATION_VERSION = 1;
+export const POPULATION_VERSION = 2;
+
+/** What a genome of the current generation is an exact copy of (Population.repeats()). */
+export type Repeat =
+  /** A genome told in an earlier generation: first told as `genomeId`, last in `generation` with `fitness`, told in `times` generations. */
+  | { kind: 'told'; genomeId: number; generation: number; fitness: number; times: number }
+  /** Genome `index` (earlier) of this same generation, which is not itself a repeat. */
+  | { kind: 'sibling'; index: number };
 
 /** Population's mutable state (the rng and innovation db live beside it). */
 export interface PopulationState {
@@ -28,11 +40,14 @@ export interface PopulationState {
   bestEver: { genome: CppnGenome; fitness: number; genomeId: number; generation: number } | null;
   bestSpeciesId: number | null;
   gensSinceBestFitnessLastChanged: number;
+  /** Parallel to genomes. */
+  repeats: (Repeat | null)[];
 }
 
 export interface PopulationJson extends PopulationState {
   format: typeof POPULATION_FORMAT;
-  version: typeof POPULATION_VERSION;
+  /** POPULATION_VERSION when written; 1 (no repeats, fewer params) is read too. */
+  version: number;
   rng: [number, number, number, number];
   innovations: InnovationDbJson;
 }
@@ -46,6 +61,7 @@ export function parsePopulationJson(json: PopulationJson): {
   if (typeof json.version !== 'number' || json.version > POPULATION_VERSION) {
     throw new Error(`population checkpoint: version ${json.version} is newer than this build reads (${POPULATION_VERSION}); update Arachne`);
   }
+  if (json.version < 2) json = { ...json, params: withNewParamDefaults(json.params) as NeatParams, repeats: json.genomes?.map(() => null) ?? [] };
   const errors: string[] = [];
   const v = validateNeatParams(json.params);
   if (!v.ok) errors.push(...v.errors.map((e) => `params.${e}`));
@@ -78,9 +94,18 @@ export function parsePopulationJson(json: PopulationJson): {
     else errors.push(...checkGenome('bestEver.genome', json.bestEver.genome));
   }
   if (!Array.isArray(json.rng) || json.rng.length !== 4) errors.push('rng: expected four uint32 words');
+  if (!Array.isArray(json.repeats) || json.repeats.length !== genomes.length) errors.push('repeats: expected one entry per genome');
+  else json.repeats.forEach((r, i) => {
+    if (r === null) return;
+    const ok = r?.kind === 'sibling' ? isInt(r.index) && r.index < i && json.repeats[r.index] === null
+      : r?.kind === 'told' && isInt(r.genomeId) && isInt(r.generation) && isInt(r.times) && r.times > 0
+        && typeof r.fitness === 'number' && Number.isFinite(r.fitness) && r.fitness >= 0;
+    if (!ok) errors.push(`repeats[${i}]: expected null, {kind: 'told', genomeId, generation, fitness, times} or {kind: 'sibling', index < ${i}}`);
+  });
   if (errors.length > 0) throw new Error(`population checkpoint is invalid:\n  ${errors.join('\n  ')}`);
   const { format: _f, version: _v, rng, innovations, ...rest } = structuredClone(json);
-  return { state: { ...rest, genomes: rest.genomes.map(freezeGenome) }, rng, innovations };
+  const repeats = Object.freeze(rest.repeats.map((r) => (r === null ? null : Object.freeze(r)))) as (Repeat | null)[];
+  return { state: { ...rest, genomes: rest.genomes.map(freezeGenome), repeats }, rng, innovations };
 }
 
 function checkGenome(where: string, g: unknown): string[] {

@@ -7,19 +7,36 @@
  * breed every species, speciate the babies against last generation's representatives, drop empty
  * species, pick new representatives, flush the innovation database.
  *
+ * Exact copies (repeats). A generation holds genomes that are exact copies of genomes already
+ * scored: each species' champion (and elites) copied unchanged, a broken baby replaced by its parent.
+ * On a deterministic task their scores can be reused instead of evaluated again:
+ *
+ *   const scores = pop.ask().map((g, i) => (pop.repeats()[i] === null ? evaluate(g) : undefined));
+ *   pop.tell(pop.fillRepeats(scores));
+ *
+ * repeats()[i] is null (evaluate it), { kind: 'told', genomeId, generation, fitness, times } (an
+ * exact copy of a genome told before: the fitness it was told last, in `generation`, the id it was
+ * first told under, and in how many generations it has been told), or { kind: 'sibling', index } (an
+ * exact copy of the earlier genome `index` of this generation, which is not a repeat). With noisy
+ * (robust) scoring, evaluate every genome instead, each with its own draw, and tell those scores;
+ * repeats() then says which are copies, e.g. to average a told copy's new draw with `fitness`.
+ * Repeats are part of the checkpoint, so a resumed run reports the same ones.
+ *
  * Everything random comes from one Rng owned by the population, so a run is fixed by its seed, and
  * toJSON() captures the whole state (rng words included): a run resumed from a checkpoint continues
  * exactly as if it had never stopped.
  */
 import type { CppnGenome } from '../genome-types.js';
 import { Rng } from '../../core/rng.js';
-import { cloneGenome, freezeGenome, genomeProblems, randomizeWeights, seedGenome } from './genome-ops.js';
+import { cloneGenome, freezeGenome, genomeKey, genomeProblems, randomizeWeights, seedGenome } from './genome-ops.js';
 import { InnovationDb } from './innovation.js';
 import { mutateGenome } from './mutate.js';
 import { type NeatParams, validateNeatParams } from './params.js';
 import { breedSpecies } from './reproduce.js';
 import { type Species, type SpeciesReport, adjustedFitness, allocateOffspring, assignSpecies, isStagnant, nextThreshold } from './species.js';
-import { type PopulationJson, type PopulationState, parsePopulationJson } from './population-json.js';
+import { POPULATION_FORMAT, POPULATION_VERSION, type PopulationJson, type PopulationState, type Repeat, parsePopulationJson } from './population-json.js';
+
+export type { Repeat } from './population-json.js';
 
 export interface GenerationStats {
   /** The generation just evaluated (0 = the initial population). */
@@ -39,6 +56,10 @@ export interface GenerationStats {
   nextSpeciesCount: number;
   meanNodes: number;
   meanConnections: number;
+  /** The population-stagnation rule fired: only the best populationStagnationSpecies species bred. */
+  populationStagnation: boolean;
+  /** Genomes of the newly bred generation that are exact copies (repeats() not null). */
+  nextRepeats: number;
 }
 
 export class Population {
@@ -70,10 +91,10 @@ export class Population {
     const state: PopulationState = {
       params: p, compatThreshold: p.compatThreshold, generation: 0,
       genomes: [], ids: [], species: [], nextGenomeId: 0, nextSpeciesId: 1,
-      bestEver: null, bestSpeciesId: null, gensSinceBestFitnessLastChanged: 0,
+      bestEver: null, bestSpeciesId: null, gensSinceBestFitnessLastChanged: 0, repeats: [],
     };
     const pop = new Population(state, rng, db);
-    pop.install(genomes, []);
+    pop.install(genomes, [], new Map());
     return pop;
   }
 
@@ -84,7 +105,7 @@ export class Population {
 
   toJSON(): PopulationJson {
     return structuredClone({
-      format: 'arachne-neat-population' as const, version: 1 as const, ...this.s,
+      format: POPULATION_FORMAT, version: POPULATION_VERSION, ...this.s,
       rng: this.rng.state(), innovations: this.db.toJSON(),
     });
   }
@@ -94,6 +115,38 @@ export class Population {
 
   /** The current generation's CPPNs; the index is the genome index tell() expects. Frozen. */
   ask(): readonly CppnGenome[] { return this.s.genomes; }
+
+  /**
+   * Parallel to ask(): null for a genome that must be evaluated, else what it is an exact copy of
+   * (see the header). Frozen.
+   */
+  repeats(): readonly (Repeat | null)[] { return this.s.repeats; }
+
+  /** Indices of ask() that are not repeats: the genomes a deterministic task has to evaluate. */
+  toEvaluate(): number[] {
+    const out: number[] = [];
+    this.s.repeats.forEach((r, i) => { if (r === null) out.push(i); });
+    return out;
+  }
+
+  /**
+   * The full fitness list for tell() on a deterministic task, from the scores of the genomes that
+   * are not repeats (`scores[i]` for every i in toEvaluate(); entries of repeats are ignored and may
+   * be undefined): a told copy gets the fitness it was told, a sibling its original's score.
+   */
+  fillRepeats(scores: readonly (number | null | undefined)[]): number[] {
+    const n = this.s.genomes.length;
+    if (scores.length !== n) throw new RangeError(`fillRepeats: expected ${n} entries, got ${scores.length}`);
+    const out: number[] = new Array<number>(n);
+    this.s.repeats.forEach((r, i) => {
+      if (r === null) {
+        const v = scores[i];
+        if (typeof v !== 'number') throw new RangeError(`fillRepeats: genome ${i} is not a repeat and has no score`);
+        out[i] = v;
+      } else out[i] = r.kind === 'told' ? r.fitness : out[r.index];
+    });
+    return out;
+  }
 
   /** Score the current generation (one finite fitness >= 0 per genome, maximised) and breed the next. */
   tell(fitness: readonly number[]): GenerationStats {
@@ -121,10 +174,17 @@ export class Population {
       if (!s.bestEver || f[bestIndex] - prevBest >= p.stagnationDelta) s.gensSinceBestFitnessLastChanged = 0;
       s.bestEver = { genome: cloneGenome(s.genomes[bestIndex]), fitness: f[bestIndex], genomeId: s.ids[bestIndex], generation: gen };
     }
-    // Fitness sharing and offspring allocation.
+    // Fitness sharing and offspring allocation; when the whole population stagnates, the best few species only.
     const killed = this.competitiveCoevolutionVictim(gen);
-    const shares = s.species.map((sp) => (sp.id === killed ? 0 : adjustedFitness(sp, f, p).reduce((a, b) => a + b, 0)));
-    const offspring = allocateOffspring(shares, p.populationSize);
+    const stagnation = p.populationStagnationGenerations > 0 && s.gensSinceBestFitnessLastChanged >= p.populationStagnationGenerations;
+    let offspring: number[];
+    if (stagnation) {
+      offspring = this.stagnationOffspring(f);
+      s.gensSinceBestFitnessLastChanged = 0;
+    } else {
+      const shares = s.species.map((sp) => (sp.id === killed ? 0 : adjustedFitness(sp, f, p).reduce((a, b) => a + b, 0)));
+      offspring = allocateOffspring(shares, p.populationSize);
+    }
     const reports: SpeciesReport[] = s.species.map((sp, k) => ({
       id: sp.id, size: sp.members.length, age: sp.age, gensNoImprovement: sp.gensNoImprovement, bestFitness: sp.bestFitness,
       generationBest: f[sp.members[0]], meanFitness: sp.members.reduce((a, i) => a + f[i], 0) / sp.members.length,
@@ -132,8 +192,17 @@ export class Population {
     }));
     const speciesCount = s.species.length;
     s.compatThreshold = nextThreshold(s.compatThreshold, speciesCount, gen, p);
+    // What an exact copy of each genome will repeat, keyed by content (the first genome of a content wins).
+    const keys = s.genomes.map(genomeKey);
+    const told = new Map<string, Repeat>();
+    keys.forEach((k, i) => {
+      if (told.has(k)) return;
+      const r = s.repeats[i];
+      const prev = r?.kind === 'told' ? r : null;
+      told.set(k, { kind: 'told', genomeId: prev ? prev.genomeId : s.ids[i], generation: gen, fitness: f[i], times: (prev?.times ?? 0) + 1 });
+    });
     // Breed every species, then speciate the babies against the old representatives.
-    const evaluated = { genomes: s.genomes, ids: s.ids, fitness: f, species: s.species };
+    const evaluated = { genomes: s.genomes, ids: s.ids, fitness: f, species: s.species, keys };
     const babies: CppnGenome[] = [];
     s.species.forEach((sp, k) => { if (offspring[k] > 0) babies.push(...breedSpecies(sp, offspring[k], evaluated, p, this.db, this.rng)); });
     const carried = s.species.map((sp) => ({ ...sp, members: [] }));
@@ -142,19 +211,53 @@ export class Population {
       bestIndex, bestGenomeId: s.ids[bestIndex], bestEverFitness: s.bestEver!.fitness,
       species: reports, speciesCount, compatThreshold: s.compatThreshold, nextSpeciesCount: 0,
       meanNodes: mean(s.genomes.map((g) => g.nodes.length)), meanConnections: mean(s.genomes.map((g) => g.connections.length)),
+      populationStagnation: stagnation, nextRepeats: 0,
     };
-    this.install(babies, carried);
+    this.install(babies, carried, told);
     s.generation++;
     if (!p.innovationsForever) this.db.flush();
     stats.nextSpeciesCount = s.species.length;
+    stats.nextRepeats = s.repeats.filter((r) => r !== null).length;
     return stats;
   }
 
-  /** Make `genomes` the current generation, speciated into `species` (old representatives kept). */
-  private install(genomes: CppnGenome[], species: Species[]): void {
+  /**
+   * Offspring when the population stagnates (NEAT's rule): the populationStagnationSpecies species
+   * with the best genomes of this generation get equal shares (the remainder to the better ones),
+   * every other species none; the chosen species' stagnation counters restart.
+   */
+  private stagnationOffspring(f: readonly number[]): number[] {
+    const s = this.s;
+    const total = s.params.populationSize;
+    const order = s.species.map((_, k) => k).sort((a, b) => f[s.species[b].members[0]] - f[s.species[a].members[0]] || a - b);
+    const top = order.slice(0, Math.min(s.params.populationStagnationSpecies, order.length));
+    const offspring = s.species.map(() => 0);
+    top.forEach((k, r) => {
+      offspring[k] = Math.floor(total / top.length) + (r < total % top.length ? 1 : 0);
+      s.species[k].gensNoImprovement = 0;
+    });
+    return offspring;
+  }
+
+  /**
+   * Make `genomes` the current generation, speciated into `species` (old representatives kept);
+   * `told` maps the content of the genomes just told to what an exact copy of one repeats.
+   */
+  private install(genomes: CppnGenome[], species: Species[], told: ReadonlyMap<string, Repeat>): void {
     const s = this.s;
     s.genomes = genomes.map(freezeGenome);
     s.ids = genomes.map(() => s.nextGenomeId++);
+    const first = new Map<string, number>();
+    s.repeats = s.genomes.map((g, i) => {
+      const k = genomeKey(g);
+      const t = told.get(k);
+      if (t) return Object.freeze({ ...t });
+      const j = first.get(k);
+      if (j !== undefined) return Object.freeze({ kind: 'sibling' as const, index: j });
+      first.set(k, i);
+      return null;
+    });
+    Object.freeze(s.repeats);
     for (let i = 0; i < genomes.length; i++) {
       s.nextSpeciesId = assignSpecies(species, s.genomes[i], i, s.compatThreshold, s.params, s.nextSpeciesId);
     }

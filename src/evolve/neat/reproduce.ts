@@ -4,13 +4,15 @@
  * Order of a species' offspring: its champion copied unchanged, then round(eliteFraction * size)
  * more elites copied unchanged, then babies. A baby is a crossover of two parents (probability
  * crossoverRate; the father from a random species with probability interspeciesCrossoverRate) or a
- * copy of one; copies are always mutated, crossover babies with probability overallMutationRate.
+ * copy of one; copies are always mutated, crossover babies with probability overallMutationRate,
+ * and always when the mating could not change anything: a genome mated with itself, or a baby that
+ * is an exact copy of a parent (NEAT: mom == dad or compatibility 0 forces a mutation).
  * Parents come from the best survivalRate of the species, by tournament (or roulette).
  */
 import type { CppnGenome } from '../genome-types.js';
 import type { Rng } from '../../core/rng.js';
 import { crossover } from './crossover.js';
-import { cloneGenome, hasDeadEnds, roulette } from './genome-ops.js';
+import { cloneGenome, genomeKey, hasDeadEnds, roulette } from './genome-ops.js';
 import type { InnovationDb } from './innovation.js';
 import { mutateGenome } from './mutate.js';
 import type { NeatParams } from './params.js';
@@ -23,6 +25,8 @@ export interface Evaluated {
   fitness: readonly number[];
   /** Species of the evaluated generation, members sorted best first. */
   species: readonly Species[];
+  /** genomeKey of each genome (exact-copy identity). */
+  keys: readonly string[];
 }
 
 /** MultiNEAT retries crossover until the baby has links and no dead ends; bounded here. */
@@ -64,9 +68,10 @@ export function breedSpecies(
 }
 
 function makeBaby(s: Species, gen: Evaluated, p: Readonly<NeatParams>, db: InnovationDb, rng: Rng): CppnGenome {
-  const { genomes, ids, fitness } = gen;
+  const { genomes, ids, fitness, keys } = gen;
   let baby: CppnGenome = cloneGenome(genomes[s.members[0]]);
   let mated = false;
+  let unchanged = false; // the mating reproduced a parent exactly
   if (s.members.length === 1) {
     baby = cloneGenome(genomes[selectParent(s, fitness, p, rng)]);
   } else {
@@ -85,13 +90,19 @@ function makeBaby(s: Species, gen: Evaluated, p: Readonly<NeatParams>, db: Innov
           for (let tries = 0; tries < 32 && ids[dad] === ids[mum]; tries++) dad = selectParent(s, fitness, p, rng);
         }
         const average = !rng.chance(p.multipointCrossoverRate);
-        baby = ids[dad] === ids[mum] ? cloneGenome(genomes[mum])
-          : crossover({ genome: genomes[mum], fitness: fitness[mum] }, { genome: genomes[dad], fitness: fitness[dad] },
-            { average, interspecies }, rng);
+        if (ids[dad] === ids[mum] || keys[dad] === keys[mum]) {
+          baby = cloneGenome(genomes[mum]);
+          unchanged = true;
+        } else {
+          baby = crossover({ genome: genomes[mum], fitness: fitness[mum] }, { genome: genomes[dad], fitness: fitness[dad] },
+            { average, interspecies, disableInheritanceProb: p.disableInheritanceProb }, rng);
+          const k = genomeKey(baby);
+          unchanged = k === keys[mum] || k === keys[dad];
+        }
       }
       if (baby.connections.length > 0 && !hasDeadEnds(baby)) break;
     }
   }
-  if (!mated || rng.chance(p.overallMutationRate)) mutateGenome(baby, p, db, rng);
+  if (!mated || unchanged || rng.chance(p.overallMutationRate)) mutateGenome(baby, p, db, rng);
   return baby;
 }
