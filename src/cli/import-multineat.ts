@@ -12,7 +12,7 @@ import { printHelp } from './args.js';
 import { decode, type DecodeStats } from '../evolve/decoder.js';
 import { createGenomeFile, serializeGenomeFile } from '../evolve/genome-file.js';
 import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../evolve/multineat.js';
-import { STANDING_PRESET, WALKING_PRESET } from '../evolve/neat/params.js';
+import { STANDING_PRESET, WALKING_PRESET, withoutNewParams } from '../evolve/neat/params.js';
 import { substrateForTask } from '../evolve/substrate.js';
 import { ORIGINAL_SIM_PARAMS } from '../sim/params.js';
 import { ARACHNE_VERSION } from '../core/version.js';
@@ -97,7 +97,7 @@ export async function run(argv: string[]): Promise<number> {
       substrate,
       controller: CONTROLLER[task],
       // The original's physics and insertion order; its walking champion (Walking08) had no fall check.
-      params: { sim: { ...ORIGINAL_SIM_PARAMS, ...(task === 'walk' ? { fallRule: 'never' as const } : {}) }, neat: { ...(task === 'walk' ? WALKING_PRESET : STANDING_PRESET) } },
+      params: { sim: { ...ORIGINAL_SIM_PARAMS, ...(task === 'walk' ? { fallRule: 'never' as const } : {}) }, neat: withoutNewParams(task === 'walk' ? WALKING_PRESET : STANDING_PRESET) },
       fitness: { value: 0, terms: {} },
       provenance: {
         seed: null,

@@ -7,7 +7,7 @@
  */
 export {
   type NeatParams, PARAM_SPECS, DEFAULT_NEAT_PARAMS, DEFAULT_ACTIVATION_PROBS, WALKING_PRESET, STANDING_PRESET,
-  makeNeatParams, validateNeatParams, NEW_PARAM_KEYS, withNewParamDefaults,
+  makeNeatParams, validateNeatParams, NEW_PARAM_KEYS, withNewParamDefaults, withoutNewParams,
 } from './params.js';
 export { Population, type Repeat, type GenerationStats } from './population.js';
 export { type PopulationJson, POPULATION_FORMAT, POPULATION_VERSION } from './population-json.js';

@@ -210,9 +210,10 @@ export const DEFAULT_NEAT_PARAMS: Readonly<NeatParams> = freeze(
 );
 
 /** Parameters added after checkpoint version 1, in the order they were added. */
-export const NEW_PARAM_KEYS: readonly (keyof NeatParams)[] = [
+export const NEW_PARAM_KEYS = [
   'disableInheritanceProb', 'populationStagnationGenerations', 'populationStagnationSpecies',
-];
+] as const satisfies readonly (keyof NeatParams)[];
+export type NewParamKey = (typeof NEW_PARAM_KEYS)[number];
 
 /**
  * Parameters saved before NEW_PARAM_KEYS existed, completed with their defaults (a copy; other keys
@@ -223,6 +224,16 @@ export function withNewParamDefaults(obj: unknown): unknown {
   const o = { ...(obj as Record<string, unknown>) };
   for (const k of NEW_PARAM_KEYS) if (o[k] === undefined) o[k] = DEFAULT_NEAT_PARAMS[k];
   return o;
+}
+
+/**
+ * `p` without NEW_PARAM_KEYS: the parameter record as written before they existed. The imported
+ * MultiNEAT champions record their experiment's preset this way: the original runs had none of
+ * these NEAT mechanisms, and the shipped files stay byte-identical.
+ */
+export function withoutNewParams(p: Readonly<NeatParams>): Omit<NeatParams, NewParamKey> {
+  const isNew = (k: string): boolean => (NEW_PARAM_KEYS as readonly string[]).includes(k);
+  return Object.fromEntries(Object.entries(p).filter(([k]) => !isNew(k))) as Omit<NeatParams, NewParamKey>;
 }
 
 /** Walking08: the defaults with 8 CPPN activations enabled. */
