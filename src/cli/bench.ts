@@ -22,7 +22,7 @@
  * install, and the other rows still run.
  *
  * `arachne bench --evolve [--json]` runs bench/evolve-bench.ts (a script that reads its options
- * from process.argv).
+ * from process.argv); `arachne bench --neat ...` runs bench/neat-bench.ts.
  */
 import { availableParallelism, loadavg, cpus } from 'node:os';
 import { parseArgs } from 'node:util';
@@ -39,6 +39,7 @@ const WORKER_ENTRY = new URL('../../bench/parallel-worker.ts', import.meta.url);
 const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P] [--max-workers W]
                      [--no-native] [--no-stock] [--json]
        arachne bench --evolve [--json]
+       arachne bench --neat [--json] [--task xor|pole|both] [--xor-runs N] [--pole-runs N] [--generations G]
 
 Control ticks per second (one tick: read the state, set the motors, two 1/120 s substeps) of the
 spider holding its rest pose, for Arachne's Bullet 3.24 wasm build on one thread, native Bullet 3.24
@@ -57,6 +58,9 @@ options:
   --json               after the tables, one line of JSON with every figure
   --evolve             instead: HyperNEAT decode and network-tick times, against PyPI MultiNEAT
                        when python3 with multineat and numpy is installed
+  --neat               instead: NEAT on XOR (100 seeds) and double-pole balancing with velocities
+                       (120 seeds), evaluations, failures and hidden nodes next to the paper's
+                       (bench/neat-bench.ts)
   -h, --help           this text
 
 example:
@@ -71,6 +75,7 @@ interface Series { rates: number[]; best: number; median: number; cpuBest: numbe
 export async function run(argv: string[]): Promise<number> {
   if (printHelp(argv, HELP)) return 0;
   if (argv.includes('--evolve')) return runEvolve();
+  if (argv.includes('--neat')) return (await import('../../bench/neat-bench.js')).run(argv.filter((a) => a !== '--neat'));
   const { values } = parseArgs({
     args: argv,
     options: {
