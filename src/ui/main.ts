@@ -11,7 +11,7 @@ import { Dock } from './dock.js';
 import { GenomeLibrary } from './library/store.js';
 import { LibraryPanel } from './library/panel.js';
 import { decodeShare, sharePayload } from './library/share.js';
-import { ControllerSlots, type Slot, SLOTS } from './controllers.js';
+import { ControllerSlots, type Slot, SLOTS, slotForTask } from './controllers.js';
 import { SHIPPED_SETS, loadDefaultSet } from './library/default-set.js';
 import { DrivePanel } from './drive/panel.js';
 import { bindDriveKeys } from './drive/keys.js';
@@ -63,7 +63,17 @@ async function main(): Promise<void> {
       await slots.assign(Object.fromEntries(SLOTS.map((s) => [s, set.slots[s] ?? null])), 'rest');
     },
   });
-  const train = new TrainPanel(trainPanel, gui, { champion: (file, task) => void showChampion(library, slots, file, task) });
+  const train = new TrainPanel(trainPanel, gui, {
+    champion: (file, task) => void showChampion(library, slots, file, task),
+    keep: (file, name) => library.addSession(name, 'trained', file).id,
+    // "Drive it": the result in its task's slot, active, and the Drive tab in front.
+    drive: async (id, task) => {
+      const slot = slotForTask(task);
+      if (!slot) throw new Error(`a ${task} controller has no slot in the live world`);
+      await slots.assign({ [slot]: id }, slot);
+      dock.show('drive');
+    },
+  });
   const use = (name: string): void => void live!.refresh(live!.api.use(name)).then((s) => drive.renderAuto(s.auto));
   bindDriveKeys(() => slots.loaded, use);
 

@@ -40,7 +40,11 @@ export interface TestHook {
   shareUrl(id: string): Promise<string>;
   /** Every tick's (sim time, speed, forward velocity) since the page started (the last 20k). */
   trace(from?: number): { t: number[]; speed: number[]; forward: number[] };
-  training(): { state: string; generations: number; charted: number; best: number[] };
+  training(): {
+    state: string; generations: number; charted: number; best: number[];
+    /** The Train tab's mode; in a recipe run, the stage line, the stage champions' library entries and the result's. */
+    mode: string; stage: string; stages: { stage: number; name: string; id: string }[]; result: string | null;
+  };
 }
 
 export function installTestHook(parts: HookParts): TestHook {
@@ -83,6 +87,10 @@ export function installTestHook(parts: HookParts): TestHook {
       generations: parts.train.generationsDone,
       charted: parts.train.charts.count,
       best: parts.train.session.records.map((r) => r.best),
+      mode: parts.train.mode,
+      stage: parts.train.stageText,
+      stages: parts.train.stages.map(({ stage, name, id }) => ({ stage, name, id })),
+      result: parts.train.result?.id ?? null,
     }),
   };
   (window as unknown as { __arachne: TestHook }).__arachne = hook;

@@ -11,10 +11,18 @@
  *
  *   page -> worker  { v: 1, type: 'start', config, workers, wasmModule }
  *                   { v: 1, type: 'resume', checkpoint, workers, wasmModule }
+ *                   { v: 1, type: 'start-recipe', recipe, seed, population?, workers, wasmModule }
+ *                   { v: 1, type: 'resume-recipe', checkpoint (RecipeCheckpoint), stageChampions, populationOverride?, workers, wasmModule }
  *                   { v: 1, type: 'pause' } | { v: 1, type: 'continue' }
  *   worker -> page  { v: 1, type: 'state', state, message? }
  *                   { v: 1, type: 'progress', progress }
  *                   { v: 1, type: 'generation', record, champion, championFitness, generations, task }
+ *                   { v: 1, type: 'recipe-progress', progress (RecipeProgress) }
+ *                   { v: 1, type: 'stage-end', result (StageChampion), stages, final }
+ *
+ * A recipe run (src/evolve/recipe.ts) sends 'generation' reports too (records, the stage's live
+ * champion), plus its stage progress and each stage's champion file; its IndexedDB record is a
+ * SavedRecipeRun (kind 'recipe'), the RecipeCheckpoint with the stage champions so far.
  */
 import * as v from 'valibot';
 import { CHECKPOINT_FORMAT, CHECKPOINT_VERSION, checkedStallSeconds, type GenerationRecord, type TrainConfig, type TrainerCheckpoint } from '../evolve/trainer.js';
@@ -29,6 +37,8 @@ import { IO_SCHEMES } from '../evolve/controller.js';
 import { AGGREGATES, robustProblems, type RobustScoring } from '../evolve/robust.js';
 import { leadRangeProblems } from '../evolve/lead.js';
 import { validateSimParams } from '../sim/params.js';
+import { RECIPE_CHECKPOINT_FORMAT, parseRecipe, type Recipe, type RecipeCheckpoint } from '../evolve/recipe.js';
+import type { StageChampion } from '../evolve/recipe-loop.js';
 
 export const RUN_STATES = ['idle', 'running', 'pausing', 'paused', 'stopped', 'done', 'failed'] as const;
 export type RunState = (typeof RUN_STATES)[number];
@@ -44,16 +54,48 @@ export interface Progress {
   evalsPerSecond: number;
 }
 
+/** Where a recipe run stands, after every evaluation and every generation. */
+export interface RecipeProgress {
+  recipe: string;
+  /** The current stage (0-based), the number of stages and the stage's name. */
+  stage: number;
+  stages: number;
+  stageName: string;
+  /** Generations completed in this stage, and its budget (the stage's advance.maxGenerations). */
+  stageGenerations: number;
+  stageBudget: number;
+  /** The best generation fitness so far in this stage (0 before its first generation). */
+  stageBest: number;
+  /** The stage's advance rule: go on at this fitness, after at least minGenerations (none: run the budget). */
+  advanceFitness?: number;
+  minGenerations: number;
+  /** The generation (of the whole run) being evaluated and its episodes (with robust scoring, draws count). */
+  generation: number;
+  episodes: number;
+  episodeTotal: number;
+  /** Seconds left in this generation and in the stage's budget (NaN until measurable). */
+  generationEta: number;
+  stageEta: number;
+  evalsPerSecond: number;
+}
+
+/** A population override a recipe run was started with (recorded in its saved record and champion names). */
+export interface PopulationOverride { from: number; to: number }
+
 export type ToTrainWorker =
   | { v: 1; type: 'start'; config: TrainConfig; workers: number; wasmModule: WebAssembly.Module }
   | { v: 1; type: 'resume'; checkpoint: TrainerCheckpoint; workers: number; wasmModule: WebAssembly.Module }
+  | { v: 1; type: 'start-recipe'; recipe: Recipe; seed: number; population?: number; workers: number; wasmModule: WebAssembly.Module }
+  | { v: 1; type: 'resume-recipe'; checkpoint: RecipeCheckpoint; stageChampions: StageChampion[]; populationOverride?: PopulationOverride; workers: number; wasmModule: WebAssembly.Module }
   | { v: 1; type: 'pause' }
   | { v: 1; type: 'continue' };
 
 export type FromTrainWorker =
   | { v: 1; type: 'state'; state: RunState; message?: string }
   | { v: 1; type: 'progress'; progress: Progress }
-  | { v: 1; type: 'generation'; record: GenerationRecord; champion: GenomeFile | null; championFitness: number; generations: number; task: string };
+  | { v: 1; type: 'generation'; record: GenerationRecord; champion: GenomeFile | null; championFitness: number; generations: number; task: string }
+  | { v: 1; type: 'recipe-progress'; progress: RecipeProgress }
+  | { v: 1; type: 'stage-end'; result: StageChampion; stages: number; final: boolean };
 
 /** The training record in IndexedDB: the last generation's checkpoint, with what a resume needs. */
 export interface SavedRun {
@@ -61,6 +103,19 @@ export interface SavedRun {
   workers: number;
   savedAt: string;
 }
+
+/** A recipe run's record in IndexedDB: its checkpoint and the champions of the stages it finished. */
+export interface SavedRecipeRun {
+  kind: 'recipe';
+  checkpoint: RecipeCheckpoint;
+  stageChampions: StageChampion[];
+  populationOverride?: PopulationOverride;
+  workers: number;
+  savedAt: string;
+}
+
+/** What the one IndexedDB slot holds: a plain run's record or a recipe run's. */
+export type SavedRecord = SavedRun | SavedRecipeRun;
 
 /** Evaluation workers a page run may start. */
 export const MAX_TRAIN_WORKERS = 64;
@@ -184,15 +239,61 @@ export const CheckpointSchema = v.pipe(
   v.check((c) => c.records.length === c.population.generation, 'records: expected one record per generation the population has bred'),
 );
 
+/** A recipe, checked (and normalised) by parseRecipe. */
+const RecipeValue = v.pipe(
+  v.unknown(),
+  v.rawTransform(({ dataset, addIssue, NEVER }) => {
+    try {
+      return parseRecipe(dataset.value);
+    } catch (err) {
+      addIssue({ message: err instanceof Error ? err.message : String(err) });
+      return NEVER;
+    }
+  }),
+);
+
+export const RecipeCheckpointSchema = v.pipe(
+  v.looseObject({
+    format: v.literal(RECIPE_CHECKPOINT_FORMAT, 'not an Arachne recipe checkpoint'),
+    version: v.literal(1, 'recipe checkpoint version must be 1'),
+    recipe: RecipeValue,
+    seed: whole(0, 0xffffffff, 'seed'),
+    stage: whole(0, 19, 'stage'),
+    stageStart: whole(0, 1e6, 'stageStart'),
+    stageBest: nonNegative,
+    done: v.boolean(),
+    trainer: CheckpointSchema,
+  }),
+  v.check((c) => c.stage < c.recipe.stages.length, 'stage: not a stage of the recipe'),
+  v.check((c) => c.stageStart <= c.trainer.population.generation, 'stageStart: after the generation the run has reached'),
+  v.check((c) => (c.trainer.config.neat as { populationSize?: unknown }).populationSize === c.recipe.population, 'trainer: its population size is not the recipe\'s'),
+);
+
+const StageChampionSchema = v.object({
+  stage: whole(0, 19, 'stage'),
+  name: v.pipe(v.string(), v.maxLength(40)),
+  generations: whole(1, 1e6, 'generations'),
+  best: nonNegative,
+  file: GenomeFileValue,
+});
+
+const PopulationOverrideSchema = v.object({ from: whole(4, 10000, 'populationOverride.from'), to: whole(4, 10000, 'populationOverride.to') });
+const StageChampions = v.pipe(v.array(StageChampionSchema), v.maxLength(20));
+
 const V = v.literal(1, 'protocol version must be 1');
 const Workers = whole(1, MAX_TRAIN_WORKERS, 'workers');
 
 const ToWorkerSchema = v.variant('type', [
   v.object({ v: V, type: v.literal('start'), config: TrainConfigSchema, workers: Workers, wasmModule: WasmModule }),
   v.object({ v: V, type: v.literal('resume'), checkpoint: CheckpointSchema, workers: Workers, wasmModule: WasmModule }),
+  v.object({ v: V, type: v.literal('start-recipe'), recipe: RecipeValue, seed: whole(0, 0xffffffff, 'seed'), population: v.optional(whole(4, 10000, 'population')), workers: Workers, wasmModule: WasmModule }),
+  v.object({
+    v: V, type: v.literal('resume-recipe'), checkpoint: RecipeCheckpointSchema, stageChampions: StageChampions,
+    populationOverride: v.optional(PopulationOverrideSchema), workers: Workers, wasmModule: WasmModule,
+  }),
   v.object({ v: V, type: v.literal('pause') }),
   v.object({ v: V, type: v.literal('continue') }),
-], 'unknown message type (expected start, resume, pause or continue)');
+], 'unknown message type (expected start, resume, start-recipe, resume-recipe, pause or continue)');
 
 const ProgressSchema = v.object({
   generation: whole(0, 1e6, 'generation'),
@@ -205,6 +306,27 @@ const ProgressSchema = v.object({
   evalsPerSecond: v.union([v.pipe(v.number(), v.minValue(0)), v.nan()]),
 });
 
+const Eta = v.union([v.pipe(v.number(), v.minValue(0)), v.nan()]);
+
+const RecipeProgressSchema = v.object({
+  recipe: v.pipe(v.string(), v.maxLength(80)),
+  stage: whole(0, 19, 'stage'),
+  stages: whole(1, 20, 'stages'),
+  stageName: v.pipe(v.string(), v.maxLength(40)),
+  stageGenerations: whole(0, 1e6, 'stageGenerations'),
+  stageBudget: whole(1, 1e6, 'stageBudget'),
+  stageBest: nonNegative,
+  advanceFitness: v.optional(nonNegative),
+  minGenerations: whole(1, 1e6, 'minGenerations'),
+  generation: whole(0, 1e6, 'generation'),
+  episodes: whole(0, 1e9, 'episodes'),
+  episodeTotal: whole(1, 1e9, 'episodeTotal'),
+  // NaN until measurable.
+  generationEta: Eta,
+  stageEta: Eta,
+  evalsPerSecond: Eta,
+});
+
 const FromWorkerSchema = v.variant('type', [
   v.object({ v: V, type: v.literal('state'), state: v.picklist(RUN_STATES), message: v.optional(shortText) }),
   v.object({ v: V, type: v.literal('progress'), progress: ProgressSchema }),
@@ -212,10 +334,21 @@ const FromWorkerSchema = v.variant('type', [
     v: V, type: v.literal('generation'), record: GenerationRecordSchema, champion: v.nullable(GenomeFileValue),
     championFitness: nonNegative, generations: whole(1, 1e6, 'generations'), task: v.picklist(TASKS),
   }),
-], 'unknown message type (expected state, progress or generation)');
+  v.object({ v: V, type: v.literal('recipe-progress'), progress: RecipeProgressSchema }),
+  v.object({ v: V, type: v.literal('stage-end'), result: StageChampionSchema, stages: whole(1, 20, 'stages'), final: v.boolean() }),
+], 'unknown message type (expected state, progress, generation, recipe-progress or stage-end)');
 
 const SavedRunSchema = v.object({
   checkpoint: CheckpointSchema,
+  workers: Workers,
+  savedAt: v.pipe(v.string(), v.isoTimestamp('savedAt must be an ISO timestamp')),
+});
+
+const SavedRecipeRunSchema = v.object({
+  kind: v.literal('recipe'),
+  checkpoint: RecipeCheckpointSchema,
+  stageChampions: StageChampions,
+  populationOverride: v.optional(PopulationOverrideSchema),
   workers: Workers,
   savedAt: v.pipe(v.string(), v.isoTimestamp('savedAt must be an ISO timestamp')),
 });
@@ -243,4 +376,17 @@ export function parseFromTrainWorker(raw: unknown): FromTrainWorker {
 /** A training record read back from IndexedDB; throws naming what is wrong. */
 export function parseSavedRun(raw: unknown): SavedRun {
   return parse(SavedRunSchema, 'the saved training run is not a valid record', raw);
+}
+
+/** A recipe run's record read back from IndexedDB; throws naming what is wrong. */
+export function parseSavedRecipeRun(raw: unknown): SavedRecipeRun {
+  return parse(SavedRecipeRunSchema, 'the saved recipe run is not a valid record', raw);
+}
+
+/** Whatever the IndexedDB slot holds: a recipe run's record (kind 'recipe') or a plain run's. */
+export function parseSavedRecord(raw: unknown): SavedRecord {
+  const kind = raw !== null && typeof raw === 'object' ? (raw as { kind?: unknown }).kind : undefined;
+  if (kind === 'recipe') return parseSavedRecipeRun(raw);
+  if (kind !== undefined) throw new Error('the saved training run is not a valid record: kind: expected "recipe" or none');
+  return parseSavedRun(raw);
 }

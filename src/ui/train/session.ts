@@ -12,11 +12,23 @@
 import { defaultTrainConfig, type GenerationRecord, type TrainConfig } from '../../evolve/trainer.js';
 import type { TaskName } from '../../evolve/tasks.js';
 import type { GenomeFile } from '../../evolve/genome-file.js';
-import { clearRun, type SavedRun } from '../../workers/train-store.js';
-import { parseFromTrainWorker, type Progress, type RunState, type ToTrainWorker } from '../../workers/train-protocol.js';
+import { clearRun, type SavedRecipeRun, type SavedRun } from '../../workers/train-store.js';
+import { parseFromTrainWorker, type Progress, type RecipeProgress, type RunState, type ToTrainWorker } from '../../workers/train-protocol.js';
+import { parseRecipe, type Recipe } from '../../evolve/recipe.js';
+import type { StageChampion } from '../../evolve/recipe-loop.js';
 import { ammoModule } from '../wasm.js';
 
-export type { Progress, RunState } from '../../workers/train-protocol.js';
+export type { Progress, RecipeProgress, RunState } from '../../workers/train-protocol.js';
+export type { StageChampion } from '../../evolve/recipe-loop.js';
+
+/** A recipe run's settings: the recipe (shipped or a file), the seed, workers and an optional population override. */
+export interface RecipeSettings {
+  recipe: Recipe;
+  seed: number;
+  workers: number;
+  /** Replaces the recipe's population (quick tries); the run records it. */
+  population?: number;
+}
 
 export interface TrainSettings {
   task: TaskName;
@@ -46,6 +58,10 @@ export interface SessionEvents {
   state(s: RunState, message?: string): void;
   progress(p: Progress): void;
   generation(r: GenerationReport): void;
+  /** A recipe run's stage progress. */
+  recipeProgress?(p: RecipeProgress): void;
+  /** A recipe stage ended (`final`: the last one, whose champion is the recipe's result). */
+  stageEnd?(result: StageChampion, stages: number, final: boolean): void;
 }
 
 export class TrainingSession {
@@ -54,6 +70,8 @@ export class TrainingSession {
   /** Every generation's record in this run (a resumed run's earlier ones included). */
   readonly records: GenerationRecord[] = [];
   generations = 0;
+  /** The kind of run going (or last gone): a plain task run or a recipe run. */
+  mode: 'task' | 'recipe' = 'task';
   private worker: Worker | null = null;
 
   constructor(private readonly events: SessionEvents) {}
@@ -74,6 +92,7 @@ export class TrainingSession {
     await clearRun().catch(() => {});
     this.workers = settings.workers;
     this.generations = config.generations;
+    this.mode = 'task';
     await this.launch({ v: 1, type: 'start', config, workers: settings.workers, wasmModule: await ammoModule() });
   }
 
@@ -81,7 +100,34 @@ export class TrainingSession {
     if (this.busy) throw new Error('a training run is already going; stop it first');
     this.workers = saved.workers;
     this.generations = saved.checkpoint.config.generations;
+    this.mode = 'task';
     await this.launch({ v: 1, type: 'resume', checkpoint: saved.checkpoint, workers: saved.workers, wasmModule: await ammoModule() });
+  }
+
+  /** Starts a recipe run from NEAT's minimal seed (the worker runs it as `arachne train --recipe` does). */
+  async startRecipe(settings: RecipeSettings): Promise<void> {
+    if (this.busy) throw new Error('a training run is already going; stop it first');
+    const recipe = parseRecipe(settings.recipe);
+    if (settings.population !== undefined) parseRecipe({ ...recipe, population: settings.population }); // a clear error here
+    await clearRun().catch(() => {});
+    this.workers = settings.workers;
+    this.generations = 0;
+    this.mode = 'recipe';
+    await this.launch({
+      v: 1, type: 'start-recipe', recipe, seed: settings.seed, ...(settings.population !== undefined ? { population: settings.population } : {}),
+      workers: settings.workers, wasmModule: await ammoModule(),
+    });
+  }
+
+  async resumeSavedRecipe(saved: SavedRecipeRun): Promise<void> {
+    if (this.busy) throw new Error('a training run is already going; stop it first');
+    this.workers = saved.workers;
+    this.generations = 0;
+    this.mode = 'recipe';
+    await this.launch({
+      v: 1, type: 'resume-recipe', checkpoint: saved.checkpoint, stageChampions: saved.stageChampions,
+      ...(saved.populationOverride ? { populationOverride: saved.populationOverride } : {}), workers: saved.workers, wasmModule: await ammoModule(),
+    });
   }
 
   pause(): void {
@@ -138,6 +184,12 @@ export class TrainingSession {
         this.records.push(m.record);
         this.generations = m.generations;
         this.events.generation({ record: m.record, champion: m.champion, generations: m.generations, task: m.task });
+        break;
+      case 'recipe-progress':
+        this.events.recipeProgress?.(m.progress);
+        break;
+      case 'stage-end':
+        this.events.stageEnd?.(m.result, m.stages, m.final);
         break;
     }
   }
