@@ -82,8 +82,9 @@ export class TrainPanel {
     this.taskNote.className = 'muted';
     this.taskNote.textContent = 'Task, population, generations, episode and physics: the Train folder of the control panel (top right).';
     const left = document.createElement('div');
-    left.append(this.modeRow(), this.recipeForm.el, this.taskNote, this.buttonRow(), this.stateEl, this.stageEl, this.genBar.el, this.stageBar.el, this.runBar.el,
-      this.resultsEl, this.driveButton, this.resumeBox);
+    left.style.maxWidth = '760px';
+    left.append(this.modeRow(), this.recipeForm.el, this.taskNote, this.buttonRow(), this.stateEl, this.stageEl, this.driveButton, this.genBar.el, this.stageBar.el,
+      this.runBar.el, this.resultsEl, this.resumeBox);
     const chartsHost = document.createElement('div');
     chartsHost.className = 'cols';
     const cols = document.createElement('div');

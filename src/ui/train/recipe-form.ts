@@ -140,7 +140,8 @@ export class RecipeForm {
     try {
       const r = await this.recipe();
       this.population.placeholder = `recipe's: ${r.population}`;
-      this.about.textContent = `${r.name}: ${r.task}, population ${r.population}, ${r.stages.length} stages (${r.stages.map((s) => `${s.name} ${s.seconds} s`).join(', ')}). ${r.description ?? ''}`;
+      this.about.textContent = `${r.name}: ${r.task}, population ${r.population}, ${r.stages.length} stages (${r.stages.map((s) => `${s.name} ${s.seconds} s`).join(', ')})`;
+      this.about.title = r.description ?? '';
     } catch (err) {
       this.about.textContent = errorText(err);
     }
@@ -155,7 +156,7 @@ function numberInput(id: string, min: number, max: number, value: string): HTMLI
   i.max = String(max);
   i.step = '1';
   i.value = value;
-  i.style.width = '7em';
+  i.style.width = '9em';
   return i;
 }
 
