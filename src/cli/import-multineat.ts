@@ -12,8 +12,8 @@ import { printHelp } from './args.js';
 import { decode, type DecodeStats } from '../evolve/decoder.js';
 import { createGenomeFile, serializeGenomeFile } from '../evolve/genome-file.js';
 import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../evolve/multineat.js';
-import { STANDING_PRESET, WALKING_PRESET, withoutNewParams } from '../evolve/neat/params.js';
-import { substrateForTask } from '../evolve/substrate.js';
+import { withoutNewParams } from '../evolve/neat/params.js';
+import { controllerKind, feedbackSlotsFor, oscillatorForTask } from '../evolve/controller-kinds.js';
 import { ORIGINAL_SIM_PARAMS } from '../sim/params.js';
 import { ARACHNE_VERSION } from '../core/version.js';
 
@@ -39,11 +39,11 @@ example:
     --substrate tests/fixtures/original/WalkingChampion.substrate --task walk --out walker.json
 `;
 
-/** The original's I/O wiring per task (original-implementation.md section 3). */
-const CONTROLLER = {
-  walk: { feedbackSlots: [4, 5, 6], oscillator: 'sincos' as const },
-  stand: { feedbackSlots: [], oscillator: 'constant' as const },
-};
+/** The original's I/O wiring (original-implementation.md section 3): the kind's 'paper' scheme. */
+function originalController(task: 'walk' | 'stand') {
+  const oscillator = oscillatorForTask(task, 'paper');
+  return { feedbackSlots: feedbackSlotsFor(oscillator), oscillator };
+}
 
 export async function run(argv: string[]): Promise<number> {
   if (printHelp(argv, HELP)) return 0;
@@ -84,7 +84,7 @@ export async function run(argv: string[]): Promise<number> {
     const genomePath = positionals[0];
     const { id, genome } = parseMultiNeatGenome(readFileSync(genomePath, 'utf8'));
     const substrate = parseMultiNeatSubstrate(readFileSync(values.substrate, 'utf8'));
-    const expected = substrateForTask(task);
+    const expected = controllerKind(task).substrate();
     if (substrate.maxWeight !== expected.maxWeight || substrate.hiddenActivation !== expected.hiddenActivation) {
       process.stderr.write(`arachne import-multineat: note: this substrate (max weight ${substrate.maxWeight}, ${substrate.hiddenActivation}) `
         + `differs from the original ${task} champion's; the file's values are kept\n`);
@@ -95,9 +95,9 @@ export async function run(argv: string[]): Promise<number> {
       task,
       genome,
       substrate,
-      controller: CONTROLLER[task],
+      controller: originalController(task),
       // The original's physics and insertion order; its walking champion (Walking08) had no fall check.
-      params: { sim: { ...ORIGINAL_SIM_PARAMS, ...(task === 'walk' ? { fallRule: 'never' as const } : {}) }, neat: withoutNewParams(task === 'walk' ? WALKING_PRESET : STANDING_PRESET) },
+      params: { sim: { ...ORIGINAL_SIM_PARAMS, ...(task === 'walk' ? { fallRule: 'never' as const } : {}) }, neat: withoutNewParams(controllerKind(task).neat) },
       fitness: { value: 0, terms: {} },
       provenance: {
         seed: null,

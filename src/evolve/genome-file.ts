@@ -8,7 +8,8 @@
  *   cppn        { network: neataptic Network.toJSON(), genome: the NEAT genome (ids, innovations) }
  *               The genome is the source of truth; the network must agree with it exactly.
  *   substrate   decoder settings (max weight, activations, link flags, passes per tick)
- *   controller  { feedbackSlots: input slots fed the previous output (walk [4,5,6]), oscillator }
+ *   controller  { feedbackSlots: input slots fed the previous output, as the oscillator (the IO scheme) implies:
+ *               checked, controller-kinds.ts; oscillator }
  *   params      { sim, neat }: the parameter trees used (validated strictly by their own modules)
  *   fitness     { value (finite, >= 0, maximised), rules (optional: the task-rules version that
  *               measured it, tasks.ts; absent means 2), terms (named numbers, for display) }
@@ -28,6 +29,7 @@ import {
 import { cppnToNetworkJson, innovationDataOf, networkToCppn } from './neataptic-cppn.js';
 import { genomeProblems } from './neat/genome-ops.js';
 import { TASK_RULES_WHEN_ABSENT, type TaskRules } from './tasks.js';
+import { feedbackSlotsFor } from './controller-kinds.js';
 
 export type GenomeFile = v.InferOutput<typeof GenomeFileSchema>;
 export type GenomeTask = GenomeFile['task'];
@@ -132,8 +134,14 @@ function checkSemantics(file: GenomeFile): void {
     const [lo, hi] = file.lead.secondsRange;
     if (lo > hi) throw new GenomeFileError('lead.secondsRange', `lo ${lo} > hi ${hi}`);
   }
-  const slots = file.controller.feedbackSlots;
-  if (new Set(slots).size !== slots.length) throw new GenomeFileError('controller.feedbackSlots', 'slots repeat');
+  // The IO scheme decides which slots feed back (sensors.ts observe); the field records it, and must agree.
+  const controllers: [string, GenomeFile['controller']][] = [['controller', file.controller], ...(file.lead ? [['lead.controller', file.lead.controller] as [string, GenomeFile['controller']]] : [])];
+  for (const [path, c] of controllers) {
+    const want = feedbackSlotsFor(c.oscillator);
+    if (c.feedbackSlots.length !== want.length || c.feedbackSlots.some((s, i) => s !== want[i])) {
+      throw new GenomeFileError(`${path}.feedbackSlots`, `the '${c.oscillator}' scheme feeds back slots [${want.join(', ')}], the file says [${c.feedbackSlots.join(', ')}]`);
+    }
+  }
 }
 
 function firstDifference(a: CppnGenome, b: CppnGenome): string | null {

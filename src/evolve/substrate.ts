@@ -29,7 +29,6 @@
  * mid + o * halfRange of that joint's effective limits.
  */
 import type { ActivationName } from './genome-types.js';
-import { baseTask, isTaskName } from './tasks.js';
 
 export const GRID_COLUMNS = 8;
 export const GRID_ROWS = 7;
@@ -144,10 +143,6 @@ export function standSubstrate(): SubstrateSettings {
   return { maxWeight: 4, hiddenActivation: 'tanh', outputActivation: 'tanh', links: { ...ALL_LINKS }, passesPerTick: SUBSTRATE_PASSES };
 }
 
-/** The original's substrate for a task; tasks other than standing use the walking one. */
-export function substrateForTask(task: string): SubstrateSettings {
-  return isTaskName(task) && baseTask(task) === 'stand' ? standSubstrate() : walkSubstrate();
-}
 
 /** The number of CPPN queries these flags cause (18,816 for ALL_LINKS). */
 export function candidateLinkCount(flags: ConnectionFlags): number {

@@ -14,12 +14,12 @@
  */
 import { Rng, deriveSeed } from '../core/rng.js';
 import { TRAINING_SIM_PARAMS, type SimParams } from '../sim/params.js';
-import { Population, type PopulationJson, type NeatParams, makeNeatParams, WALKING_PRESET, STANDING_PRESET } from './neat/index.js';
+import { Population, type PopulationJson, type NeatParams, makeNeatParams } from './neat/index.js';
 import type { CppnGenome } from './genome-types.js';
 import type { Evaluator } from './evaluator.js';
 import type { EvalRequest, EvalResult } from './evaluate.js';
-import { substrateForTask, type SubstrateSettings } from './substrate.js';
-import { oscillatorForTask, type IoScheme } from './controller.js';
+import type { SubstrateSettings } from './substrate.js';
+import { controllerKind, oscillatorForTask, type IoScheme } from './controller-kinds.js';
 import { baseTask, type TaskName } from './tasks.js';
 import { drawLeadSeconds, leadRangeProblems, type LeadRequest } from './lead.js';
 import { validateGenomeFile, type GenomeFile } from './genome-file.js';
@@ -104,7 +104,8 @@ export interface TrainerCheckpoint {
 
 /** The task's defaults: the original's NEAT preset and substrate, population 150, 10 s episodes. */
 export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<TrainConfig, 'task'>> & { populationSize?: number } = {}): TrainConfig {
-  const preset = baseTask(task) === 'stand' ? STANDING_PRESET : WALKING_PRESET;
+  const kind = controllerKind(task);
+  const preset = kind.neat;
   const { populationSize, ...rest } = overrides;
   const sizeOverrides: Partial<NeatParams> = {};
   if (populationSize !== undefined) {
@@ -124,7 +125,7 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     seconds: rest.seconds ?? 10,
     neat,
     sim: { ...TRAINING_SIM_PARAMS, ...(rest.sim ?? {}) },
-    substrate: rest.substrate ?? substrateForTask(task),
+    substrate: rest.substrate ?? kind.substrate(),
     ...(rest.stallSeconds ? { stallSeconds: checkedStallSeconds(task, rest.stallSeconds, rest.seconds ?? 10) } : {}),
     ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
     ...(rest.robust ? { robust: checkedRobust(rest.robust) } : {}),

@@ -140,7 +140,9 @@ describe('genome file: malformed corpus', () => {
     const c = raw(); c.cppn.genome.nodes[10].activation = 'signed_step';
     rejects(c, 'cppn.network', /disagrees with cppn.genome at node id 73 \(activation\)/);
     const d = raw(); d.controller.feedbackSlots = [4, 4];
-    rejects(d, 'controller.feedbackSlots', /repeat/);
+    rejects(d, 'controller.feedbackSlots', /'sincos' scheme feeds back slots \[4, 5, 6\], the file says \[4, 4\]/);
+    const d2 = raw(); d2.controller.oscillator = 'constant';
+    rejects(d2, 'controller.feedbackSlots', /'constant' scheme feeds back slots \[\]/);
     const e = raw(); e.cppn.network.nodes[3].bias = 0.5;
     rejects(e, 'cppn.network.nodes.3.bias', /bias must be 0/);
   });

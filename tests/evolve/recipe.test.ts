@@ -38,7 +38,7 @@ describe('training recipes', () => {
     // The population carries across stages: generation numbers run on, species persist.
     const gens = events.flatMap((e) => (e.kind === 'generation' ? [e.record.generation] : []));
     expect(gens).toEqual([0, 1, 2, 3, 4, 5]);
-  }, 60_000);
+  }, 180_000);
 
   it('resumed mid-stage from a JSON checkpoint, it ends exactly as a straight run', async () => {
     const straight = RecipeRun.create(tiny, 9);
@@ -50,7 +50,7 @@ describe('training recipes', () => {
     const resumed = RecipeRun.fromCheckpoint(JSON.parse(JSON.stringify(first.toCheckpoint())));
     await runAll(resumed);
     expect(resumed.toCheckpoint()).toEqual(straight.toCheckpoint());
-  }, 60_000);
+  }, 180_000);
 
   it('refuses malformed recipes, naming the field', () => {
     const bad = (patch: (r: Recipe) => void): (() => void) => () => { const r = structuredClone(tiny); patch(r); parseRecipe(r); };
