@@ -118,17 +118,25 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
   it('a recipe run paused, reloaded and resumed from IndexedDB reaches the same result', async () => {
     const { page, errors } = await openApp(h);
     await setUp(page);
-    await page.click('button[data-action=train-start]');
-    await page.waitForFunction(() => (window as any).__arachne.training().state === 'running', null, { timeout: 60_000, polling: 50 });
-    await page.click('button[data-action=train-pause]');
+    // Start, then Pause as soon as the run is going (in the page, so the pause reaches the worker
+    // during generation 0 however loaded the machine is): the run stops after generation 0.
+    await page.evaluate(() => new Promise<void>((ok) => {
+      const button = (action: string): HTMLButtonElement => document.querySelector(`button[data-action=train-${action}]`)!;
+      button('start').click();
+      const t = setInterval(() => {
+        if ((window as any).__arachne.training().state !== 'running') return;
+        clearInterval(t);
+        button('pause').click();
+        ok();
+      }, 5);
+    }));
     await page.waitForFunction(() => (window as any).__arachne.training().state === 'paused', null, { timeout: 60_000, polling: 100 });
     await page.reload();
     await page.waitForFunction(() => (window as any).__arachne?.ready, null, { timeout: 60_000 });
     await page.click('button[data-tab=train]');
     const resume = page.locator('button[data-action=resume-saved]');
     await resume.waitFor({ timeout: 30_000 });
-    // Paused at the end of the generation running when the button was pressed (the first two are short).
-    expect(await page.locator('#panel-train').textContent()).toMatch(new RegExp(`A tiny recipe run \\(seed ${SEED}, population ${POPULATION} instead of 6\\) was saved at stage [12] of 3 \\((first|robust)\\), generation [1-3] `));
+    expect(await page.locator('#panel-train').textContent()).toMatch(new RegExp(`A tiny recipe run \\(seed ${SEED}, population ${POPULATION} instead of 6\\) was saved at stage 1 of 3 \\(first\\), generation 1 `));
     await resume.click();
     await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
     const t = await training(page);
