@@ -10,9 +10,9 @@
  * shallower than 8 layers).
  *
  * Evaluations are counted as the paper counts them (NEAT's C++ xor_test: pop_size * generations
- * before the solution + the solver's place in its generation), except that a genome that is an exact
- * copy of one already evaluated is not evaluated again (Population.repeats()): it costs nothing.
- * `genomes` counts every genome up to the solver, copies included, for comparison.
+ * before the solution + the solver's place in its generation), except that a genome that is the same
+ * network as one already evaluated is not evaluated again (Population.repeats()): it costs nothing.
+ * `genomes` counts every genome up to the solver, repeats included, as the paper's count does.
  */
 import { Rng } from '../../core/rng.js';
 import { ACTIVATION_NAMES } from '../activations.js';
@@ -42,8 +42,8 @@ export const NEAT_PAPER_OVERRIDES: Partial<NeatParams> = {
   activationADiffCoeff: 0, activationBDiffCoeff: 0, activationFunctionDiffCoeff: 0,
   // A species that has not improved in 15 generations does not reproduce; no age boost or penalty.
   speciesMaxStagnation: 15, youngAgeFitnessBoost: 1, oldAgePenalty: 1,
-  // The best 20% of a species breed, picked uniformly; only the champion is copied.
-  survivalRate: 0.2, tournamentSize: 0, rouletteWheelSelection: false, eliteFraction: 0,
+  // The best 20% of a species breed, picked uniformly; the champion of a species of more than five is copied.
+  survivalRate: 0.2, tournamentSize: 0, rouletteWheelSelection: false, eliteFraction: 0, championMinSpeciesSize: 5,
   // 25% of offspring by mutation alone; crossover babies mutated with p 0.8 (NEAT's mate_only_prob 0.2).
   crossoverRate: 0.75, overallMutationRate: 0.8, interspeciesCrossoverRate: 0.001, multipointCrossoverRate: 0.6,
   // Structural mutation: add node 0.03, add link 0.05; weights 0.9 (power 2.5, capped at +-8).
@@ -212,7 +212,7 @@ export interface RunResult {
   generations: number;
   /** Genomes actually evaluated up to and including the first solution (all of them on a failure). */
   evaluations: number;
-  /** Genomes bred up to and including the first solution, exact copies included. */
+  /** Genomes bred up to and including the first solution, repeats included. */
   genomes: number;
   /** Hidden nodes and enabled links of the first solution (null on a failure). */
   hidden: number | null;
@@ -235,7 +235,7 @@ export function runBenchmark(
     const scores: (number | undefined)[] = [];
     for (let i = 0; i < gs.length; i++) {
       genomes++;
-      // A repeat was scored before (or is a copy of an earlier genome of this generation): no evaluation, and not a new solution.
+      // A repeat was scored before (or is the same network as an earlier genome of this generation): no evaluation, no new solution.
       if (repeats[i] !== null) { scores.push(undefined); continue; }
       evaluations++;
       const r = evaluate(gs[i]);

@@ -47,16 +47,18 @@ export function cloneGenome(g: CppnGenome): CppnGenome {
 }
 
 /**
- * A string that two genomes share iff they are exact copies: every node (id, kind, activation,
- * slope, shift, splitY) and every link (innovation, ends, weight to the bit, enabled, recurrent), in
- * list order. Numbers are written shortest-round-trip, which is exact for doubles; -0 is kept apart.
+ * A string that two genomes share iff they are the same network: CompiledCppn computes the same
+ * function from both, to the bit. It holds the nodes in order (id, kind, activation, slope, shift)
+ * and the enabled links in order (from, to, weight), numbers written shortest-round-trip (exact
+ * for doubles, -0 kept apart). Left out, because evaluation never reads them: innovation numbers,
+ * splitY, the recurrent flag and disabled links (they shape later mutations and crossovers only).
  */
-export function genomeKey(g: CppnGenome): string {
+export function networkKey(g: CppnGenome): string {
   const num = (x: number): string => (Object.is(x, -0) ? '-0' : String(x));
   let k = '';
-  for (const n of g.nodes) k += `${n.id} ${n.kind} ${n.activation} ${num(n.slope)} ${num(n.shift)} ${num(n.splitY)};`;
+  for (const n of g.nodes) k += `${n.id} ${n.kind} ${n.activation} ${num(n.slope)} ${num(n.shift)};`;
   k += '|';
-  for (const c of g.connections) k += `${c.innovation} ${c.from} ${c.to} ${num(c.weight)} ${c.enabled ? 1 : 0}${c.recurrent ? 1 : 0};`;
+  for (const c of g.connections) if (c.enabled) k += `${c.from} ${c.to} ${num(c.weight)};`;
   return k;
 }
 

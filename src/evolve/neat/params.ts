@@ -16,8 +16,8 @@
  * NEAT's population-stagnation rule here (populationStagnationGenerations).
  *
  * Added since checkpoint version 1 (NEAT's mechanisms, not MultiNEAT's): disableInheritanceProb,
- * populationStagnationGenerations, populationStagnationSpecies. A version-1 checkpoint lacks them and
- * loads with these defaults (NEW_PARAM_KEYS).
+ * populationStagnationGenerations, populationStagnationSpecies, championMinSpeciesSize. A version-1
+ * checkpoint lacks them and loads with their defaults (NEW_PARAM_KEYS).
  */
 import { ACTIVATION_NAMES, isActivationName } from '../activations.js';
 import type { ActivationName } from '../genome-types.js';
@@ -114,8 +114,14 @@ export const PARAM_SPECS = {
   rouletteWheelSelection: bool(false),
   /** Extra contestants in a parent tournament among the survivors; 0 = uniform pick (truncation selection). Default 4. */
   tournamentSize: int(4, 0, 1000),
-  /** Fraction of each species copied unchanged (the champion always is). MultiNEAT's "Elitism". Default 0.1. */
+  /** Fraction of each species copied unchanged (besides its champion). MultiNEAT's "Elitism". Default 0.1. */
   eliteFraction: prob(0.1),
+  /**
+   * A species copies its champion (and elites) unchanged only when it has more than this many
+   * members; the best species always does, so the best genome is never lost. Default 0: every
+   * species (MultiNEAT). The NEAT paper: 5 ("each species with more than five networks").
+   */
+  championMinSpeciesSize: int(0, 0),
   // --- structural mutation (one mutation type is drawn by roulette over these weights) ---
   /** Roulette weight of add-neuron (split a link). Default 0.04. */
   mutateAddNeuronProb: prob(0.04),
@@ -211,7 +217,7 @@ export const DEFAULT_NEAT_PARAMS: Readonly<NeatParams> = freeze(
 
 /** Parameters added after checkpoint version 1, in the order they were added. */
 export const NEW_PARAM_KEYS = [
-  'disableInheritanceProb', 'populationStagnationGenerations', 'populationStagnationSpecies',
+  'disableInheritanceProb', 'populationStagnationGenerations', 'populationStagnationSpecies', 'championMinSpeciesSize',
 ] as const satisfies readonly (keyof NeatParams)[];
 export type NewParamKey = (typeof NEW_PARAM_KEYS)[number];
 

@@ -6,7 +6,7 @@
  * Versioned: a newer version is rejected with a clear message rather than misread. The shape is
  * checked here, once, so Population itself can trust its state.
  *
- * Version 2 added `repeats` (which current genomes are exact copies of scored ones) and the
+ * Version 2 added `repeats` (which current genomes are the same network as scored ones) and the
  * parameters in NEW_PARAM_KEYS. A version-1 checkpoint still loads: its parameters get those
  * defaults, and its current generation has no repeats (every genome is evaluated once more). It
  * continues under today's NEAT, so not as the build that wrote it would have.
@@ -20,10 +20,13 @@ import type { Species } from './species.js';
 export const POPULATION_FORMAT = 'arachne-neat-population';
 export const POPULATION_VERSION = 2;
 
-/** What a genome of the current generation is an exact copy of (Population.repeats()). */
+/** What network a genome of the current generation repeats (Population.repeats()). */
 export type Repeat =
-  /** A genome told in an earlier generation: first told as `genomeId`, last in `generation` with `fitness`, told in `times` generations. */
-  | { kind: 'told'; genomeId: number; generation: number; fitness: number; times: number }
+  /**
+   * Genome `index` (id `genomeId`) of the generation just told, `generation`, told `fitness` there;
+   * `times`: in how many consecutive generations this network has been told.
+   */
+  | { kind: 'told'; generation: number; index: number; genomeId: number; fitness: number; times: number }
   /** Genome `index` (earlier) of this same generation, which is not itself a repeat. */
   | { kind: 'sibling'; index: number };
 
@@ -98,9 +101,9 @@ export function parsePopulationJson(json: PopulationJson): {
   else json.repeats.forEach((r, i) => {
     if (r === null) return;
     const ok = r?.kind === 'sibling' ? isInt(r.index) && r.index < i && json.repeats[r.index] === null
-      : r?.kind === 'told' && isInt(r.genomeId) && isInt(r.generation) && isInt(r.times) && r.times > 0
+      : r?.kind === 'told' && isInt(r.genomeId) && isInt(r.generation) && isInt(r.index) && isInt(r.times) && r.times > 0
         && typeof r.fitness === 'number' && Number.isFinite(r.fitness) && r.fitness >= 0;
-    if (!ok) errors.push(`repeats[${i}]: expected null, {kind: 'told', genomeId, generation, fitness, times} or {kind: 'sibling', index < ${i}}`);
+    if (!ok) errors.push(`repeats[${i}]: expected null, {kind: 'told', generation, index, genomeId, fitness, times} or {kind: 'sibling', index < ${i}}`);
   });
   if (errors.length > 0) throw new Error(`population checkpoint is invalid:\n  ${errors.join('\n  ')}`);
   const { format: _f, version: _v, rng, innovations, ...rest } = structuredClone(json);

@@ -7,17 +7,19 @@
  * breed every species, speciate the babies against last generation's representatives, drop empty
  * species, pick new representatives, flush the innovation database.
  *
- * Exact copies (repeats). A generation holds genomes that are exact copies of genomes already
- * scored: each species' champion (and elites) copied unchanged, a broken baby replaced by its parent.
+ * Repeats. A generation holds genomes that are the same network (genome-ops networkKey: what
+ * CompiledCppn computes, to the bit) as genomes already scored: each species' champion (and elites)
+ * copied unchanged, a broken baby replaced by its parent, a crossover that only moved disabled genes.
  * On a deterministic task their scores can be reused instead of evaluated again:
  *
  *   const scores = pop.ask().map((g, i) => (pop.repeats()[i] === null ? evaluate(g) : undefined));
  *   pop.tell(pop.fillRepeats(scores));
  *
- * repeats()[i] is null (evaluate it), { kind: 'told', genomeId, generation, fitness, times } (an
- * exact copy of a genome told before: the fitness it was told last, in `generation`, the id it was
- * first told under, and in how many generations it has been told), or { kind: 'sibling', index } (an
- * exact copy of the earlier genome `index` of this generation, which is not a repeat). With noisy
+ * repeats()[i] is null (evaluate it), { kind: 'told', generation, index, genomeId, fitness, times }
+ * (the same network as genome `index`, id `genomeId`, of the generation just told, `generation`, which
+ * was told `fitness`; `times`: in how many consecutive generations this network has been told), or
+ * { kind: 'sibling', index } (the same network as the earlier genome `index` of this generation,
+ * which is not a repeat). With noisy
  * (robust) scoring, evaluate every genome instead, each with its own draw, and tell those scores;
  * repeats() then says which are copies, e.g. to average a told copy's new draw with `fitness`.
  * Repeats are part of the checkpoint, so a resumed run reports the same ones.
@@ -28,7 +30,7 @@
  */
 import type { CppnGenome } from '../genome-types.js';
 import { Rng } from '../../core/rng.js';
-import { cloneGenome, freezeGenome, genomeKey, genomeProblems, randomizeWeights, seedGenome } from './genome-ops.js';
+import { cloneGenome, freezeGenome, networkKey, genomeProblems, randomizeWeights, seedGenome } from './genome-ops.js';
 import { InnovationDb } from './innovation.js';
 import { mutateGenome } from './mutate.js';
 import { type NeatParams, validateNeatParams } from './params.js';
@@ -58,7 +60,7 @@ export interface GenerationStats {
   meanConnections: number;
   /** The population-stagnation rule fired: only the best populationStagnationSpecies species bred. */
   populationStagnation: boolean;
-  /** Genomes of the newly bred generation that are exact copies (repeats() not null). */
+  /** Genomes of the newly bred generation that are repeats (repeats() not null). */
   nextRepeats: number;
 }
 
@@ -117,7 +119,7 @@ export class Population {
   ask(): readonly CppnGenome[] { return this.s.genomes; }
 
   /**
-   * Parallel to ask(): null for a genome that must be evaluated, else what it is an exact copy of
+   * Parallel to ask(): null for a genome that must be evaluated, else the network it repeats
    * (see the header). Frozen.
    */
   repeats(): readonly (Repeat | null)[] { return this.s.repeats; }
@@ -192,14 +194,14 @@ export class Population {
     }));
     const speciesCount = s.species.length;
     s.compatThreshold = nextThreshold(s.compatThreshold, speciesCount, gen, p);
-    // What an exact copy of each genome will repeat, keyed by content (the first genome of a content wins).
-    const keys = s.genomes.map(genomeKey);
+    // What a later copy of each network will repeat, keyed by network (the first genome with it wins).
+    const keys = s.genomes.map(networkKey);
     const told = new Map<string, Repeat>();
     keys.forEach((k, i) => {
       if (told.has(k)) return;
       const r = s.repeats[i];
       const prev = r?.kind === 'told' ? r : null;
-      told.set(k, { kind: 'told', genomeId: prev ? prev.genomeId : s.ids[i], generation: gen, fitness: f[i], times: (prev?.times ?? 0) + 1 });
+      told.set(k, { kind: 'told', generation: gen, index: i, genomeId: s.ids[i], fitness: f[i], times: (prev?.times ?? 0) + 1 });
     });
     // Breed every species, then speciate the babies against the old representatives.
     const evaluated = { genomes: s.genomes, ids: s.ids, fitness: f, species: s.species, keys };
@@ -241,7 +243,7 @@ export class Population {
 
   /**
    * Make `genomes` the current generation, speciated into `species` (old representatives kept);
-   * `told` maps the content of the genomes just told to what an exact copy of one repeats.
+   * `told` maps the networks just told to what a genome with one of them repeats.
    */
   private install(genomes: CppnGenome[], species: Species[], told: ReadonlyMap<string, Repeat>): void {
     const s = this.s;
@@ -249,7 +251,7 @@ export class Population {
     s.ids = genomes.map(() => s.nextGenomeId++);
     const first = new Map<string, number>();
     s.repeats = s.genomes.map((g, i) => {
-      const k = genomeKey(g);
+      const k = networkKey(g);
       const t = told.get(k);
       if (t) return Object.freeze({ ...t });
       const j = first.get(k);

@@ -2,17 +2,18 @@
  * Breeding within one species (MultiNEAT Species::Reproduce and Species::GetIndividual).
  *
  * Order of a species' offspring: its champion copied unchanged, then round(eliteFraction * size)
- * more elites copied unchanged, then babies. A baby is a crossover of two parents (probability
+ * more elites copied unchanged (neither in a species of championMinSpeciesSize members or fewer,
+ * unless it is the best species), then babies. A baby is a crossover of two parents (probability
  * crossoverRate; the father from a random species with probability interspeciesCrossoverRate) or a
  * copy of one; copies are always mutated, crossover babies with probability overallMutationRate,
- * and always when the mating could not change anything: a genome mated with itself, or a baby that
- * is an exact copy of a parent (NEAT: mom == dad or compatibility 0 forces a mutation).
+ * and always when the mating changed nothing: a genome mated with itself, or a baby that is the same
+ * network as a parent (NEAT forces a mutation when mom == dad or their compatibility is 0).
  * Parents come from the best survivalRate of the species, by tournament (or roulette).
  */
 import type { CppnGenome } from '../genome-types.js';
 import type { Rng } from '../../core/rng.js';
 import { crossover } from './crossover.js';
-import { cloneGenome, genomeKey, hasDeadEnds, roulette } from './genome-ops.js';
+import { cloneGenome, hasDeadEnds, networkKey, roulette } from './genome-ops.js';
 import type { InnovationDb } from './innovation.js';
 import { mutateGenome } from './mutate.js';
 import type { NeatParams } from './params.js';
@@ -25,7 +26,7 @@ export interface Evaluated {
   fitness: readonly number[];
   /** Species of the evaluated generation, members sorted best first. */
   species: readonly Species[];
-  /** genomeKey of each genome (exact-copy identity). */
+  /** networkKey of each genome (two genomes with the same key are the same network). */
   keys: readonly string[];
 }
 
@@ -55,10 +56,12 @@ export function breedSpecies(
   s: Species, count: number, gen: Evaluated, p: Readonly<NeatParams>, db: InnovationDb, rng: Rng,
 ): CppnGenome[] {
   const out: CppnGenome[] = [];
-  const elites = Math.min(Math.round(p.eliteFraction * s.members.length), s.members.length - 1);
+  // Copied unchanged: the champion and round(eliteFraction * size) more (none in a small species).
+  const copies = s.isBest || s.members.length > p.championMinSpeciesSize
+    ? 1 + Math.min(Math.round(p.eliteFraction * s.members.length), s.members.length - 1) : 0;
   for (let k = 0; k < count; k++) {
     let baby: CppnGenome;
-    if (k <= elites) baby = cloneGenome(gen.genomes[s.members[k]]); // k = 0 is the champion
+    if (k < copies) baby = cloneGenome(gen.genomes[s.members[k]]); // k = 0 is the champion
     else baby = makeBaby(s, gen, p, db, rng);
     // Last resort, as in MultiNEAT: a broken baby is replaced by an unchanged parent.
     if (baby.connections.length === 0 || hasDeadEnds(baby)) baby = cloneGenome(gen.genomes[selectParent(s, gen.fitness, p, rng)]);
@@ -71,7 +74,7 @@ function makeBaby(s: Species, gen: Evaluated, p: Readonly<NeatParams>, db: Innov
   const { genomes, ids, fitness, keys } = gen;
   let baby: CppnGenome = cloneGenome(genomes[s.members[0]]);
   let mated = false;
-  let unchanged = false; // the mating reproduced a parent exactly
+  let unchanged = false; // the mating reproduced a parent's network
   if (s.members.length === 1) {
     baby = cloneGenome(genomes[selectParent(s, fitness, p, rng)]);
   } else {
@@ -90,13 +93,13 @@ function makeBaby(s: Species, gen: Evaluated, p: Readonly<NeatParams>, db: Innov
           for (let tries = 0; tries < 32 && ids[dad] === ids[mum]; tries++) dad = selectParent(s, fitness, p, rng);
         }
         const average = !rng.chance(p.multipointCrossoverRate);
-        if (ids[dad] === ids[mum] || keys[dad] === keys[mum]) {
+        if (ids[dad] === ids[mum]) {
           baby = cloneGenome(genomes[mum]);
           unchanged = true;
         } else {
           baby = crossover({ genome: genomes[mum], fitness: fitness[mum] }, { genome: genomes[dad], fitness: fitness[dad] },
             { average, interspecies, disableInheritanceProb: p.disableInheritanceProb }, rng);
-          const k = genomeKey(baby);
+          const k = networkKey(baby);
           unchanged = k === keys[mum] || k === keys[dad];
         }
       }

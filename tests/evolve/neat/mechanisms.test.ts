@@ -8,7 +8,7 @@ import { Rng } from '../../../src/core/rng.js';
 import { CompiledCppn } from '../../../src/evolve/cppn.js';
 import type { CppnGenome } from '../../../src/evolve/genome-types.js';
 import {
-  DEFAULT_NEAT_PARAMS, InnovationDb, NEW_PARAM_KEYS, Population, type PopulationJson, compatibilityDistance, crossover, genomeKey,
+  DEFAULT_NEAT_PARAMS, InnovationDb, NEW_PARAM_KEYS, Population, type PopulationJson, compatibilityDistance, crossover, networkKey,
   genomeProblems, makeNeatParams, mutateAddNeuron, mutateRemoveSimpleNeuron, seedGenome,
 } from '../../../src/evolve/neat/index.js';
 import { breedSpecies } from '../../../src/evolve/neat/reproduce.js';
@@ -138,26 +138,63 @@ describe('population-level stagnation', () => {
 });
 
 describe('self-mating is forced to mutate', () => {
-  it('a species of exact copies (different ids) breeds no exact copy except its champion', () => {
+  it('a species of copies (different ids) breeds no copy of their network except its champion', () => {
     const p = makeNeatParams({ crossoverRate: 1, overallMutationRate: 0, eliteFraction: 0, interspeciesCrossoverRate: 0 }, XOR_BENCH_PARAMS);
     const g = seedGenome(p);
     g.connections.forEach((c, k) => { c.weight = k / 3; });
     const genomes = Array.from({ length: 10 }, () => structuredClone(g));
     const species = { id: 1, representative: g, members: [...genomes.keys()], age: 1, gensNoImprovement: 0, bestFitness: 1, isBest: true };
-    const gen = { genomes, ids: genomes.map((_, i) => 100 + i), fitness: genomes.map(() => 1), species: [species], keys: genomes.map(genomeKey) };
+    const gen = { genomes, ids: genomes.map((_, i) => 100 + i), fitness: genomes.map(() => 1), species: [species], keys: genomes.map(networkKey) };
     const babies = breedSpecies(species, 20, gen, p, InnovationDb.forSeed(g), new Rng(5));
-    expect(genomeKey(babies[0])).toBe(genomeKey(g)); // the champion, copied unchanged
-    for (const b of babies.slice(1)) expect(genomeKey(b)).not.toBe(genomeKey(g));
+    expect(networkKey(babies[0])).toBe(networkKey(g)); // the champion, copied unchanged
+    for (const b of babies.slice(1)) expect(networkKey(b)).not.toBe(networkKey(g));
   });
 });
 
-describe('exact copies reuse their scores (repeats)', () => {
+describe('championMinSpeciesSize (the paper: only species of more than five copy their champion)', () => {
+  const p = makeNeatParams({ championMinSpeciesSize: 5, eliteFraction: 0 }, XOR_BENCH_PARAMS);
+  const g = seedGenome(p);
+  g.connections.forEach((c, k) => { c.weight = k / 3; });
+  const breed = (size: number, isBest: boolean): CppnGenome[] => {
+    const genomes = Array.from({ length: size }, (_, i) => ({ ...structuredClone(g), connections: g.connections.map((c) => ({ ...c, weight: c.weight + i })) }));
+    const species = { id: 1, representative: g, members: [...genomes.keys()], age: 1, gensNoImprovement: 0, bestFitness: 1, isBest };
+    const gen = { genomes, ids: genomes.map((_, i) => i), fitness: genomes.map((_, i) => size - i), species: [species], keys: genomes.map(networkKey) };
+    return breedSpecies(species, 8, gen, p, InnovationDb.forSeed(g), new Rng(9)).filter((b) => networkKey(b) === gen.keys[0]);
+  };
+  it('a species of 5 does not copy its champion, one of 6 does, and so does the best species whatever its size', () => {
+    expect(breed(5, false)).toHaveLength(0);
+    expect(breed(6, false)).toHaveLength(1);
+    expect(breed(2, true)).toHaveLength(1);
+    expect(DEFAULT_NEAT_PARAMS.championMinSpeciesSize).toBe(0); // MultiNEAT: always
+  });
+});
+
+describe('networkKey: the same network, to the bit', () => {
+  it('ignores what evaluation never reads; tells apart everything it does', () => {
+    const base = genome([node(1, 'input'), node(2, 'bias'), node(3, 'output'), node(4, 'hidden')],
+      [link(1, 1, 3, 0.5), { ...link(2, 2, 3, 1), enabled: false }, link(3, 1, 4, 1), link(4, 4, 3, -2)]);
+    const k = networkKey(base);
+    const variant = (f: (g: CppnGenome) => void): string => { const g = structuredClone(base); f(g); return networkKey(g); };
+    expect(variant((g) => { g.nodes[3].splitY = 0.7; })).toBe(k);
+    expect(variant((g) => { g.connections[0].recurrent = true; })).toBe(k);
+    expect(variant((g) => { g.connections[1].weight = 7; })).toBe(k); // a disabled link
+    expect(variant((g) => { g.connections.forEach((c) => { c.innovation += 10; }); })).toBe(k);
+    expect(variant((g) => { g.connections[1].enabled = true; })).not.toBe(k);
+    expect(variant((g) => { g.connections[0].weight = 0.5 + 2 ** -52; })).not.toBe(k);
+    expect(variant((g) => { g.connections[3].weight = 0; })).not.toBe(variant((g) => { g.connections[3].weight = -0; }));
+    expect(variant((g) => { g.nodes[3].activation = 'tanh'; })).not.toBe(k);
+    expect(variant((g) => { g.nodes[2].slope = 2; })).not.toBe(k);
+  });
+});
+
+describe('repeats (the same network as a scored genome) reuse their scores', () => {
   const params = makeNeatParams({ populationSize: 60 }, XOR_BENCH_PARAMS);
 
-  it('repeats name exact copies of told genomes with their fitness, and siblings within a generation', () => {
+  it('repeats name the networks told before with their fitness, and siblings within a generation', () => {
     const pop = Population.create(params, new Rng(11));
     expect(pop.repeats().every((r) => r === null)).toBe(true); // random initial weights: all distinct
-    let told = new Map<string, { fitness: number; times: number }>(); // the previous generation's contents
+    let told = new Map<string, { fitness: number; times: number; index: number }>(); // the previous generation's networks
+    let prevIds: number[] = [];
     let sawTold = 0;
     for (let gen = 0; gen < 12; gen++) {
       const gs = pop.ask();
@@ -165,28 +202,31 @@ describe('exact copies reuse their scores (repeats)', () => {
       expect(reps).toHaveLength(gs.length);
       expect(Object.isFrozen(reps)).toBe(true);
       reps.forEach((r, i) => {
-        const k = genomeKey(gs[i]);
+        const k = networkKey(gs[i]);
         if (r === null) {
           expect(told.has(k)).toBe(false);
-          expect(gs.slice(0, i).some((g) => genomeKey(g) === k)).toBe(false);
+          expect(gs.slice(0, i).some((g) => networkKey(g) === k)).toBe(false);
         } else if (r.kind === 'told') {
           sawTold++;
           expect(r.fitness).toBe(told.get(k)!.fitness);
           expect(r.times).toBe(told.get(k)!.times);
+          expect(r.index).toBe(told.get(k)!.index);
+          expect(r.genomeId).toBe(prevIds[r.index]);
           expect(evaluateXor(gs[i]).fitness).toBe(r.fitness); // deterministic: the reuse is exact
           expect(r.generation).toBe(gen - 1);
         } else {
           expect(r.index).toBeLessThan(i);
           expect(reps[r.index]).toBeNull();
-          expect(genomeKey(gs[r.index])).toBe(k);
+          expect(networkKey(gs[r.index])).toBe(k);
         }
       });
+      prevIds = pop.toJSON().ids;
       const stats = pop.tell(xor(gs));
-      const next = new Map<string, { fitness: number; times: number }>();
+      const next = new Map<string, { fitness: number; times: number; index: number }>();
       gs.forEach((g, i) => {
-        const k = genomeKey(g);
+        const k = networkKey(g);
         const r = reps[i];
-        if (!next.has(k)) next.set(k, { fitness: evaluateXor(g).fitness, times: (r?.kind === 'told' ? r.times : 0) + 1 });
+        if (!next.has(k)) next.set(k, { fitness: evaluateXor(g).fitness, times: (r?.kind === 'told' ? r.times : 0) + 1, index: i });
       });
       told = next;
       expect(stats.nextRepeats).toBe(pop.repeats().filter((r) => r !== null).length);
