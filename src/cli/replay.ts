@@ -22,7 +22,8 @@
  * The disturbances a file records (`provenance.kicks`) are replayed too; `--no-kicks` leaves them out.
  *
  * `--rules N|current` scores with another task-rules version (tasks.ts) than the one the file
- * records (`fitness.rules`): e.g. a session-1 file under today's leap rule.
+ * records (`fitness.rules`): e.g. a session-1 file under today's leap rule. `--math native|portable|current`
+ * likewise picks the math rule (src/core/det-math.ts) other than the file's `fitness.math`.
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
@@ -36,18 +37,21 @@ import { readGenomeFile, writeFileAtomic } from './genome-io.js';
 import { printHelp, simOverridesArg } from './args.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS, drawLeadSeconds } from '../evolve/lead.js';
 import type { LeadIn } from '../evolve/episode.js';
+import { MATH_RULE, MATH_RULES, isMathRule, withMath } from '../core/det-math.js';
 
-const HELP = `usage: arachne replay FILE [--seconds T] [--seed S] [--task TASK] [--rules N|current] [options] [--json]
+const HELP = `usage: arachne replay FILE [--seconds T] [--seed S] [--task TASK] [--rules N|current] [--math RULE] [options] [--json]
 
 Runs a genome file headless and prints its task, fitness (and the recorded one), distance, fall and
 the final state hash. By default it uses what the file records (physics, evaluation seed, episode
-length, task rules, stall stop, lead-in, kicks), so a champion replays to exactly its recorded fitness.
+length, task rules, math rule, stall stop, lead-in, kicks), so a champion replays to exactly its recorded fitness.
 
 options:
   --seconds T           control seconds, (0, 3600] (default: the recorded episode length)
   --seed S              evaluation seed (default: the recorded one)
   --task TASK           score on another task: ${TASKS.join(', ')}
   --rules N|current     task-rules version ${TASK_RULES_VERSIONS.join(', ')} or current (default: the file's fitness.rules)
+  --math RULE           ${MATH_RULES.join(' | ')} | current: transcendental math (default: the file's fitness.math;
+                        native, Node's Math, for files from before the field)
   --gain G              motor gain override (1/s)
   --masses M            mass preset override: paper or original
   --sim K=V[,K=V...]    physics overrides on top of the file's, e.g. restNoise=0.05 (a perturbed start)
@@ -83,6 +87,7 @@ export async function run(argv: string[]): Promise<number> {
       json: { type: 'boolean', default: false },
       trace: { type: 'string' },
       rules: { type: 'string' },
+      math: { type: 'string' },
       'stall-stop': { type: 'string' },
       sim: { type: 'string' },
       'no-kicks': { type: 'boolean', default: false },
@@ -105,6 +110,8 @@ export async function run(argv: string[]): Promise<number> {
   const seed = values.seed !== undefined ? Number(values.seed) : recorded.seed;
   const rules = values.rules === undefined ? recorded.rules : values.rules === 'current' ? TASK_RULES : Number(values.rules);
   if (!isTaskRules(rules)) throw new Error(`--rules must be current or one of ${TASK_RULES_VERSIONS.join(', ')}`);
+  const math = values.math === undefined ? recorded.math : values.math === 'current' ? MATH_RULE : values.math;
+  if (!isMathRule(math)) throw new Error(`--math must be current or one of ${MATH_RULES.join(', ')}`);
   const stallSeconds = values['stall-stop'] !== undefined ? Number(values['stall-stop']) : recorded.stallSeconds;
   if (!(Number.isInteger(stallSeconds) && stallSeconds >= 0 && stallSeconds <= 3600)) throw new Error('--stall-stop must be whole seconds in [0, 3600] (0: off)');
   if (values['no-lead'] && (values.lead !== undefined || values['lead-seconds'] !== undefined)) throw new Error('--no-lead contradicts --lead / --lead-seconds');
@@ -123,8 +130,11 @@ export async function run(argv: string[]): Promise<number> {
   const ammo = await loadAmmoNode();
   const world = new SpiderWorld(ammo, sim.params);
   try {
-    const phenome = buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator });
-    const lead: LeadIn | undefined = leadSpec ? { phenome: buildPhenome(leadSpec), oscillator: leadSpec.oscillator, seconds: leadSeconds } : undefined;
+    // Decoding and the episode both compute with the math rule (decoded weights depend on it).
+    const { phenome, lead } = withMath(math, () => ({
+      phenome: buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator }),
+      lead: (leadSpec ? { phenome: buildPhenome(leadSpec), oscillator: leadSpec.oscillator, seconds: leadSeconds } : undefined) as LeadIn | undefined,
+    }));
     const t0 = performance.now();
     const rows: string[] = ['t,x,y,z,upright,fell'];
     const s = world.model.sternum * POSE_FLOATS;
@@ -143,7 +153,7 @@ export async function run(argv: string[]): Promise<number> {
       rows.push(`${(rows.length / hz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
     };
     const kicks = values['no-kicks'] ? undefined : recorded.kicks;
-    const r = new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, stallSeconds, ...(kicks ? { kicks } : {}), io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick });
+    const r = withMath(math, () => new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, stallSeconds, ...(kicks ? { kicks } : {}), io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick }));
     if (values.trace !== undefined) writeFileAtomic(values.trace, rows.join('\n') + '\n');
     const elapsed = (performance.now() - t0) / 1000;
     const out = {
@@ -151,6 +161,7 @@ export async function run(argv: string[]): Promise<number> {
       fitness: r.fitness.value,
       recorded_fitness: file.fitness.value,
       rules,
+      math,
       terms: r.fitness.terms,
       distance: r.distance,
       distance_per_10s: per10s,

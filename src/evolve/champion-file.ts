@@ -10,6 +10,7 @@ import { feedbackSlotsFor, oscillatorForTask } from './controller.js';
 import { drawLeadSeconds } from './lead.js';
 import { WASM_BUILD_ID } from '../sim/wasm-build-id.js';
 import { ARACHNE_VERSION } from '../core/version.js';
+import { MATH_RULE } from '../core/det-math.js';
 
 export function championFile(config: TrainConfig, champion: Champion, createdAt: string): GenomeFile {
   const oscillator = oscillatorForTask(config.task, config.io);
@@ -20,7 +21,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
     substrate: config.substrate,
     controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator },
     params: { sim: { ...config.sim } as Record<string, number | string>, neat: config.neat as unknown as Record<string, number> },
-    fitness: { value: champion.drawFitness ?? champion.fitness, rules: TASK_RULES, terms: champion.terms },
+    fitness: { value: champion.drawFitness ?? champion.fitness, rules: TASK_RULES, math: MATH_RULE, terms: champion.terms },
     provenance: {
       seed: config.seed,
       generation: champion.generation,

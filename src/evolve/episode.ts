@@ -37,6 +37,7 @@ import { TASK_RULES, createTracker, type TaskName, type TaskRules, type TickView
 import { makeFitness, type Fitness } from './fitness.js';
 import { ControlLoop, type Phenome } from './control-loop.js';
 import { Rng, deriveSeed } from '../core/rng.js';
+import { hypot2 } from '../core/det-math.js';
 import { JOINT_SLOT } from '../sim/sensors.js';
 
 export type { Phenome } from './control-loop.js';
@@ -187,7 +188,7 @@ export class EpisodeRunner {
         const now = 2 * (k % (stall + 1));
         ring[now] = view.x; ring[now + 1] = view.z;
         const then = 2 * ((k + 1) % (stall + 1)); // second k - stall
-        if (k >= stall && Math.hypot(view.x - ring[then], view.z - ring[then + 1]) < STALL_DISTANCE) { stalledAt = k; break; }
+        if (k >= stall && hypot2(view.x - ring[then], view.z - ring[then + 1]) < STALL_DISTANCE) { stalledAt = k; break; }
         let flat = flatStall;
         for (let j = 0; j < 40 && flat; j++) flat = this.outMax[j] - this.outMin[j] < FLAT_OUTPUT_RANGE;
         flatSeconds = flat ? flatSeconds + 1 : 0;

@@ -18,6 +18,7 @@ import type { Phenome } from './control-loop.js';
 import { buildPhenome } from './controller.js';
 import type { TaskName, TaskRules } from './tasks.js';
 import type { LeadRequest } from './lead.js';
+import { MATH_RULE, mathRule, withMath, type MathRule } from '../core/det-math.js';
 
 export interface EvalRequest {
   /** Genome index within its generation (results are matched by it). */
@@ -28,6 +29,8 @@ export interface EvalRequest {
   task: TaskName;
   /** Task rules version; absent: the current one (training always uses it). */
   rules?: TaskRules;
+  /** Math rule (src/core/det-math.ts); absent: the current one, 'portable' (training always uses it). */
+  math?: MathRule;
   sim: Partial<SimParams>;
   /** Control-phase length (s), after the preparation. */
   seconds: number;
@@ -64,6 +67,10 @@ export class EvalContext {
   constructor(private readonly ammo: AmmoModule) {}
 
   evaluate(req: EvalRequest): EvalResult {
+    return withMath(req.math ?? MATH_RULE, () => this.evaluateNow(req));
+  }
+
+  private evaluateNow(req: EvalRequest): EvalResult {
     try {
       const world = this.worldFor(req.sim);
       const phenome = buildPhenome(req);
@@ -91,7 +98,8 @@ export class EvalContext {
   }
 
   private leadPhenome(lead: LeadRequest): Phenome {
-    const key = JSON.stringify([lead.genome, lead.substrate]);
+    // The decoded weights depend on the math rule in force (evaluate's).
+    const key = JSON.stringify([lead.genome, lead.substrate, mathRule()]);
     let p = this.leads.get(key);
     if (!p) {
       try {

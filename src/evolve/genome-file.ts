@@ -12,7 +12,9 @@
  *               checked, controller-kinds.ts; oscillator }
  *   params      { sim, neat }: the parameter trees used (validated strictly by their own modules)
  *   fitness     { value (finite, >= 0, maximised), rules (optional: the task-rules version that
- *               measured it, tasks.ts; absent means 2), terms (named numbers, for display) }
+ *               measured it, tasks.ts; absent means 2), math (optional: the math rule that measured
+ *               it, src/core/det-math.ts; absent means 'native', Node's Math), terms (named numbers,
+ *               for display) }
  *   provenance  { seed, generation, arachneVersion, wasmBuild, createdAt, source, ... }
  *   lead        optional: the controller that drove first in the evaluation that measured
  *               `fitness` (genome, substrate, controller, its provenance, the lead-in seconds
@@ -30,6 +32,7 @@ import { cppnToNetworkJson, innovationDataOf, networkToCppn } from './neataptic-
 import { genomeProblems } from './neat/genome-ops.js';
 import { TASK_RULES_WHEN_ABSENT, type TaskRules } from './tasks.js';
 import { feedbackSlotsFor } from './controller-kinds.js';
+import { MATH_RULE_WHEN_ABSENT, type MathRule } from '../core/det-math.js';
 
 export type GenomeFile = v.InferOutput<typeof GenomeFileSchema>;
 export type GenomeTask = GenomeFile['task'];
@@ -39,9 +42,16 @@ export function fileTaskRules(file: GenomeFile): TaskRules {
   return file.fitness.rules ?? TASK_RULES_WHEN_ABSENT;
 }
 
+/** The math rule that measured a file's fitness (files from before the field: Node's Math). */
+export function fileMathRule(file: GenomeFile): MathRule {
+  return file.fitness.math ?? MATH_RULE_WHEN_ABSENT;
+}
+
 /** How the evaluation that measured a file's fitness was run: evaluating the same way reproduces it. */
 export interface RecordedEvaluation {
   rules: TaskRules;
+  /** Transcendental math (det-math.ts): 'native' reproduces a file from before the rule only in Node. */
+  math: MathRule;
   /** Control-phase seconds (10 when the file records none). */
   seconds: number;
   /** Evaluation seed (0 when the file records none). */
@@ -54,7 +64,7 @@ export interface RecordedEvaluation {
 
 export function recordedEvaluation(file: GenomeFile): RecordedEvaluation {
   const p = file.provenance;
-  return { rules: fileTaskRules(file), seconds: p.episodeSeconds ?? 10, seed: p.evalSeed ?? 0, stallSeconds: p.stallSeconds ?? 0, ...(p.kicks ? { kicks: { ...p.kicks } } : {}) };
+  return { rules: fileTaskRules(file), math: fileMathRule(file), seconds: p.episodeSeconds ?? 10, seed: p.evalSeed ?? 0, stallSeconds: p.stallSeconds ?? 0, ...(p.kicks ? { kicks: { ...p.kicks } } : {}) };
 }
 
 export class GenomeFileError extends Error {

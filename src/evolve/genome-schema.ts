@@ -11,6 +11,7 @@ import { ACTIVATION_NAMES } from './activations.js';
 import { SQUASH_NAMES } from './neataptic-cppn.js';
 import { TASKS, TASK_RULES_VERSIONS } from './tasks.js';
 import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
+import { MATH_RULES } from '../core/det-math.js';
 
 export const GENOME_FORMAT = 'arachne-genome';
 export const GENOME_VERSION = 1;
@@ -173,6 +174,8 @@ export const GenomeFileSchema = v.strictObject({
     value: v.pipe(v.number(), v.finite(), v.minValue(0)),
     /** Version of the task rules that measured `value` (src/evolve/tasks.ts); absent: 2. */
     rules: v.optional(v.picklist(TASK_RULES_VERSIONS, `unknown task rules version (known: ${TASK_RULES_VERSIONS.join(', ')})`)),
+    /** The math rule that measured `value` (src/core/det-math.ts); absent: 'native' (Node's Math). */
+    math: v.optional(v.picklist(MATH_RULES, `unknown math rule (known: ${MATH_RULES.join(', ')})`)),
     terms: v.pipe(v.record(key, finite), v.maxEntries(L.recordEntries)),
   }),
   provenance: ProvenanceSchema,

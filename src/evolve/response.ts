@@ -12,6 +12,8 @@
  * times switches as they happen, tick by tick (the page's Drive table), with
  * the same thresholds.
  */
+import { hypot2 } from '../core/det-math.js';
+
 export interface SpeedSample {
   /** Seconds since the experiment began. */
   t: number;
@@ -83,7 +85,7 @@ export class SpeedMeter {
     const oldest = (this.head - n + len) % len;
     const dx = this.ring[2 * newest] - this.ring[2 * oldest];
     const dz = this.ring[2 * newest + 1] - this.ring[2 * oldest + 1];
-    return ((forward ? Math.max(0, dz) : Math.hypot(dx, dz)) * hz) / (n - 1);
+    return ((forward ? Math.max(0, dz) : hypot2(dx, dz)) * hz) / (n - 1);
   }
 }
 

@@ -19,6 +19,7 @@ import type { CompiledCppn } from './cppn.js';
 import type { Phenome } from './control-loop.js';
 import { JOINT_SLOT } from '../sim/sensors.js';
 import { slotXY, LAYER_Z } from './substrate.js';
+import { cos, sin } from '../core/det-math.js';
 
 export const RHYTHM_LAYER_Z = 2;
 export const RHYTHM_MIN = 0.1;
@@ -59,8 +60,8 @@ export class RhythmPhenome implements Phenome {
   private readonly ac: Float64Array;
   private readonly as: Float64Array;
   constructor(private readonly inner: Phenome, readonly rhythm: JointRhythm) {
-    this.ac = rhythm.amplitude.map((a, j) => a * Math.cos(rhythm.phase[j]));
-    this.as = rhythm.amplitude.map((a, j) => a * Math.sin(rhythm.phase[j]));
+    this.ac = rhythm.amplitude.map((a, j) => a * cos(rhythm.phase[j]));
+    this.as = rhythm.amplitude.map((a, j) => a * sin(rhythm.phase[j]));
   }
   tick(inputs: Float64Array, outputs: Float64Array): void {
     this.inner.tick(inputs, outputs);

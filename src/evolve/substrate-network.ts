@@ -26,6 +26,7 @@
 import { ACTIVATION_CODE, activate } from './activations.js';
 import type { ActivationName } from './genome-types.js';
 import { NEURON_COUNT, SLOT_COUNT, SUBSTRATE_PASSES } from './substrate.js';
+import { exp, tanh } from '../core/det-math.js';
 
 export type Link = [source: number, target: number, weight: number];
 
@@ -237,8 +238,8 @@ export class SubstrateNetwork {
 
 /** One activation over a layer; the two substrate activations are inlined, the rest dispatch. */
 function applyLayer(code: number, sums: Float64Array, out: Float64Array, from: number, to: number): void {
-  if (code === 0) for (let t = from; t < to; t++) out[t] = (1 / (1 + Math.exp(-sums[t])) - 0.5) * 2;
-  else if (code === 2) for (let t = from; t < to; t++) out[t] = Math.tanh(sums[t]);
+  if (code === 0) for (let t = from; t < to; t++) out[t] = (1 / (1 + exp(-sums[t])) - 0.5) * 2;
+  else if (code === 2) for (let t = from; t < to; t++) out[t] = tanh(sums[t]);
   else for (let t = from; t < to; t++) out[t] = activate(code, sums[t], 1, 0);
 }
 

@@ -43,6 +43,7 @@
  */
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
+import { hypot2, hypot3 } from '../core/det-math.js';
 import { PAPER_RESPONSE_TIMES, RESPONSE_THRESHOLDS, SpeedMeter, crossed, thresholdLabel } from './response.js';
 
 export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand'] as const;
@@ -208,11 +209,11 @@ class StandTracker implements TaskTracker {
   tick(v: TickView): void {
     if (this.ticks === 0) { this.x0 = v.x; this.y0 = v.y; this.z0 = v.z; this.px = v.x; this.py = v.y; this.pz = v.z; }
     this.ticks++;
-    this.path += Math.hypot(v.x - this.px, v.y - this.py, v.z - this.pz);
+    this.path += hypot3(v.x - this.px, v.y - this.py, v.z - this.pz);
     this.px = v.x; this.py = v.y; this.pz = v.z;
     this.uprightSum += Math.max(0, v.upright);
     this.heightSum += Math.min(1, Math.max(0, v.y / Math.max(this.y0, 1e-6)));
-    this.drift = Math.hypot(v.x - this.x0, v.z - this.z0);
+    this.drift = hypot2(v.x - this.x0, v.z - this.z0);
   }
   finish(alive: number, seconds: number): Fitness {
     if (this.ticks === 0) return makeFitness(0, { lifespan: 0, drift: 0, path: 0, upright: 0, height: 0 });

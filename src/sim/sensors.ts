@@ -39,6 +39,7 @@
  */
 import type { SpiderWorld } from './world.js';
 import { POSE_FLOATS } from './world.js';
+import { asin, atan2, cos, sin } from '../core/det-math.js';
 
 export const GRID_SIZE = 56;
 export const JOINT_SLOT = 16;
@@ -90,8 +91,8 @@ export function observe(world: SpiderWorld, out: Float64Array | Float32Array, op
   if (osc === 'sincos' || osc === 'rhythm') {
     const t = controlTime(world);
     const w = osc === 'sincos' ? 2 : RHYTHM_OMEGA;
-    out[3] = Math.sin(w * t);
-    out[7] = Math.cos(w * t);
+    out[3] = sin(w * t);
+    out[7] = cos(w * t);
   } else {
     for (let i = 3; i <= 7; i++) out[i] = 1;
   }
@@ -151,14 +152,14 @@ export function normalizeJointAngle(angle: number, lo: number, hi: number, mid: 
 export function eulerAngles(x: number, y: number, z: number, w: number, out: Float64Array | Float32Array | number[]): void {
   const test = x * y + z * w;
   if (test > 0.499) {
-    out[0] = Math.PI / 2; out[1] = 0; out[2] = 2 * Math.atan2(x, w);
+    out[0] = Math.PI / 2; out[1] = 0; out[2] = 2 * atan2(x, w);
     return;
   }
   if (test < -0.499) {
-    out[0] = -Math.PI / 2; out[1] = 0; out[2] = -2 * Math.atan2(x, w);
+    out[0] = -Math.PI / 2; out[1] = 0; out[2] = -2 * atan2(x, w);
     return;
   }
-  out[0] = Math.asin(2 * test);
-  out[1] = Math.atan2(2 * x * w - 2 * y * z, -x * x + y * y - z * z + w * w);
-  out[2] = Math.atan2(2 * y * w - 2 * x * z, x * x - y * y - z * z + w * w);
+  out[0] = asin(2 * test);
+  out[1] = atan2(2 * x * w - 2 * y * z, -x * x + y * y - z * z + w * w);
+  out[2] = atan2(2 * y * w - 2 * x * z, x * x - y * y - z * z + w * w);
 }

@@ -21,6 +21,7 @@ import { recordedEvaluation, validateGenomeFile, type GenomeFile } from '../evol
 import { decode } from '../evolve/decoder.js';
 import { EvalContext, type EvalResult } from '../evolve/evaluate.js';
 import { TASK_RULES, type TaskName } from '../evolve/tasks.js';
+import { MATH_RULE } from '../core/det-math.js';
 import { liveArg } from './live-args.js';
 
 export interface LiveFrame {
@@ -316,6 +317,8 @@ const api = {
         task: file.task as TaskName, sim: simParams.params, seconds, seed,
         // The file's own physics scores under its own rules (reproducing its record); training physics under today's.
         rules: defaultPhysics ? TASK_RULES : recorded.rules,
+        // Likewise the math rule: the file's own (its record, 'native' before the field) or today's.
+        math: defaultPhysics ? MATH_RULE : recorded.math,
         ...(recorded.stallSeconds ? { stallSeconds: recorded.stallSeconds } : {}),
       });
     } finally {

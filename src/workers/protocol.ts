@@ -16,6 +16,7 @@ import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import type { CppnGenome } from '../evolve/genome-types.js';
 import { MAX_LEAD_SECONDS } from '../evolve/lead.js';
 import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
+import { MATH_RULES } from '../core/det-math.js';
 
 export const PROTOCOL_VERSION = 1;
 
@@ -39,6 +40,7 @@ const RequestSchema = v.object({
   oscillator: OscillatorShape,
   task: v.picklist(TASKS),
   rules: v.optional(v.picklist(TASK_RULES_VERSIONS)),
+  math: v.optional(v.picklist(MATH_RULES)),
   stallSeconds: v.optional(v.pipe(v.number(), v.integer(), v.minValue(0), v.maxValue(3600))),
   sim: v.record(v.string(), v.union([finite, v.string()])),
   seconds: v.pipe(v.number(), v.minValue(0), v.maxValue(3600)),

@@ -138,13 +138,14 @@ describe('agreement with MultiNEAT itself, weight by weight (every link of PyPI 
       expect(got.map((l) => [l[0], l[1]])).toEqual(want.links.map((l) => [l[0], l[1]]));
       const ulps = got.map((l, k) => ulpDistance(l[2], want.links[k][2]));
       expect(Math.max(...ulps)).toBeLessThanOrEqual(1);
-      // Most are bit-identical (measured: 9,275 of 9,646 and 2,024 of 2,088); a sum order slip would show many more off.
+      // Most are bit-identical (measured: 9,254 of 9,646 and 2,034 of 2,088 with det-math's portable rule; 9,275 and
+      // 2,024 with Node's Math); a sum order slip would show many more off.
       expect(ulps.filter((u) => u === 0).length).toBeGreaterThan(0.9 * links);
-      // One tick on MultiNEAT's own inputs: outputs agree to 1e-13 (measured 0 and 4e-14: the 1-ulp weight
-      // differences carried through 8 passes).
+      // One tick on MultiNEAT's own inputs: outputs agree to 5e-13 (measured 0 and 1.5e-13 with the portable
+      // math, 0 and 4e-14 with Node's: the 1-ulp weight differences carried through 8 passes).
       const out = new Float64Array(56);
       net.tick(want.inputs, out);
-      want.outputs.forEach((o, k) => expect(Math.abs(out[k] - o)).toBeLessThan(1e-13));
+      want.outputs.forEach((o, k) => expect(Math.abs(out[k] - o)).toBeLessThan(5e-13));
     });
   }
 });

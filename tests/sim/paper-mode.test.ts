@@ -13,7 +13,7 @@ import { SpiderWorld, insertionOrderOf } from '../../src/sim/world.js';
 import { createSpiderModel } from '../../src/sim/model.js';
 import { ORIGINAL_SIM_PARAMS, validateSimParams } from '../../src/sim/params.js';
 import { parseGenomeFile, recordedEvaluation, type GenomeFile } from '../../src/evolve/genome-file.js';
-import { EvalContext } from '../../src/evolve/evaluate.js';
+import { EvalContext, type EvalRequest } from '../../src/evolve/evaluate.js';
 import type { TaskName } from '../../src/evolve/tasks.js';
 
 let ammo: AmmoModule;
@@ -136,14 +136,23 @@ describe('files trained in JSON order', () => {
         : undefined;
       const checked = validateSimParams(file.params.sim);
       if (!checked.ok) throw new Error(checked.errors.join('; '));
-      const r = ctx.evaluate({
+      const req: EvalRequest = {
         index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
         task: file.task as TaskName, sim: checked.params, seconds: rec.seconds, seed: rec.seed, rules: rec.rules,
         ...(rec.stallSeconds ? { stallSeconds: rec.stallSeconds } : {}), ...(lead ? { lead } : {}),
-      });
+      };
+      expect(rec.math).toBe('native'); // recorded before the math rule: Node's Math
+      const r = ctx.evaluate({ ...req, math: rec.math });
       expect(r.hash).toBe(hash);
       expect(r.fitness).toBe(fitness);
       expect(r.fitness).toBe(file.fitness.value);
-    }, 30_000);
+      // Measured when the portable math came (src/core/det-math.ts): the trajectories stay the same to
+      // the bit (a last-bit change reaches the float32 physics only when it crosses a float32 rounding
+      // boundary), and so does every fitness but the turners': their heading credit is an atan2 sum.
+      const p = ctx.evaluate({ ...req, math: 'portable' });
+      expect(p.hash).toBe(hash);
+      if (file.task.startsWith('turn')) expect(Math.abs(p.fitness - fitness)).toBeLessThan(1e-12 * fitness);
+      else expect(p.fitness).toBe(fitness);
+    }, 60_000);
   }
 });
