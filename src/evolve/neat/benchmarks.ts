@@ -14,6 +14,7 @@
  * network as one already evaluated is not evaluated again (Population.repeats()): it costs nothing.
  * `genomes` counts every genome up to the solver, repeats included, as the paper's count does.
  */
+import { cos, sin } from '../../core/det-math.js';
 import { Rng } from '../../core/rng.js';
 import { ACTIVATION_NAMES } from '../activations.js';
 import { CompiledCppn } from '../cppn.js';
@@ -135,17 +136,17 @@ export function doublePoleAccelerations(s: PoleState, force: number): [number, n
     const w = s[3 + 2 * i];
     const m = poleMass[i];
     const l = halfLength[i];
-    const cos = Math.cos(th);
-    const sin = Math.sin(th);
+    const c = cos(th);
+    const sn = sin(th);
     tmp[i] = (poleFriction * w) / (m * l);
-    fSum += m * l * w * w * sin + 0.75 * m * cos * (tmp[i] + g * sin);
-    mSum += m * (1 - 0.75 * cos * cos);
+    fSum += m * l * w * w * sn + 0.75 * m * c * (tmp[i] + g * sn);
+    mSum += m * (1 - 0.75 * c * c);
   }
   const sgn = dx > 0 ? 1 : dx < 0 ? -1 : 0;
   const ddx = (force - cartFriction * sgn + fSum) / (cartMass + mSum);
   const dd = [0, 1].map((i) => {
     const th = s[2 + 2 * i];
-    return (-0.75 * (ddx * Math.cos(th) + g * Math.sin(th) + tmp[i])) / halfLength[i];
+    return (-0.75 * (ddx * cos(th) + g * sin(th) + tmp[i])) / halfLength[i];
   });
   return [ddx, dd[0], dd[1]];
 }
