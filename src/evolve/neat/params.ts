@@ -221,6 +221,8 @@ export const NEW_PARAM_KEYS = [
 ] as const satisfies readonly (keyof NeatParams)[];
 export type NewParamKey = (typeof NEW_PARAM_KEYS)[number];
 
+const isNewKey = (k: string): boolean => (NEW_PARAM_KEYS as readonly string[]).includes(k);
+
 /**
  * Parameters saved before NEW_PARAM_KEYS existed, completed with their defaults (a copy; other keys
  * untouched, so validation still reports anything else that is wrong).
@@ -238,8 +240,7 @@ export function withNewParamDefaults(obj: unknown): unknown {
  * these NEAT mechanisms, and the shipped files stay byte-identical.
  */
 export function withoutNewParams(p: Readonly<NeatParams>): Omit<NeatParams, NewParamKey> {
-  const isNew = (k: string): boolean => (NEW_PARAM_KEYS as readonly string[]).includes(k);
-  return Object.fromEntries(Object.entries(p).filter(([k]) => !isNew(k))) as Omit<NeatParams, NewParamKey>;
+  return Object.fromEntries(Object.entries(p).filter(([k]) => !isNewKey(k))) as Omit<NeatParams, NewParamKey>;
 }
 
 /** Walking08: the defaults with 8 CPPN activations enabled. */
@@ -270,7 +271,12 @@ export function makeNeatParams(overrides: Partial<NeatParams> = {}, base: Readon
   return merged;
 }
 
-/** Checks a candidate NeatParams; lists ALL problems (unknown/missing keys, types, ranges, cross-field rules). */
+/**
+ * Checks a candidate NeatParams; lists ALL problems (unknown/missing keys, types, ranges, cross-field
+ * rules). A key of NEW_PARAM_KEYS may be missing: parameters saved before it existed (a training
+ * checkpoint's config, a stored browser run) stay valid, and Population fills in its default
+ * (withNewParamDefaults) when it is created or loaded.
+ */
 export function validateNeatParams(obj: unknown): { ok: boolean; errors: string[] } {
   const errors: string[] = [];
   if (typeof obj !== 'object' || obj === null || Array.isArray(obj)) return { ok: false, errors: ['parameters must be an object'] };
@@ -278,7 +284,7 @@ export function validateNeatParams(obj: unknown): { ok: boolean; errors: string[
   for (const k of Object.keys(o)) if (!(k in PARAM_SPECS)) errors.push(`${k}: unknown parameter`);
   for (const [k, s] of SPEC_ENTRIES) {
     const v = o[k];
-    if (v === undefined) { errors.push(`${k}: missing`); continue; }
+    if (v === undefined) { if (!isNewKey(k)) errors.push(`${k}: missing`); continue; }
     if (s.kind === 'bool') { if (typeof v !== 'boolean') errors.push(`${k}: expected boolean, got ${typeof v}`); }
     else if (s.kind === 'activation') { if (!isActivationName(v)) errors.push(`${k}: unknown activation ${JSON.stringify(v)}`); }
     else if (s.kind === 'probs') errors.push(...checkProbs(k, v));

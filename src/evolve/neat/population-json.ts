@@ -64,7 +64,9 @@ export function parsePopulationJson(json: PopulationJson): {
   if (typeof json.version !== 'number' || json.version > POPULATION_VERSION) {
     throw new Error(`population checkpoint: version ${json.version} is newer than this build reads (${POPULATION_VERSION}); update Arachne`);
   }
-  if (json.version < 2) json = { ...json, params: withNewParamDefaults(json.params) as NeatParams, repeats: json.genomes?.map(() => null) ?? [] };
+  // Version 1 had no repeats; parameters saved before a NEW_PARAM_KEYS entry existed get its default.
+  if (json.version < 2) json = { ...json, repeats: json.genomes?.map(() => null) ?? [] };
+  json = { ...json, params: withNewParamDefaults(json.params) as NeatParams };
   const errors: string[] = [];
   const v = validateNeatParams(json.params);
   if (!v.ok) errors.push(...v.errors.map((e) => `params.${e}`));

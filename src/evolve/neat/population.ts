@@ -33,7 +33,7 @@ import { Rng } from '../../core/rng.js';
 import { cloneGenome, freezeGenome, networkKey, genomeProblems, randomizeWeights, seedGenome } from './genome-ops.js';
 import { InnovationDb } from './innovation.js';
 import { mutateGenome } from './mutate.js';
-import { type NeatParams, validateNeatParams } from './params.js';
+import { type NeatParams, validateNeatParams, withNewParamDefaults } from './params.js';
 import { breedSpecies } from './reproduce.js';
 import { type Species, type SpeciesReport, adjustedFitness, allocateOffspring, assignSpecies, isStagnant, nextThreshold } from './species.js';
 import { POPULATION_FORMAT, POPULATION_VERSION, type PopulationJson, type PopulationState, type Repeat, parsePopulationJson } from './population-json.js';
@@ -79,7 +79,7 @@ export class Population {
       const problems = genomeProblems(from);
       if (problems.length) throw new RangeError(`initial genome is not valid: ${problems.join('; ')}`);
     }
-    const p = structuredClone(params) as NeatParams;
+    const p = withNewParamDefaults(structuredClone(params)) as NeatParams;
     const seed = from ? cloneGenome(from) : seedGenome(p);
     const db = InnovationDb.forSeed(seed);
     const genomes: CppnGenome[] = [];

@@ -9,7 +9,7 @@ import { CompiledCppn } from '../../../src/evolve/cppn.js';
 import type { CppnGenome } from '../../../src/evolve/genome-types.js';
 import {
   DEFAULT_NEAT_PARAMS, InnovationDb, NEW_PARAM_KEYS, Population, type PopulationJson, compatibilityDistance, crossover, networkKey,
-  genomeProblems, makeNeatParams, mutateAddNeuron, mutateRemoveSimpleNeuron, seedGenome,
+  genomeProblems, makeNeatParams, mutateAddNeuron, mutateRemoveSimpleNeuron, seedGenome, validateNeatParams,
 } from '../../../src/evolve/neat/index.js';
 import { breedSpecies } from '../../../src/evolve/neat/reproduce.js';
 import { XOR_BENCH_PARAMS, evaluateXor } from '../../../src/evolve/neat/benchmarks.js';
@@ -274,6 +274,14 @@ describe('repeats (the same network as a scored genome) reuse their scores', () 
     expect(old.repeats().every((r) => r === null)).toBe(true);
     for (const k of NEW_PARAM_KEYS) expect(old.toJSON().params[k]).toEqual(DEFAULT_NEAT_PARAMS[k]);
     expect(() => old.tell(xor(old.ask()))).not.toThrow();
+
+    // Parameters saved before the new keys existed (a trainer checkpoint's config, a stored browser run) stay valid,
+    // and a population made from them gets the defaults.
+    const oldParams = v1.params as unknown;
+    expect(validateNeatParams(oldParams)).toEqual({ ok: true, errors: [] });
+    expect(validateNeatParams({ ...(oldParams as object), championMinSpeciesSize: -1 }).errors).toEqual(['championMinSpeciesSize: -1 out of range [0, 1000000000]']);
+    const fresh = Population.create(oldParams as typeof params, new Rng(1)).toJSON().params;
+    for (const k of NEW_PARAM_KEYS) expect(fresh[k]).toEqual(DEFAULT_NEAT_PARAMS[k]);
 
     const bad = { ...json, repeats: json.repeats.map((r, i) => (i === 5 ? { kind: 'sibling', index: 9 } : r)) };
     expect(() => Population.fromJSON(bad as PopulationJson)).toThrow(/repeats\[5\]/);
