@@ -66,6 +66,11 @@ export function parsePopulationJson(json: PopulationJson): {
   }
   // Version 1 had no repeats; parameters saved before a NEW_PARAM_KEYS entry existed get its default.
   if (json.version < 2) json = { ...json, repeats: json.genomes?.map(() => null) ?? [] };
+  // The first version-2 checkpoints (runs started while repeats were being built) wrote told repeats
+  // without `index`: those genomes are evaluated once more.
+  else if (Array.isArray(json.repeats)) {
+    json = { ...json, repeats: json.repeats.map((r) => (r?.kind === 'told' && (r as { index?: unknown }).index === undefined ? null : r)) };
+  }
   json = { ...json, params: withNewParamDefaults(json.params) as NeatParams };
   const errors: string[] = [];
   const v = validateNeatParams(json.params);

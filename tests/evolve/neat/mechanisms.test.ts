@@ -283,6 +283,12 @@ describe('repeats (the same network as a scored genome) reuse their scores', () 
     const fresh = Population.create(oldParams as typeof params, new Rng(1)).toJSON().params;
     for (const k of NEW_PARAM_KEYS) expect(fresh[k]).toEqual(DEFAULT_NEAT_PARAMS[k]);
 
+    // The first version-2 checkpoints wrote told repeats without `index` (runs started mid-development): re-evaluated.
+    const early = { ...json, repeats: json.repeats.map((r) => (r?.kind === 'told' ? { kind: 'told', genomeId: 1, generation: 2, fitness: r.fitness, times: 1 } : r)) };
+    const loaded = Population.fromJSON(early as PopulationJson);
+    expect(loaded.repeats().filter((r) => r?.kind === 'told')).toEqual([]);
+    expect(loaded.repeats().filter((r) => r?.kind === 'sibling')).toEqual(pop.repeats().filter((r) => r?.kind === 'sibling'));
+
     const bad = { ...json, repeats: json.repeats.map((r, i) => (i === 5 ? { kind: 'sibling', index: 9 } : r)) };
     expect(() => Population.fromJSON(bad as PopulationJson)).toThrow(/repeats\[5\]/);
   });
