@@ -82,8 +82,8 @@ export function mutateAddNeuron(g: CppnGenome, p: P, db: InnovationDb, rng: Rng)
 
 /**
  * A new link between unconnected neurons: forward (source splitY <= target splitY, never out of an
- * output), recurrent (backward), or a self-loop, by recurrentProb / recurrentLoopProb; up to
- * linkTries attempts. The weight is U(-1,1) * weightReplacementMaxPower.
+ * output, never closing a cycle), recurrent (backward), or a self-loop, by recurrentProb /
+ * recurrentLoopProb; up to linkTries attempts. The weight is U(-1,1) * weightReplacementMaxPower.
  */
 export function mutateAddLink(g: CppnGenome, p: P, db: InnovationDb, rng: Rng): boolean {
   const nodes = g.nodes;
@@ -108,8 +108,11 @@ export function mutateAddLink(g: CppnGenome, p: P, db: InnovationDb, rng: Rng): 
   } else {
     const bias = nodes.find((n) => n.kind === 'bias');
     if (fromBias && bias) attempt(() => [bias, rng.pick(targets)], has);
+    // Forward means forward: a link that would close a cycle of forward links (b already reaches a,
+    // e.g. two hidden neurons of equal splitY linked both ways) is refused, so recurrentProb 0 gives
+    // feed-forward networks.
     attempt(() => [rng.pick(nodes), rng.pick(targets)],
-      (a, b) => a.splitY > b.splitY || a === b || a.kind === 'output' || has(a, b));
+      (a, b) => a.splitY > b.splitY || a === b || a.kind === 'output' || has(a, b) || reaches(g, b.id, a.id));
   }
   if (!pair) return false;
   const [a, b] = pair;
@@ -217,6 +220,26 @@ export function mutateActivationB(g: CppnGenome, p: P, rng: Rng): void {
   for (const n of g.nodes) {
     if (!isInputKind(n)) n.shift = clamp(n.shift + rng.uniform(-1, 1) * p.activationBMutationMaxPower, p.minActivationB, p.maxActivationB);
   }
+}
+
+/**
+ * Whether node `from` reaches node `to` along the genome's forward (non-recurrent) links, disabled
+ * ones too (crossover may enable them). Loops through a recurrent link are recurrence by design.
+ */
+function reaches(g: CppnGenome, from: number, to: number): boolean {
+  if (from === to) return true;
+  const seen = new Set<number>([from]);
+  const stack = [from];
+  while (stack.length > 0) {
+    const n = stack.pop()!;
+    for (const c of g.connections) {
+      if (c.from !== n || c.recurrent || seen.has(c.to)) continue;
+      if (c.to === to) return true;
+      seen.add(c.to);
+      stack.push(c.to);
+    }
+  }
+  return false;
 }
 
 function clamp(x: number, lo: number, hi: number): number {

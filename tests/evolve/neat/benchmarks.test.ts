@@ -83,4 +83,4 @@ describe('fast benchmark runs (paper parameters, population 150)', () => {
 });
 
 /** Evaluations to the first solution, seeds 1-5 (golden of this implementation, not the paper's). */
-const XOR_GOLDEN = [3743, 2367, 1589, 3710, 5235];
+const XOR_GOLDEN = [3743, 4748, 1589, 6648, 5235];

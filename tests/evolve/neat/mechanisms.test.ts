@@ -9,7 +9,7 @@ import { CompiledCppn } from '../../../src/evolve/cppn.js';
 import type { CppnGenome } from '../../../src/evolve/genome-types.js';
 import {
   DEFAULT_NEAT_PARAMS, InnovationDb, NEW_PARAM_KEYS, Population, type PopulationJson, compatibilityDistance, crossover, networkKey,
-  genomeProblems, makeNeatParams, mutateAddNeuron, mutateRemoveSimpleNeuron, seedGenome, validateNeatParams,
+  genomeProblems, makeNeatParams, mutateAddLink, mutateAddNeuron, mutateRemoveSimpleNeuron, seedGenome, validateNeatParams,
 } from '../../../src/evolve/neat/index.js';
 import { breedSpecies } from '../../../src/evolve/neat/reproduce.js';
 import { XOR_BENCH_PARAMS, evaluateXor } from '../../../src/evolve/neat/benchmarks.js';
@@ -148,6 +148,25 @@ describe('self-mating is forced to mutate', () => {
     const babies = breedSpecies(species, 20, gen, p, InnovationDb.forSeed(g), new Rng(5));
     expect(networkKey(babies[0])).toBe(networkKey(g)); // the champion, copied unchanged
     for (const b of babies.slice(1)) expect(networkKey(b)).not.toBe(networkKey(g));
+  });
+});
+
+describe('forward links stay forward (recurrence off)', () => {
+  it('add-link never closes a cycle of forward links, even between neurons of equal splitY', () => {
+    const p = makeNeatParams({ cppnInputs: 2, cppnOutputs: 1, recurrentProb: 0, linkTries: 400 });
+    const hid = (id: number) => ({ ...node(id, 'hidden'), splitY: 0.5 });
+    const nodes = [node(1, 'input'), node(2, 'bias'), node(3, 'output'), hid(4), hid(5)];
+    const all = [[1, 3], [2, 3], [1, 4], [1, 5], [2, 4], [2, 5], [4, 3], [5, 3]].map(([a, b], k) => link(k + 1, a, b, 1));
+    const closed = genome(nodes, [...all, link(9, 4, 5, 1)]); // only 5->4 is left, and it would close 4->5->4
+    for (let s = 0; s < 50; s++) expect(mutateAddLink(structuredClone(closed), p, InnovationDb.forSeed(closed), new Rng(s))).toBe(false);
+    const open = genome(nodes, all);
+    const added = new Set<string>();
+    for (let s = 0; s < 50; s++) {
+      const g = structuredClone(open);
+      expect(mutateAddLink(g, p, InnovationDb.forSeed(open), new Rng(s))).toBe(true);
+      added.add(g.connections.filter((c) => c.from >= 4 && c.to >= 4).map((c) => `${c.from}>${c.to}`).join());
+    }
+    expect([...added].sort()).toEqual(['4>5', '5>4']);
   });
 });
 

@@ -17,13 +17,13 @@ function solveXor(seed: number, maxGenerations: number): number {
 describe('XOR', () => {
   // Sigmoid-only CPPN, population 150, otherwise the walking defaults.
   // The check: each seed is solved within 60 generations.
-  // Golden: the exact generation pins this implementation's trajectory (measured: seed 1 -> 58,
-  // seed 2 -> 18, seed 3 -> 26; seeds 4..8: 5, 25, 4, 11, 27). It is not an external reference:
+  // Golden: the exact generation pins this implementation's trajectory (measured: seed 1 -> 25,
+  // seed 2 -> 26, seed 3 -> 26; seeds 4..8: 5, 33, 4, 11, 27). It is not an external reference:
   // regenerate it when NEAT changes intentionally (any change to the random draws moves it).
   // History: 17, 41, 5 (109, 17, 23, 39, 11) before issue 10's NEAT changes (split links disabled,
   // disable inheritance, population stagnation, forced mutation of self-matings and of babies that
-  // repeat a parent's network).
-  it.each([[1, 58], [2, 18], [3, 26]])('seed %i is solved within 60 generations (golden: at generation %i)', (seed, golden) => {
+  // repeat a parent's network, forward links that never close a cycle).
+  it.each([[1, 25], [2, 26], [3, 26]])('seed %i is solved within 60 generations (golden: at generation %i)', (seed, golden) => {
     const g = solveXor(seed, 60);
     expect(g).toBeGreaterThanOrEqual(0);
     expect(g).toBeLessThanOrEqual(60);
