@@ -17,6 +17,7 @@ import { validateSimParams } from '../sim/params.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/evaluator.js';
 import { Trainer, type TrainConfig, type TrainerCheckpoint, CHECKPOINT_FORMAT } from '../evolve/trainer.js';
+import { RECIPE_CHECKPOINT_FORMAT } from '../evolve/recipe.js';
 import { oscillatorForTask } from '../evolve/controller.js';
 import { isTaskName } from '../evolve/tasks.js';
 import { rankRequests, rankResults, rankSeeds, type RankCandidate, type RankEntry } from '../evolve/rank.js';
@@ -115,7 +116,9 @@ export async function run(argv: string[]): Promise<number> {
   const seeds = rankSeeds(intArg('seed', values.seed, 0, 0xffffffff), intArg('seeds', values.seeds, 1, 1000));
   const workers = intArg('workers', values.workers, 1, 256);
   const top = intArg('top', values.top, 1, 100000);
-  const first = readJson(positionals[0]) as { format?: unknown };
+  let first = readJson(positionals[0]) as { format?: unknown; trainer?: unknown };
+  // A recipe run's checkpoint holds its current stage's trainer checkpoint.
+  if (first?.format === RECIPE_CHECKPOINT_FORMAT) first = first.trainer as { format?: unknown };
   let candidates: RankCandidate[];
   let trainer: Trainer | null = null;
   if (first?.format === CHECKPOINT_FORMAT) {
