@@ -30,6 +30,7 @@ function evaluateAll(n: number, impl: Record<string, (...a: number[]) => number>
     ['acos', 'acos [-1,1]', () => [r(-1, 1)]],
     ['atan', 'atan [-10,10]', () => [r(-10, 10)]],
     ['pow', 'pow (0,10]x[-5,5]', () => [r(1e-9, 10), r(-5, 5)]],
+    ['square', 'x ** 2 vs x * x [-10,10]', () => [r(-10, 10)]],
     ['hypot', 'hypot 2 args [-10,10]', () => [r(-10, 10), r(-10, 10)]],
     ['hypot', 'hypot 3 args [-10,10]', () => [r(-10, 10), r(-10, 10), r(-10, 10)]],
     ['sqrt', 'sqrt [0,100]', () => [r(0, 100)]],
@@ -38,8 +39,8 @@ function evaluateAll(n: number, impl: Record<string, (...a: number[]) => number>
   ];
   const out: Record<string, number[]> = {};
   for (const [fn, label, arg] of cases) {
-    // det-math has hypot2 / hypot3 for Math.hypot.
-    const f = impl[fn] ?? (fn === 'hypot' && impl.hypot2 ? (...a: number[]) => (a.length === 2 ? impl.hypot2(a[0], a[1]) : impl.hypot3(a[0], a[1], a[2])) : undefined);
+    // det-math has hypot2 / hypot3 for Math.hypot. 'square' is 0 where x ** 2 equals x * x, else 1.
+    const f = fn === 'square' ? (x: number) => (Object.is(x ** 2, x * x) ? 0 : 1) : impl[fn] ?? (fn === 'hypot' && impl.hypot2 ? (...a: number[]) => (a.length === 2 ? impl.hypot2(a[0], a[1]) : impl.hypot3(a[0], a[1], a[2])) : undefined);
     if (!f) continue;
     const res = new Array<number>(n);
     for (let i = 0; i < n; i++) res[i] = f(...arg());

@@ -2,32 +2,33 @@
  * Transcendental math for the pure cores (src/sim, src/evolve): the same bits in every JavaScript
  * engine. `Math.exp`, `sin`, `cos`, `log`, `tanh`, `atan2`, `asin`, ... are not required to be
  * correctly rounded, and engines differ in the last bit: Chromium 156 and Node 20 disagree for
- * 3-18 % of arguments (scripts/math-compare.ts), which a training run from scratch amplifies.
+ * 3-18 % of arguments (`npx tsx scripts/math-compare.ts`), which a training run amplifies.
  *
- * The 'portable' rule computes them with stdlib-js's ports of FreeBSD msun / fdlibm and Cephes
- * (@stdlib/math-base-special-*, exact versions pinned in package.json; tanh from their expm1, see
- * portableTanh), which use only IEEE-754
- * operations that every engine rounds identically (+ - * /, sqrt, integer and bit operations), so
- * Node, Chromium and any other engine agree to the bit. Their accuracy is within a few ulp.
+ * The 'portable' rule computes them in plain JavaScript from operations IEEE 754 defines exactly
+ * (+ - * /, sqrt, truncation, integer and bit operations), which every engine rounds identically:
+ * - log, sin, cos, atan2, asin: stdlib-js's ports of FreeBSD msun (fdlibm) and Cephes
+ *   (@stdlib/math-base-special-*, exact versions pinned in package.json, no install scripts;
+ *   atan2 with one sign fix, portableAtan2);
+ * - tanh: msun's method on stdlib's expm1 (portableTanh);
+ * - exp: stdlib's (msun's) algorithm with a cheaper exact last step (portableExp);
+ * - hypot2 / hypot3: V8's own Math.hypot algorithm, plain IEEE arithmetic (see hypot2).
+ * Node 20's V8 computes exp, tanh and hypot with msun's code too, so for them 'portable' gives
+ * Node's bits exactly; sin and cos differ from Node in ~1 % of arguments (msun's newer cosine
+ * kernel), atan2 and asin in ~10-25 % (Cephes). All are within 1 ulp of the true value on the
+ * reference table in tests/core/det-math.test.ts.
  *
  * The 'native' rule is the engine's own Math: what every genome file measured before the rule
- * existed (in Node, so it reproduces such a file's recorded fitness in Node). Files record the
- * rule (`fitness.math`, absent: 'native'); new evaluations use 'portable' (MATH_RULE).
+ * existed (in Node, so it reproduces such a file's recorded fitness in Node only). Files record
+ * the rule (`fitness.math`, absent: 'native'); new evaluations use 'portable' (MATH_RULE).
  *
  * The rule is chosen per evaluation with `withMath(rule, fn)`: everything inside `fn` is
  * synchronous, so the module-level choice cannot leak into another evaluation. Outside any
  * `withMath` the rule is 'portable'. The functions are live bindings: import them by name
- * (`import { exp } from '../core/det-math.js'`) and call them; never copy one into a variable
+ * (`import { exp } from '../core/det-math.js'`) and call them; never keep one in a variable
  * that outlives a `withMath`.
- *
- * hypot is the same under both rules: V8's Math.hypot is itself plain IEEE arithmetic (scale by
- * the largest magnitude, compensated sum of squares, sqrt), and `hypot2` / `hypot3` compute it
- * with the same operations in the same order, so they equal Node's Math.hypot bit for bit
- * (tests/core/det-math.test.ts) in every engine, while other engines' Math.hypot need not.
  *
  * Math.sqrt, abs, floor, ceil, round, trunc, min, max, fround and imul are exact and stay.
  */
-import stdExp from '@stdlib/math-base-special-exp';
 import stdLn from '@stdlib/math-base-special-ln';
 import stdSin from '@stdlib/math-base-special-sin';
 import stdCos from '@stdlib/math-base-special-cos';
@@ -50,6 +51,51 @@ type Unary = (x: number) => number;
 type Binary = (y: number, x: number) => number;
 
 interface MathSet { exp: Unary; log: Unary; sin: Unary; cos: Unary; tanh: Unary; atan2: Binary; asin: Unary }
+
+// exp: the algorithm (and constants) of stdlib's exp, FreeBSD msun's e_exp.c: k = round(x / ln 2),
+// r = x - k ln 2 in two parts, a degree-5 minimax polynomial, then y * 2^k. The last step differs
+// from stdlib's code: it scales with its ldexp (word surgery through typed arrays, 1.5x the cost of
+// the rest) and flushes the smallest subnormal results to 0, where msun rounds; here y is multiplied
+// by an exact power of two from a table, one rounding of the same exact product (below 2^-1022 in
+// two steps, the first exact), as msun does. With msun's (and V8's) exp(1) = e, the result is Node
+// 20's Math.exp to the bit (tests/core/det-math.test.ts: millions of arguments, and the edges).
+// exp dominates the CPPN decode and the sigmoid substrate.
+const LN2_HI = 6.93147180369123816490e-01;
+const LN2_LO = 1.90821492927058770002e-10;
+const LOG2_E = 1.44269504088896338700e+00;
+const EXP_OVERFLOW = 7.09782712893383973096e+02;
+const EXP_UNDERFLOW = -7.45133219101941108420e+02;
+const EXP_NEAR_ZERO = 3.725290298461914e-9; // 2^-28
+const P1 = 0.16666666666666602;
+const P2 = -0.0027777777777015593;
+const P3 = 0.00006613756321437934;
+const P4 = -0.0000016533902205465252;
+const P5 = 4.1381367970572385e-8;
+/** POW2[k + 1022] = 2^k for k in [-1022, 1023], each exact (built by doubling and halving 1). */
+const POW2 = new Float64Array(2046);
+POW2[1022] = 1;
+for (let k = 1; k <= 1023; k++) POW2[1022 + k] = POW2[1021 + k] * 2;
+for (let k = 1; k <= 1022; k++) POW2[1022 - k] = POW2[1023 - k] / 2;
+const TWO_M1000 = POW2[22]; // 2^-1000
+
+export function portableExp(x: number): number {
+  if (x !== x || x === Infinity) return x;
+  if (x === -Infinity) return 0;
+  if (x > EXP_OVERFLOW) return Infinity;
+  if (x < EXP_UNDERFLOW) return 0;
+  if (x > -EXP_NEAR_ZERO && x < EXP_NEAR_ZERO) return 1 + x;
+  if (x === 1) return Math.E; // the one argument where msun's method misses the correctly rounded e (V8 special-cases it too)
+  const k = Math.trunc(x < 0 ? LOG2_E * x - 0.5 : LOG2_E * x + 0.5);
+  const hi = x - k * LN2_HI;
+  const lo = k * LN2_LO;
+  const r = hi - lo;
+  const t = r * r;
+  const c = r - t * (P1 + t * (P2 + t * (P3 + t * (P4 + t * P5))));
+  const y = 1 - (lo - (r * c) / (2 - c) - hi);
+  if (k === 0) return y;
+  if (k >= -1022) return k <= 1023 ? y * POW2[k + 1022] : y * 2 * POW2[2045];
+  return y * POW2[k + 2022] * TWO_M1000;
+}
 
 /**
  * tanh by FreeBSD msun's method (s_tanh.c) on stdlib's port of its expm1: 1 - 2/(expm1(2|x|) + 2)
@@ -77,7 +123,17 @@ export function portableTanh(x: number): number {
   return x >= 0 ? z : -z;
 }
 
-const PORTABLE: MathSet = { exp: stdExp, log: stdLn, sin: stdSin, cos: stdCos, tanh: portableTanh, atan2: stdAtan2, asin: stdAsin };
+/**
+ * stdlib's atan2, with its one sign slip put right: for y < 0 and x < 0 with y / x underflowing
+ * to 0 (e.g. atan2(-1e-300, -1e300)) it returns +pi; atan2 of a negative y is never positive, and
+ * the right value is -pi. No other result changes.
+ */
+export function portableAtan2(y: number, x: number): number {
+  const r = stdAtan2(y, x);
+  return y < 0 && r > 0 ? -r : r;
+}
+
+const PORTABLE: MathSet = { exp: portableExp, log: stdLn, sin: stdSin, cos: stdCos, tanh: portableTanh, atan2: portableAtan2, asin: stdAsin };
 const NATIVE: MathSet = { exp: Math.exp, log: Math.log, sin: Math.sin, cos: Math.cos, tanh: Math.tanh, atan2: Math.atan2, asin: Math.asin };
 
 let current: MathRule = 'portable';
@@ -113,7 +169,12 @@ export function withMath<T>(rule: MathRule, fn: () => T): T {
   }
 }
 
-/** sqrt(x^2 + y^2) as V8's Math.hypot computes it (see the header): the same bits everywhere. */
+/**
+ * sqrt(x^2 + y^2) as V8's Math.hypot computes it: scale by the largest magnitude, a compensated
+ * (Kahan) sum of the squares in argument order, sqrt, scale back; Infinity before NaN. Plain IEEE
+ * arithmetic, so the same bits in every engine, and Node's Math.hypot's exactly (tested), which
+ * other engines' Math.hypot need not be. The same under both rules.
+ */
 export function hypot2(x: number, y: number): number {
   const a = Math.abs(x);
   const b = Math.abs(y);
@@ -135,7 +196,7 @@ export function hypot2(x: number, y: number): number {
   return Math.sqrt(sum) * max;
 }
 
-/** sqrt(x^2 + y^2 + z^2) as V8's Math.hypot computes it (see the header): the same bits everywhere. */
+/** sqrt(x^2 + y^2 + z^2) as V8's Math.hypot computes it (see hypot2). */
 export function hypot3(x: number, y: number, z: number): number {
   const a = Math.abs(x);
   const b = Math.abs(y);
