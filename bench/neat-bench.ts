@@ -4,6 +4,10 @@
  * seeds 1..100 and double-pole balancing with velocities over seeds 1..120, population 150 and the
  * paper's parameters, next to the paper's figures. Deterministic: the same build prints the same
  * figures (only the seconds vary). With --json, one line at the end: {xor: summary, pole: summary}.
+ *
+ * Evaluations skip repeats (genomes that are the same network as one already scored: their score is
+ * reused); "genomes bred" counts them too, as the paper's count did. A run that fails within
+ * --generations counts the evaluations it spent; the mean, median and worst are over all runs.
  */
 import { parseArgs } from 'node:util';
 import { BENCH_TASKS, type BenchSummary, type BenchTask, PAPER_FIGURES, type RunResult, runBenchmark, summarize } from '../src/evolve/neat/benchmarks.js';
@@ -64,7 +68,7 @@ function table(t: BenchTask, s: BenchSummary, seconds: number): string[] {
     ['hidden nodes (solutions)', f(s.hiddenMean, 2), f(p.hidden, 2)],
     ['enabled links (solutions)', f(s.enabledLinksMean, 2), t === 'xor' ? '7.48' : '-'],
     ['evaluations, mean of solved runs', f(s.solvedEvaluationsMean), '-'],
-    ['genomes bred, mean (copies included)', f(s.genomesMean), '-'],
+    ['genomes bred, mean (repeats included)', f(s.genomesMean), '-'],
     ['generations, mean', f(s.generationsMean, 1), '-'],
   ];
   const w0 = Math.max(...rows.map((r) => r[0].length));
