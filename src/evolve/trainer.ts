@@ -17,7 +17,7 @@ import { TRAINING_SIM_PARAMS, type SimParams } from '../sim/params.js';
 import { Population, type PopulationJson, type NeatParams, makeNeatParams } from './neat/index.js';
 import type { CppnGenome } from './genome-types.js';
 import type { Evaluator } from './evaluator.js';
-import type { EvalRequest, EvalResult } from './evaluate.js';
+import { failedResult, type EvalRequest, type EvalResult } from './evaluate.js';
 import type { SubstrateSettings } from './substrate.js';
 import { controllerKind, oscillatorForTask, type IoScheme } from './controller-kinds.js';
 import { baseTask, type TaskName } from './tasks.js';
@@ -211,8 +211,46 @@ export class Trainer {
   async runGeneration(evaluator: Evaluator, onResult?: (r: EvalResult, done: number, total: number) => void): Promise<GenerationRecord> {
     if (this.config.robust) return this.runRobustGeneration(evaluator, this.config.robust, onResult);
     const requests = this.requests();
-    const results = await evaluator.evaluate(requests, (r, done) => onResult?.(r, done, requests.length));
+    // A genome whose network repeats one already scored (population.repeats()) reuses that result when
+    // an episode cannot depend on its seed: then the result is the same to the bit, and skipping it is
+    // exact. With start noise, kicks or a lead-in the seed matters, and a repeat gets its own draw.
+    const reuse = this.episodesIgnoreSeed() ? this.reusable(requests.length) : new Array<EvalResult | null>(requests.length).fill(null);
+    const todoAt = requests.flatMap((_, i) => (reuse[i] === null ? [i] : []));
+    const todo = todoAt.map((i) => requests[i]);
+    // Results come back in request order (a pool renumbers their index by position).
+    const got = await evaluator.evaluate(todo, (r, done) => onResult?.(r, done, todo.length));
+    const byIndex = new Map(got.map((r, k) => [todoAt[k], r]));
+    const results = requests.map((req, i) => {
+      const own = byIndex.get(i);
+      if (own) return { ...own, index: req.index };
+      const sib = this.population.repeats()[i];
+      const from = sib?.kind === 'sibling' ? byIndex.get(sib.index) ?? null : reuse[i];
+      if (!from) throw new Error(`genome ${i}: no result to reuse`);
+      return { ...from, index: req.index };
+    });
+    this.lastResults = { generation: this.generation, results };
     return this.tell(requests, results);
+  }
+
+  /** The previous generation's results, for repeats' reuse (not checkpointed: after a resume repeats are evaluated, to the same bits). */
+  private lastResults: { generation: number; results: EvalResult[] } | null = null;
+
+  private episodesIgnoreSeed(): boolean {
+    const c = this.config;
+    return !c.robust && !c.kicks && !c.lead && !((c.sim.restNoise ?? 0) > 0);
+  }
+
+  /** Per genome: a result to reuse ('told' repeats of the generation before, when at hand), a placeholder for siblings, or null. */
+  private reusable(n: number): (EvalResult | null)[] {
+    const reps = this.population.repeats();
+    const last = this.lastResults;
+    const SIBLING = failedResult(-1, 'sibling: filled after the evaluation');
+    return Array.from({ length: n }, (_, i) => {
+      const r = reps[i];
+      if (!r) return null;
+      if (r.kind === 'sibling') return SIBLING;
+      return last && last.generation === r.generation ? last.results[r.index] ?? null : null;
+    });
   }
 
   /** Scores every genome over its draws (robust.ts: racing, aggregate), then breeds the next generation. */

@@ -76,3 +76,25 @@ describe('Trainer', () => {
     expect(() => Trainer.fromCheckpoint({ ...cp, version: 2 as 1 })).toThrow(/newer/);
   });
 });
+
+describe('trainer: repeats reuse their result when the seed cannot matter', () => {
+  it('evaluates fewer episodes and tells the same fitness as evaluating every genome', async () => {
+    const config = defaultTrainConfig('walk', { populationSize: 12, seconds: 1, seed: 2, generations: 4, io: 'rhythm' });
+    const serial = new SerialEvaluator(await loadAmmoNode());
+    let episodes = 0;
+    const counting = { workers: 1, evaluate: (reqs: Parameters<typeof serial.evaluate>[0], cb?: Parameters<typeof serial.evaluate>[1]) => { episodes += reqs.length; return serial.evaluate(reqs, cb); }, close: async () => {} };
+    try {
+      const t = Trainer.create(config);
+      for (let g = 0; g < 4; g++) {
+        const all = await serial.evaluate(t.requests()); // every genome, independently
+        const fit = all.map((r) => r.fitness);
+        const rec = await t.runGeneration(counting);
+        expect(rec.best).toBe(Math.max(...fit));
+        expect(rec.mean).toBeCloseTo(fit.reduce((a, b) => a + b, 0) / fit.length, 12);
+      }
+      expect(episodes).toBeLessThan(4 * 12); // NEAT's elites and unmutated copies were not run again
+    } finally {
+      await serial.close();
+    }
+  }, 60_000);
+});
