@@ -5,13 +5,10 @@
  * through every stage, each stage's champion joins the library, and "Drive it" makes the recipe's
  * result the live world's walk controller. The result is trained with the settings the same
  * recipe, seed and population give in Node (the CLI's loop: task, physics, NEAT parameters with the
- * overridden population, substrate, scoring), and a run paused, reloaded and resumed from its
- * IndexedDB checkpoint reaches exactly the same champion.
- *
- * Not compared: the champion's genome and fitness with Node's. Chromium 156's Math.exp / sin / cos
- * / log / tanh differ from Node 20's in the last bit for a few per cent of arguments, so a freshly
- * evolved genome's trajectory (and from there the run) drifts apart; tests/evolve/recipe-loop.test.ts
- * shows the worker's loop equals the CLI's in one engine.
+ * overridden population, substrate, scoring) and is Node's result to the bit (genome, fitness and
+ * every field but the creation time: both compute their math with det-math's portable rule, where
+ * the engines' own Math functions differ in the last bit), and a run paused, reloaded and resumed
+ * from its IndexedDB checkpoint reaches exactly the same champion.
  */
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
@@ -99,6 +96,7 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
     // Trained as the CLI trains this recipe with this seed and population.
     const result = parseGenomeFile(await page.evaluate((id) => (window as any).__arachne.genomeText(id), t.result));
     expect(settings(result)).toEqual(settings(expected));
+    expect(timeless(result)).toEqual(timeless(expected));
     expect((result.params.neat as Record<string, number>).populationSize).toBe(POPULATION);
     expect(result.provenance.seed).toBe(SEED);
     first = result;

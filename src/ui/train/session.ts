@@ -11,6 +11,7 @@
  */
 import { defaultTrainConfig, type GenerationRecord, type TrainConfig } from '../../evolve/trainer.js';
 import type { TaskName } from '../../evolve/tasks.js';
+import type { IoScheme } from '../../evolve/controller-kinds.js';
 import type { GenomeFile } from '../../evolve/genome-file.js';
 import { clearRun, type SavedRecipeRun, type SavedRun } from '../../workers/train-store.js';
 import { parseFromTrainWorker, type Progress, type RecipeProgress, type RunState, type ToTrainWorker } from '../../workers/train-protocol.js';
@@ -44,6 +45,8 @@ export interface TrainSettings {
   motorGain: number;
   /** Body masses: the paper's or the original code's. */
   massPreset: 'paper' | 'original';
+  /** The controllers' IO scheme (controller-kinds.ts); absent: the original's. Not in the tab's settings: for tests and the console. */
+  io?: IoScheme;
 }
 
 export interface GenerationReport {
@@ -80,6 +83,7 @@ export class TrainingSession {
     return defaultTrainConfig(s.task, {
       populationSize: s.populationSize, generations: s.generations, seconds: s.seconds, seed: s.seed,
       ...(s.stallSeconds ? { stallSeconds: s.stallSeconds } : {}),
+      ...(s.io ? { io: s.io } : {}),
       sim: { motorGain: s.motorGain, massPreset: s.massPreset },
     });
   }
