@@ -54,8 +54,8 @@ interface MathSet { exp: Unary; log: Unary; sin: Unary; cos: Unary; tanh: Unary;
 
 // exp: the algorithm (and constants) of stdlib's exp, FreeBSD msun's e_exp.c: k = round(x / ln 2),
 // r = x - k ln 2 in two parts, a degree-5 minimax polynomial, then y * 2^k. The last step differs
-// from stdlib's code: it scales with its ldexp (word surgery through typed arrays, 1.5x the cost of
-// the rest) and flushes the smallest subnormal results to 0, where msun rounds; here y is multiplied
+// from stdlib's code: it scales with its ldexp (word surgery through typed arrays; stdlib's exp took
+// 1.5x the time of V8's Math.exp, this one 1.1x) and flushes the smallest subnormal results to 0, where msun rounds; here y is multiplied
 // by an exact power of two from a table, one rounding of the same exact product (below 2^-1022 in
 // two steps, the first exact), as msun does. With msun's (and V8's) exp(1) = e, the result is Node
 // 20's Math.exp to the bit (tests/core/det-math.test.ts: millions of arguments, and the edges).
@@ -99,10 +99,10 @@ export function portableExp(x: number): number {
 
 /**
  * tanh by FreeBSD msun's method (s_tanh.c) on stdlib's port of its expm1: 1 - 2/(expm1(2|x|) + 2)
- * for |x| >= 1, -t/(t + 2) with t = expm1(-2|x|) below, x itself under 2^-28, +-1 from 22 on. stdlib's own tanh
+ * for |x| >= 1, -t/(t + 2) with t = expm1(-2|x|) below, x itself under 2^-28, +-1 from 22 on:
+ * within 1 ulp, and Node 20's Math.tanh to the bit (tests/core/det-math.test.ts). stdlib's own tanh
  * (a Cephes rational approximation, up to 3 ulp off) moved one of the original walker's decoded
- * weights 448 ulp off MultiNEAT's (a difference near the expression threshold); this one is
- * within 1 ulp (tests/core/det-math.test.ts).
+ * weights 448 ulp off MultiNEAT's (a difference near the link expression threshold).
  */
 export function portableTanh(x: number): number {
   const ax = Math.abs(x);
