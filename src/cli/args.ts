@@ -1,6 +1,6 @@
-/** Argument parsing the subcommands share (values are validated here, with the flag named). */
+import { STRING_SIM_KEYS } from '../sim/params.js';
 
-const STRING_SIM_KEYS = new Set(['massPreset', 'insertionOrder', 'fallRule']);
+/** Argument parsing the subcommands share (values are validated here, with the flag named). */
 
 /** `--sim key=value,key=value`: physics overrides for `train`, `replay` and `rank` (validated by the caller with validateSimParams). */
 export function simOverridesArg(text: string): Record<string, number | string> {

@@ -142,7 +142,12 @@ export const TRAINING_SIM_PARAMS: Readonly<Partial<SimParams>> = Object.freeze({
   insertionOrder: 'original',
 });
 
-const RANGES: Record<Exclude<keyof SimParams, 'massPreset' | 'insertionOrder' | 'fallRule'>, [number, number]> = {
+/** The parameters that take one of a few names, and those names; every other parameter is a number in RANGES. */
+const CHOICES = { massPreset: ['paper', 'original'], insertionOrder: INSERTION_ORDERS, fallRule: FALL_RULES } as const satisfies Record<string, readonly string[]>;
+/** Names of the parameters whose values are strings (for parsers such as `--sim key=value`). */
+export const STRING_SIM_KEYS: ReadonlySet<string> = new Set(Object.keys(CHOICES));
+
+const RANGES: Record<Exclude<keyof SimParams, keyof typeof CHOICES>, [number, number]> = {
   motorGain: [0, 1000], maxMotorVelocity: [0, 1000], fallUpright: [-1, 1], maxMotorImpulse: [0, 1000], gravity: [-100, 100],
   controlHz: [1, 1000], substeps: [1, 64], solverIterations: [1, 1000], jointErp: [0, 1],
   globalCfm: [0, 1], friction: [0, 10], prepTicks: [0, 6000], prepGain: [0, 1000], prepClamp: [0, 100],
@@ -156,19 +161,10 @@ export function validateSimParams(input: unknown): { ok: true; params: SimParams
   if (typeof input !== 'object' || input === null || Array.isArray(input)) return { ok: false, errors: ['sim params: expected an object'] };
   const params = defaultSimParams();
   for (const [key, value] of Object.entries(input)) {
-    if (key === 'massPreset') {
-      if (value === 'paper' || value === 'original') params.massPreset = value;
-      else errors.push(`sim.massPreset: expected "paper" or "original", got ${JSON.stringify(value)}`);
-      continue;
-    }
-    if (key === 'insertionOrder') {
-      if ((INSERTION_ORDERS as readonly unknown[]).includes(value)) params.insertionOrder = value as InsertionOrder;
-      else errors.push(`sim.insertionOrder: expected "json" or "original", got ${JSON.stringify(value)}`);
-      continue;
-    }
-    if (key === 'fallRule') {
-      if ((FALL_RULES as readonly unknown[]).includes(value)) params.fallRule = value as FallRule;
-      else errors.push(`sim.fallRule: expected "vital" or "never", got ${JSON.stringify(value)}`);
+    const choices = (CHOICES as Record<string, readonly string[]>)[key];
+    if (choices) {
+      if (choices.includes(value as string)) (params as unknown as Record<string, string>)[key] = value as string;
+      else errors.push(`sim.${key}: expected ${choices.map((c) => JSON.stringify(c)).join(' or ')}, got ${JSON.stringify(value)}`);
       continue;
     }
     const range = (RANGES as Record<string, [number, number]>)[key];
