@@ -39,7 +39,7 @@ import { availableParallelism } from 'node:os';
 import cliProgress from 'cli-progress';
 import { Trainer, defaultTrainConfig, type GenerationRecord, type TrainerCheckpoint } from '../evolve/trainer.js';
 import { TASKS, baseTask, isTaskName } from '../evolve/tasks.js';
-import { DEFAULT_LEAD_SECONDS, leadRangeProblems } from '../evolve/lead.js';
+import { DEFAULT_LEAD_SECONDS, MAX_LEADS, leadRangeProblems } from '../evolve/lead.js';
 import { validateSimParams } from '../sim/params.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/evaluator.js';
 import { createNodePool } from '../workers/node-pool.js';
@@ -86,7 +86,9 @@ options:
   --init FILE           start from FILE's CPPN (it, plus mutated copies) instead of NEAT's minimal seed
   --lead FILE           every episode starts after FILE's controller has driven for a lead-in; the
                         candidate takes over without a reset (lead-in tasks: stand_after_walk,
-                        walk_after_stand)
+                        walk_after_stand). Repeat it for a handover pool: each evaluation's lead
+                        is drawn uniformly from the files (e.g. a walker trained to take over from
+                        the stander and both turners, as a person switches on the page)
   --lead-seconds LO,HI  lead-in seconds, drawn per evaluation (one number: fixed; default ${DEFAULT_LEAD_SECONDS.join(',')})
   --stall-stop S        walking tasks: end an episode once the sternum moved < 0.1 units over the last
                         S whole seconds (cheap long episodes); replay applies it too
@@ -120,7 +122,7 @@ export async function run(argv: string[]): Promise<number> {
       seconds: { type: 'string', default: '10' },
       out: { type: 'string' },
       resume: { type: 'boolean', default: false },
-      lead: { type: 'string' },
+      lead: { type: 'string', multiple: true },
       /** Start from this genome file's CPPN (it, plus mutated copies) instead of NEAT's minimal seed. */
       init: { type: 'string' },
       'lead-seconds': { type: 'string' },
@@ -157,14 +159,22 @@ export async function run(argv: string[]): Promise<number> {
     if (!isTaskName(values.task)) throw new Error(`--task must be one of ${TASKS.join(', ')} (got ${values.task})`);
     const task = values.task;
     if (values['lead-seconds'] !== undefined && values.lead === undefined) throw new Error('--lead-seconds needs --lead FILE');
-    const leadFile = values.lead !== undefined ? readGenomeFile(values.lead) : undefined;
+    const leadPaths = values.lead ?? [];
+    if (leadPaths.length > MAX_LEADS) throw new Error(`--lead: at most ${MAX_LEADS} files`);
+    const leadFiles = leadPaths.map((p) => readGenomeFile(p));
+    const leadFile = leadFiles[0];
     const config = defaultTrainConfig(task, {
       seed: intArg('seed', values.seed, 0, 0xffffffff),
       generations: intArg('generations', values.generations, 1, 1e6),
       seconds: numArg('seconds', values.seconds, 0.1, 600),
       populationSize: intArg('population', values.population, 4, 10000),
       ...(values['stall-stop'] !== undefined ? { stallSeconds: intArg('stall-stop', values['stall-stop'], 1, 3600) } : {}),
-      ...(leadFile ? { lead: { file: leadFile, seconds: leadSecondsArg(values['lead-seconds']), path: values.lead } } : {}),
+      ...(leadFile ? {
+        lead: {
+          file: leadFile, seconds: leadSecondsArg(values['lead-seconds']), path: leadPaths[0],
+          ...(leadFiles.length > 1 ? { others: leadFiles.slice(1).map((file, k) => ({ file, path: leadPaths[k + 1] })) } : {}),
+        },
+      } : {}),
       ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
       ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
       ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
@@ -175,12 +185,14 @@ export async function run(argv: string[]): Promise<number> {
     if (!simCheck.ok) throw new Error(`--sim: ${simCheck.errors.join('; ')}`);
     if (leadFile) {
       const own = simCheck;
-      const theirs = validateSimParams(leadFile.params.sim);
-      if (own.ok && theirs.ok && JSON.stringify(own.params) !== JSON.stringify(theirs.params)) {
-        log(`warning: ${values.lead} records different sim params; the lead runs in this run's physics`);
-      }
+      leadFiles.forEach((f, k) => {
+        const theirs = validateSimParams(f.params.sim);
+        if (own.ok && theirs.ok && JSON.stringify(own.params) !== JSON.stringify(theirs.params)) {
+          log(`warning: ${leadPaths[k]} records different sim params; the lead runs in this run's physics`);
+        }
+      });
       const want = baseTask(task) === 'stand' ? 'walk' : baseTask(task) === 'walk' ? 'stand' : null;
-      if (want && isTaskName(leadFile.task) && baseTask(leadFile.task) !== want) log(`warning: --lead is a ${leadFile.task} controller; ${task} usually follows a ${want} controller`);
+      if (leadFiles.length === 1 && want && isTaskName(leadFile.task) && baseTask(leadFile.task) !== want) log(`warning: --lead is a ${leadFile.task} controller; ${task} usually follows a ${want} controller`);
     } else if (task === 'stand_after_walk' || task === 'walk_after_stand') {
       log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
     }

@@ -4,7 +4,7 @@
  * the file embeds the lead (and its lead-in seconds) so a replay can rerun it.
  */
 import { createGenomeFile, type GenomeFile } from './genome-file.js';
-import type { Champion, TrainConfig } from './trainer.js';
+import { leadAt, leadIndexFor, type Champion, type TrainConfig } from './trainer.js';
 import { TASK_RULES } from './tasks.js';
 import { feedbackSlotsFor, oscillatorForTask } from './controller.js';
 import { drawLeadSeconds } from './lead.js';
@@ -14,7 +14,9 @@ import { MATH_RULE } from '../core/det-math.js';
 
 export function championFile(config: TrainConfig, champion: Champion, createdAt: string): GenomeFile {
   const oscillator = oscillatorForTask(config.task, config.io);
-  const lead = config.lead;
+  // The lead that drove the evaluation the file's fitness records (one of a handover pool).
+  const pool = config.lead;
+  const lead = pool ? leadAt(pool, champion.leadIndex ?? leadIndexFor(pool, champion.seed)) : undefined;
   return createGenomeFile({
     task: config.task,
     genome: champion.genome,
@@ -45,8 +47,8 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
         fitness: lead.file.fitness.value,
         provenance: lead.file.provenance,
         ...(lead.path !== undefined ? { path: lead.path.slice(-200) } : {}),
-        seconds: champion.leadSeconds ?? drawLeadSeconds(champion.seed, lead.seconds),
-        secondsRange: lead.seconds,
+        seconds: champion.leadSeconds ?? drawLeadSeconds(champion.seed, pool!.seconds),
+        secondsRange: pool!.seconds,
       },
     } : {}),
   });

@@ -24,12 +24,25 @@ export const DEFAULT_LEAD_SECONDS: readonly [number, number] = [2, 5];
 export const MAX_LEAD_SECONDS = 600;
 
 const LEAD_TAG = 0x4c454144; // 'LEAD'
+const PICK_TAG = 0x5049434b; // 'PICK'
+/** A handover pool larger than this is a mistake (each lead is decoded and cached per worker). */
+export const MAX_LEADS = 8;
 
 /** Lead-in seconds of the evaluation with seed `evalSeed`: uniform in [lo, hi) (exactly lo when lo == hi). */
 export function drawLeadSeconds(evalSeed: number, range: readonly [number, number]): number {
   const [lo, hi] = range;
   if (lo === hi) return lo;
   return new Rng(deriveSeed(evalSeed, LEAD_TAG)).uniform(lo, hi);
+}
+
+/**
+ * Which of `count` lead controllers drives the evaluation with seed `evalSeed`: uniform, from
+ * its own derived stream, so adding a pool changes neither the lead-in seconds nor the start.
+ * One lead: always 0 (no draw, so single-lead runs keep their requests to the bit).
+ */
+export function pickLead(evalSeed: number, count: number): number {
+  if (count <= 1) return 0;
+  return new Rng(deriveSeed(evalSeed, PICK_TAG)).int(count);
 }
 
 /** Problems with a lead-in range ([] when fine). */

@@ -40,10 +40,15 @@
  *      in the original's insertion order the prepared spider sits at 0.93 and stands tall at
  *      1.5-2.0 on its own legs (measured), which version 2 counted as a leap in nearly every
  *      window; and with a stall stop an episode also ends once the motor outputs go flat (episode.ts).
+ *   4  walking is measured in the frame of the heading the candidate starts with (its first
+ *      tick's yaw): forward is the way the spider faces when it takes over, as a person's W
+ *      means on the page (input rule 2 gives the controller that frame too). Before, forward
+ *      was the world's +z, which after a turner's lead-in can be sideways or backward. From the
+ *      prepared pose the two differ only by the start noise's yaw.
  */
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
-import { hypot2, hypot3 } from '../core/det-math.js';
+import { cos, hypot2, hypot3, sin } from '../core/det-math.js';
 import { PAPER_RESPONSE_TIMES, RESPONSE_THRESHOLDS, SpeedMeter, crossed, thresholdLabel } from './response.js';
 
 export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand'] as const;
@@ -74,9 +79,9 @@ export const LEAP_FACTOR = 2;
 /** Rules 3: a sternum below this height (units) is never a leap; the session-1 leapers reached 10, clamped ones 1.5. */
 export const LEAP_HEIGHT = 2.5;
 /** The rules every new evaluation uses (see the header). */
-export const TASK_RULES = 3;
+export const TASK_RULES = 4;
 /** Rules versions a file or request may name. */
-export const TASK_RULES_VERSIONS = [1, 2, 3] as const;
+export const TASK_RULES_VERSIONS = [1, 2, 3, 4] as const;
 export type TaskRules = (typeof TASK_RULES_VERSIONS)[number];
 /** The rules of a genome file that records none: the field came with version 2. */
 export const TASK_RULES_WHEN_ABSENT: TaskRules = 2;
@@ -112,13 +117,14 @@ export function createTracker(task: TaskName, hz: number, rules: TaskRules = TAS
   if (!isTaskRules(rules)) throw new RangeError(`unknown task rules version ${String(rules)} (known: ${TASK_RULES_VERSIONS.join(', ')})`);
   const leapRule = rules >= 2;
   const leapFloor = rules >= 3 ? LEAP_HEIGHT : 0;
+  const ownFrame = rules >= 4;
   switch (task) {
-    case 'walk': return new WalkTracker(hz, leapRule, leapFloor);
+    case 'walk': return new WalkTracker(hz, leapRule, leapFloor, ownFrame);
     case 'stand': return new StandTracker(hz);
     case 'turn_left': return new TurnTracker(hz, +1, leapRule, leapFloor);
     case 'turn_right': return new TurnTracker(hz, -1, leapRule, leapFloor);
     case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand');
-    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor), hz, 'stand->walk');
+    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor, false), hz, 'stand->walk');
   }
 }
 
@@ -174,13 +180,20 @@ class WalkTracker implements TaskTracker {
   private lastZ = 0; private lastX = 0;
   private maxLateral = 0;
   private readonly leap: LeapWatch;
-  constructor(private readonly hz: number, leapRule: boolean, leapFloor: number) { this.leap = new LeapWatch(leapRule, leapFloor); }
+  // The walking frame: forward (fx, fz) and left (fz, -fx) in the world's (x, z); +z unless ownFrame.
+  private fx = 0; private fz = 1;
+  /** `ownFrame` (rules 4): forward is the sternum's heading at the first tick, not the world's +z. */
+  constructor(private readonly hz: number, leapRule: boolean, leapFloor: number, private readonly ownFrame: boolean) { this.leap = new LeapWatch(leapRule, leapFloor); }
   tick(v: TickView): void {
-    if (this.ticks === 0) { this.x0 = v.x; this.z0 = v.z; this.windowStart = v.z; }
+    if (this.ticks === 0 && this.ownFrame) { this.fx = sin(v.heading); this.fz = cos(v.heading); }
+    // Coordinates in the walking frame (with +z forward they are v.z and v.x to the bit).
+    const z = this.ownFrame ? v.x * this.fx + v.z * this.fz : v.z;
+    const x = this.ownFrame ? v.x * this.fz - v.z * this.fx : v.x;
+    if (this.ticks === 0) { this.x0 = x; this.z0 = z; this.windowStart = z; }
     this.leap.tick(v.y);
     this.ticks++;
-    this.lastZ = v.z; this.lastX = v.x;
-    this.maxLateral = Math.max(this.maxLateral, Math.abs(v.x - this.x0));
+    this.lastZ = z; this.lastX = x;
+    this.maxLateral = Math.max(this.maxLateral, Math.abs(x - this.x0));
     if (this.ticks % this.hz === 0) this.closeWindow();
   }
   private closeWindow(): void {

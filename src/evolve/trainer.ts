@@ -21,7 +21,7 @@ import { failedResult, type EvalRequest, type EvalResult } from './evaluate.js';
 import type { SubstrateSettings } from './substrate.js';
 import { controllerKind, oscillatorForTask, type IoScheme } from './controller-kinds.js';
 import { baseTask, type TaskName } from './tasks.js';
-import { drawLeadSeconds, leadRangeProblems, type LeadRequest } from './lead.js';
+import { MAX_LEADS, drawLeadSeconds, leadRangeProblems, pickLead, type LeadRequest } from './lead.js';
 import { validateGenomeFile, type GenomeFile } from './genome-file.js';
 import { medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
 import type { Kicks } from './episode.js';
@@ -59,6 +59,17 @@ export interface LeadConfig {
   seconds: [number, number];
   /** Where the file was read from (provenance only). */
   path?: string;
+  /**
+   * A handover pool: more lead controllers. Each evaluation's lead is drawn uniformly from
+   * [file, ...others] (lead.ts pickLead), so a candidate learns to take over from every
+   * controller a person may switch from (stand, the turners, ...) at random moments.
+   */
+  others?: LeadFile[];
+}
+
+export interface LeadFile {
+  file: GenomeFile;
+  path?: string;
 }
 
 /** Deterministic per-generation statistics (no timing: the caller adds that). */
@@ -86,6 +97,8 @@ export interface Champion {
   index: number;
   /** Lead-in seconds of that evaluation (runs with a lead). */
   leadSeconds?: number;
+  /** Which lead of a handover pool drove that evaluation (0: lead.file; k: lead.others[k - 1]). */
+  leadIndex?: number;
   /**
    * With robust scoring `fitness` is the aggregate over the draws; this is the fitness of the
    * median draw (the one `seed` reproduces), which a genome file records.
@@ -153,12 +166,27 @@ export function checkedLead(lead: LeadConfig): LeadConfig {
   const problems = leadRangeProblems(lead.seconds);
   if (problems.length) throw new Error(problems.join('; '));
   const file = validateGenomeFile(lead.file);
-  return { file, seconds: [lead.seconds[0], lead.seconds[1]], ...(lead.path !== undefined ? { path: lead.path } : {}) };
+  const others = lead.others ?? [];
+  if (!Array.isArray(others) || others.length + 1 > MAX_LEADS) throw new Error(`a handover pool holds at most ${MAX_LEADS} leads`);
+  return {
+    file, seconds: [lead.seconds[0], lead.seconds[1]], ...(lead.path !== undefined ? { path: lead.path } : {}),
+    ...(others.length ? { others: others.map((o) => ({ file: validateGenomeFile(o.file), ...(o.path !== undefined ? { path: o.path } : {}) })) } : {}),
+  };
+}
+
+/** Lead `k` of the pool (0: lead.file). */
+export function leadAt(lead: LeadConfig, k: number): LeadFile {
+  return k === 0 ? { file: lead.file, ...(lead.path !== undefined ? { path: lead.path } : {}) } : lead.others![k - 1];
+}
+
+/** Which lead drives the evaluation with seed `seed`. */
+export function leadIndexFor(lead: LeadConfig, seed: number): number {
+  return pickLead(seed, 1 + (lead.others?.length ?? 0));
 }
 
 /** The lead part of the request with seed `seed`. */
 export function leadRequest(lead: LeadConfig, seed: number): LeadRequest {
-  const f = lead.file;
+  const f = leadAt(lead, leadIndexFor(lead, seed)).file;
   return { genome: f.cppn.genome as CppnGenome, substrate: f.substrate, oscillator: f.controller.oscillator, seconds: drawLeadSeconds(seed, lead.seconds) };
 }
 
@@ -276,7 +304,7 @@ export class Trainer {
     if (!this.championValue || score > this.championValue.fitness) {
       this.championValue = {
         genome: genomes[b], fitness: score, terms, generation: gen, seed: med.req.seed, index: b, drawFitness: med.res.fitness,
-        ...(med.req.lead ? { leadSeconds: med.req.lead.seconds } : {}),
+        ...(med.req.lead && this.config.lead ? { leadSeconds: med.req.lead.seconds, leadIndex: leadIndexFor(this.config.lead, med.req.seed) } : {}),
       };
     }
     const all = [...runs.values()];
@@ -297,7 +325,7 @@ export class Trainer {
       this.championValue = {
         genome: requests[stats.bestIndex].genome, fitness: best.fitness, terms: best.terms,
         generation: gen, seed: requests[stats.bestIndex].seed, index: stats.bestIndex,
-        ...(requests[stats.bestIndex].lead ? { leadSeconds: requests[stats.bestIndex].lead!.seconds } : {}),
+        ...(requests[stats.bestIndex].lead && this.config.lead ? { leadSeconds: requests[stats.bestIndex].lead!.seconds, leadIndex: leadIndexFor(this.config.lead, requests[stats.bestIndex].seed) } : {}),
       };
     }
     return this.record(gen, stats, best.terms, results.filter((r) => r.error !== undefined).length);

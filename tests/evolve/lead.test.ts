@@ -15,7 +15,9 @@ import { parseGenomeFile, type GenomeFile } from '../../src/evolve/genome-file.j
 import { buildPhenome } from '../../src/evolve/controller.js';
 import { EpisodeRunner, type Phenome } from '../../src/evolve/episode.js';
 import { SerialEvaluator } from '../../src/evolve/evaluator.js';
-import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
+import { Trainer, defaultTrainConfig, leadIndexFor } from '../../src/evolve/trainer.js';
+import { championFile } from '../../src/evolve/champion-file.js';
+import { drawLeadSeconds, pickLead } from '../../src/evolve/lead.js';
 import { createNodePool } from '../../src/workers/node-pool.js';
 
 const read = (p: string): GenomeFile => parseGenomeFile(readFileSync(p, 'utf8'));
@@ -147,5 +149,56 @@ describe('lead-in evaluation requests', () => {
       await pool.close();
       await serial.close();
     }
+  });
+});
+
+describe('a handover pool (several leads)', () => {
+  it('draws each evaluation\'s lead uniformly and deterministically, leaving single-lead runs and the lead-in seconds as they were', () => {
+    const n = 3000;
+    const counts = [0, 0, 0];
+    for (let seed = 0; seed < n; seed++) counts[pickLead(seed * 7919 + 1, 3)]++;
+    for (const c of counts) expect(Math.abs(c - n / 3)).toBeLessThan(4 * Math.sqrt(n / 3)); // about 4 sigma
+    expect(pickLead(12345, 1)).toBe(0);
+    expect(pickLead(12345, 3)).toBe(pickLead(12345, 3));
+
+    const single = defaultTrainConfig('walk', { populationSize: 8, seconds: 0.25, seed: 9, generations: 1, lead: { file: stander, seconds: [0.25, 2] } });
+    const pooled = defaultTrainConfig('walk', {
+      populationSize: 8, seconds: 0.25, seed: 9, generations: 1,
+      lead: { file: stander, seconds: [0.25, 2], others: [{ file: walker, path: 'lead-walker.json' }] },
+    });
+    const a = Trainer.create(single).requests();
+    const b = Trainer.create(pooled).requests();
+    const standerGenome = JSON.stringify(stander.cppn.genome);
+    for (const [i, r] of b.entries()) {
+      expect(r.lead!.seconds).toBe(a[i].lead!.seconds); // the pick has its own stream
+      expect(r.lead!.seconds).toBe(drawLeadSeconds(r.seed, [0.25, 2]));
+      const k = leadIndexFor(pooled.lead!, r.seed);
+      expect(JSON.stringify(r.lead!.genome) === standerGenome).toBe(k === 0);
+      expect(r.lead!.oscillator).toBe(k === 0 ? stander.controller.oscillator : walker.controller.oscillator);
+      expect(JSON.stringify(a[i].lead!.genome)).toBe(standerGenome);
+    }
+    expect(new Set(b.map((r) => leadIndexFor(pooled.lead!, r.seed))).size).toBe(2);
+  });
+
+  it('records in the champion file the lead that drove its recorded evaluation, and a pool too large or malformed is refused', async () => {
+    const config = defaultTrainConfig('walk', {
+      populationSize: 6, seconds: 0.25, seed: 2, generations: 1,
+      lead: { file: stander, seconds: [0.25, 0.5], others: [{ file: walker, path: 'w.json' }] },
+    });
+    const trainer = Trainer.create(config);
+    const serial = new SerialEvaluator(ammo);
+    try {
+      await trainer.runGeneration(serial);
+    } finally {
+      await serial.close();
+    }
+    const champ = trainer.champion!;
+    expect(champ.leadIndex).toBe(leadIndexFor(config.lead!, champ.seed));
+    const file = championFile(config, champ, '2026-12-15T00:00:00.000Z');
+    const used = champ.leadIndex === 0 ? stander : walker;
+    expect(file.lead!.genome).toEqual(used.cppn.genome);
+    expect(file.lead!.task).toBe(used.task);
+    expect(() => defaultTrainConfig('walk', { lead: { file: stander, seconds: [1, 2], others: Array.from({ length: 8 }, () => ({ file: walker })) } })).toThrow(/at most 8 leads/);
+    expect(() => defaultTrainConfig('walk', { lead: { file: stander, seconds: [1, 2], others: [{ file: { ...walker, cppn: null } as unknown as GenomeFile }] } })).toThrow();
   });
 });

@@ -64,13 +64,37 @@ describe('walk fitness', () => {
       const v3 = run(task, 3);
       const v2 = run(task, 2);
       const v1 = run(task, 1);
-      expect(run(task).value).toBe(v3.value); // the current rules
+      expect(run(task).value).toBe(run(task, 4).value); // the current rules
+      expect(run(task, 4).value).toBe(v3.value); // the first tick faces +z: version 4's frame is version 3's
       expect(v3.terms.leaps).toBe(0); // 1.6 is below LEAP_HEIGHT
       expect(v3.value).toBe(v1.value);
       expect(v1.terms.leaps).toBe(1);
       expect(v1.value - v2.value).toBeCloseTo(task === 'turn_left' ? 0.5 : 1.5, 6);
     }
-    expect(() => createTracker('walk', hz, 4 as TaskRules)).toThrow(/unknown task rules version 4/);
+    expect(() => createTracker('walk', hz, 5 as TaskRules)).toThrow(/unknown task rules version 5/);
+  });
+
+  it('rules 4: a walk is measured from the heading it starts with, so a spider a turner left facing sideways walks forward', () => {
+    const hz = 60;
+    const h0 = 1.2; // facing 1.2 rad left of +z: forward is (sin h0, cos h0) in (x, z)
+    const run = (rules: TaskRules, heading: number) => {
+      const t = createTracker('walk', hz, rules);
+      for (let k = 0; k < 3 * hz; k++) {
+        const d = (1.5 * k) / hz; // 1.5 units/s along the facing direction
+        t.tick({ ...view(0), x: 10 + d * Math.sin(heading), z: -4 + d * Math.cos(heading), heading: heading + 0.01 * k });
+      }
+      return t.finish(3, 3);
+    };
+    const own = run(4, h0);
+    const straight = run(4, 0);
+    expect(own.terms.distance).toBeCloseTo(1.5 * 179 / 60, 9);
+    expect(own.terms.lateral).toBeLessThan(1e-9);
+    expect(own.value).toBeCloseTo(straight.value, 9); // the same walk, whichever way it faces
+    // Version 3 measures +z: the same walk earns the cos(h0) part and pays the sideways part as lateral drift.
+    const old = run(3, h0);
+    expect(old.terms.distance).toBeCloseTo(Math.cos(h0) * 1.5 * 179 / 60, 9);
+    expect(old.terms.lateral).toBeCloseTo(Math.sin(h0) * 1.5 * 179 / 60, 9);
+    expect(old.value).toBeLessThan(own.value - 3);
   });
 
   it('subtracts the largest lateral drift and never goes below 0', () => {
