@@ -6,6 +6,12 @@
  *
  * With `lead`, another controller drives first (lead.ts, episode.ts); its
  * decoded network is cached per context, since a generation shares one lead.
+ *
+ * Decoded candidates are cached too (PhenomeCache): with robust scoring every draw of a genome is
+ * its own request, and a worker that gets a genome again reuses its phenome instead of decoding
+ * the CPPN anew. That is exact: a phenome's tick is a function of its inputs alone (the substrate
+ * network flushes every activation first and overwrites every buffer it reads; the rhythm is
+ * fixed at decode), so an episode cannot tell a reused phenome from a fresh one.
  */
 import type { AmmoModule } from '../sim/ammo-types.js';
 import type { Oscillator } from '../sim/sensors.js';
@@ -15,7 +21,7 @@ import type { CppnGenome } from './genome-types.js';
 import type { SubstrateSettings } from './substrate.js';
 import { EpisodeRunner, type Kicks } from './episode.js';
 import type { Phenome } from './control-loop.js';
-import { buildPhenome } from './controller.js';
+import { buildPhenome, type ControllerSpec } from './controller.js';
 import type { TaskName, TaskRules } from './tasks.js';
 import type { LeadRequest } from './lead.js';
 import { MATH_RULE, mathRule, withMath, type MathRule } from '../core/det-math.js';
@@ -55,6 +61,47 @@ export interface EvalResult {
   hash: string;
   /** Why the genome scored 0 without a normal episode (decode error, NaN physics, crashed worker). */
   error?: string;
+  /** Control ticks simulated (preparation, lead-in and candidate of the episode's final run), for ticks/s. */
+  ticks?: number;
+}
+
+/** Decoded phenomes per context (LRU); 128 holds a whole generation of the default population (100-150) on one worker. */
+export const PHENOME_CACHE_SIZE = 128;
+
+/**
+ * A bounded LRU of decoded phenomes keyed by everything the decode depends on: genome, substrate,
+ * IO scheme (rhythm wraps the network) and the math rule in force. Counts hits and misses for
+ * `arachne bench --profile`.
+ */
+export class PhenomeCache {
+  private readonly map = new Map<string, Phenome>();
+  hits = 0;
+  misses = 0;
+  constructor(readonly size = PHENOME_CACHE_SIZE) {}
+
+  get(spec: ControllerSpec): Phenome {
+    if (this.size <= 0) { this.misses++; return buildPhenome(spec); }
+    const key = JSON.stringify([spec.genome, spec.substrate, spec.oscillator, mathRule()]);
+    const hit = this.map.get(key);
+    if (hit) {
+      this.hits++;
+      this.map.delete(key); // most recently used last
+      this.map.set(key, hit);
+      return hit;
+    }
+    this.misses++;
+    const p = buildPhenome(spec); // a decode error throws and caches nothing
+    if (this.map.size >= this.size) this.map.delete(this.map.keys().next().value!);
+    this.map.set(key, p);
+    return p;
+  }
+
+  clear(): void { this.map.clear(); }
+}
+
+export interface EvalContextOptions {
+  /** Phenomes kept for reuse (0: decode every request, as before the cache). @default PHENOME_CACHE_SIZE */
+  phenomeCache?: number;
 }
 
 /** Holds one world per distinct sim-parameter set, re-used across evaluations on this thread. */
@@ -63,8 +110,15 @@ export class EvalContext {
   private readonly runner = new EpisodeRunner();
   /** Decoded lead networks by (genome, substrate); a tick is stateless (flush first), so re-use is exact. */
   private readonly leads = new Map<string, Phenome>();
+  /**
+   * Decoded candidates. Kept apart from `leads`: a lead and a candidate of the same genome must stay
+   * two objects, since ControlLoop starts a new heading frame when the phenome object changes.
+   */
+  readonly phenomes: PhenomeCache;
 
-  constructor(private readonly ammo: AmmoModule) {}
+  constructor(private readonly ammo: AmmoModule, options: EvalContextOptions = {}) {
+    this.phenomes = new PhenomeCache(options.phenomeCache ?? PHENOME_CACHE_SIZE);
+  }
 
   evaluate(req: EvalRequest): EvalResult {
     return withMath(req.math ?? MATH_RULE, () => this.evaluateNow(req));
@@ -73,7 +127,7 @@ export class EvalContext {
   private evaluateNow(req: EvalRequest): EvalResult {
     try {
       const world = this.worldFor(req.sim);
-      const phenome = buildPhenome(req);
+      const phenome = this.phenomes.get(req);
       const lead = req.lead ? { phenome: this.leadPhenome(req.lead), oscillator: req.lead.oscillator, seconds: req.lead.seconds } : undefined;
       const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
       return {
@@ -85,6 +139,7 @@ export class EvalContext {
         distance: r.distance,
         nan: r.nan,
         hash: r.hash,
+        ticks: world.prepTicks + world.controlTicks,
         ...(r.nan ? { error: 'physics produced a non-finite state (NaN); fitness set to 0' } : {}),
       };
     } catch (err) {
@@ -95,6 +150,7 @@ export class EvalContext {
   dispose(): void {
     for (const w of this.worlds.values()) w.dispose();
     this.worlds.clear();
+    this.phenomes.clear();
   }
 
   private leadPhenome(lead: LeadRequest): Phenome {

@@ -67,6 +67,7 @@ const ResultSchema = v.object({
   nan: v.boolean(),
   hash: v.string(),
   error: v.optional(v.string()),
+  ticks: v.optional(v.pipe(v.number(), v.integer(), v.minValue(0))),
 });
 
 const ToWorker = v.variant('type', [
