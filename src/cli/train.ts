@@ -51,6 +51,7 @@ import { IO_SCHEMES, type IoScheme } from '../evolve/controller.js';
 import { AGGREGATES, type Aggregate } from '../evolve/robust.js';
 import type { Kicks } from '../evolve/episode.js';
 import { isRecipeCheckpoint, runRecipe } from './train-recipe.js';
+import { openQueueEvaluator } from './queue-evaluator-arg.js';
 
 export { simOverridesArg };
 
@@ -101,6 +102,10 @@ options:
   --recipe NAME|FILE    run a training recipe (public/recipes/NAME.json, e.g. walker) from NEAT's minimal
                         seed through its stages; DIR/stage-K-NAME.json is each stage's champion
   --quiet               no progress bar (the per-generation lines still print)
+  --redis URL           evaluate through a BullMQ queue on Redis, by \`arachne worker --redis URL\`
+                        processes on any machines (--workers is then unused); same results as a
+                        local run; redis://[user:password@]host:port or rediss:// (TLS)
+  --queue NAME          with --redis: the queue's name (default arachne-eval; the workers' --queue)
   -h, --help            this text
 
 example:
@@ -137,6 +142,9 @@ export async function run(argv: string[]): Promise<number> {
       kicks: { type: 'string' },
       /** No progress bar (for logs); the per-generation lines still print. */
       quiet: { type: 'boolean', default: false },
+      /** Evaluate through a BullMQ queue on this Redis (src/dist/queue-evaluator.ts) instead of local threads. */
+      redis: { type: 'string' },
+      queue: { type: 'string', default: 'arachne-eval' },
     },
   });
   if (!values.out) throw new Error('--out DIR is required');
@@ -208,7 +216,8 @@ export async function run(argv: string[]): Promise<number> {
   }
   mkdirSync(out, { recursive: true });
 
-  const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
+  const evaluator: Evaluator = values.redis !== undefined ? await openQueueEvaluator(values.redis, values.queue, log)
+    : workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
   let stopRequested = false;
   const onSigint = (): void => {
     if (stopRequested) process.exit(130);
