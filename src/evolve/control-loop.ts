@@ -2,7 +2,7 @@
  * The one control tick every runner shares (EpisodeRunner, SpiderDriver): the
  * 56 inputs are built from the world (sensors.observe) with the previous
  * tick's outputs, the phenome maps them to 56 outputs, outputs 16..55 drive
- * the 40 joints, physics steps.
+ * the 40 (ACTUATED_JOINTS) joints, physics steps.
  *
  * The outputs persist between ticks and across a change of phenome: that is
  * the paper's switch (Controller.cpp), where nothing is reset, so the walker's
@@ -13,6 +13,8 @@
  */
 import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../sim/sensors.js';
 import type { SpiderWorld } from '../sim/world.js';
+import { ACTUATED_JOINTS } from '../sim/model.js';
+import { restPoseActions } from '../sim/rest-pose.js';
 
 /** A controller as a black box (SharpNEAT's phenome): 56 inputs in, 56 outputs out. */
 export interface Phenome {
@@ -25,7 +27,9 @@ export class ControlLoop {
   private readonly inputs = new Float64Array(GRID_SIZE);
   /** The last tick's 56 outputs (zeros after reset). */
   readonly outputs = new Float64Array(GRID_SIZE);
-  private readonly actions = new Float64Array(40);
+  private readonly actions = new Float64Array(ACTUATED_JOINTS);
+  /** The rest pose's commands, per model (restPoseActions, computed once). */
+  private rest: { model: SpiderWorld['model']; actions: Float64Array } | null = null;
   private readonly headingFrame: HeadingFrame = { ref: 0, set: false };
   private lastPhenome: Phenome | null = null;
 
@@ -41,21 +45,21 @@ export class ControlLoop {
     if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; }
     observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame });
     phenome.tick(this.inputs, this.outputs);
-    for (let j = 0; j < 40; j++) {
+    for (let j = 0; j < ACTUATED_JOINTS; j++) {
       const o = this.outputs[JOINT_SLOT + j];
       // A phenome that emits NaN gets a neutral command instead of poisoning Bullet.
       this.actions[j] = Number.isFinite(o) ? o : 0;
     }
     // A disturbance (episode.ts): offsets on the joint targets for a few ticks, as a shove would jolt them.
-    if (kick) for (let j = 0; j < 40; j++) this.actions[j] += kick[j];
+    if (kick) for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] += kick[j];
     world.step(this.actions);
   }
 
   /** One tick with every actuated joint commanded to its rest angle (no controller selected). */
   holdStill(world: SpiderWorld): void {
     this.lastPhenome = null;
-    const m = world.model;
-    for (let j = 0; j < 40; j++) this.actions[j] = (m.restRad[m.actuated[j]] - m.jointMid[j]) / m.jointHalf[j];
+    if (this.rest?.model !== world.model) this.rest = { model: world.model, actions: restPoseActions(world.model) };
+    this.actions.set(this.rest.actions);
     world.step(this.actions);
   }
 }

@@ -32,7 +32,8 @@
  * seed (a stream of its own, so kicks never change the start's noise).
  */
 import { eulerAngles, type Oscillator } from '../sim/sensors.js';
-import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
+import { POSE_FLOATS, VELOCITY_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
+import { ACTUATED_JOINTS } from '../sim/model.js';
 import { TASK_RULES, createTracker, type TaskName, type TaskRules, type TickView } from './tasks.js';
 import { makeFitness, type Fitness } from './fitness.js';
 import { ControlLoop, type Phenome } from './control-loop.js';
@@ -110,8 +111,8 @@ export class EpisodeRunner {
   private readonly euler = new Float64Array(3);
   /** The stall stop's ring of sternum (x, z) at whole seconds; grown when a longer stop asks for it. */
   private stallRing = new Float64Array(0);
-  private readonly outMin = new Float64Array(40);
-  private readonly outMax = new Float64Array(40);
+  private readonly outMin = new Float64Array(ACTUATED_JOINTS);
+  private readonly outMax = new Float64Array(ACTUATED_JOINTS);
 
   /** Kick start ticks (sorted) and their 40 offsets each, from the episode seed's own stream. */
   private planKicks(k: Kicks, seed: number, total: number, hz: number): { at: number[]; offsets: Float64Array[] } {
@@ -122,7 +123,7 @@ export class EpisodeRunner {
     const lo = hz;
     const hi = Math.max(lo + 1, total - hz);
     const at = Array.from({ length: k.count }, () => lo + Math.floor(rng.uniform(0, hi - lo))).sort((a, b) => a - b);
-    const offsets = at.map(() => Float64Array.from({ length: 40 }, () => rng.uniform(-k.strength, k.strength)));
+    const offsets = at.map(() => Float64Array.from({ length: ACTUATED_JOINTS }, () => rng.uniform(-k.strength, k.strength)));
     return { at, offsets };
   }
 
@@ -166,7 +167,7 @@ export class EpisodeRunner {
       if (world.nan) break;
       if (ring) {
         const o = this.loop.outputs;
-        for (let j = 0; j < 40; j++) {
+        for (let j = 0; j < ACTUATED_JOINTS; j++) {
           const v = o[JOINT_SLOT + j];
           if (v < this.outMin[j]) this.outMin[j] = v;
           if (v > this.outMax[j]) this.outMax[j] = v;
@@ -190,7 +191,7 @@ export class EpisodeRunner {
         const then = 2 * ((k + 1) % (stall + 1)); // second k - stall
         if (k >= stall && hypot2(view.x - ring[then], view.z - ring[then + 1]) < STALL_DISTANCE) { stalledAt = k; break; }
         let flat = flatStall;
-        for (let j = 0; j < 40 && flat; j++) flat = this.outMax[j] - this.outMin[j] < FLAT_OUTPUT_RANGE;
+        for (let j = 0; j < ACTUATED_JOINTS && flat; j++) flat = this.outMax[j] - this.outMin[j] < FLAT_OUTPUT_RANGE;
         flatSeconds = flat ? flatSeconds + 1 : 0;
         this.outMin.fill(Infinity); this.outMax.fill(-Infinity);
         if (flatSeconds >= stall) { stalledAt = k; break; }
@@ -233,7 +234,7 @@ export class EpisodeRunner {
   private fillView(world: SpiderWorld, v: TickView, s: number): void {
     const p = world.poses;
     const vel = world.velocities;
-    const b = world.model.sternum * 6;
+    const b = world.model.sternum * VELOCITY_FLOATS;
     v.x = p[s]; v.y = p[s + 1]; v.z = p[s + 2];
     v.vx = vel[b]; v.vy = vel[b + 1]; v.vz = vel[b + 2];
     const qx = p[s + 3], qy = p[s + 4], qz = p[s + 5], qw = p[s + 6];

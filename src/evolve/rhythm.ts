@@ -18,13 +18,14 @@
 import type { CompiledCppn } from './cppn.js';
 import type { Phenome } from './control-loop.js';
 import { JOINT_SLOT } from '../sim/sensors.js';
+import { ACTUATED_JOINTS } from '../sim/model.js';
 import { slotXY, LAYER_Z } from './substrate.js';
 import { cos, sin } from '../core/det-math.js';
 
 export const RHYTHM_LAYER_Z = 2;
 export const RHYTHM_MIN = 0.1;
 export const RHYTHM_MAX = 0.5;
-export const RHYTHM_JOINTS = 40;
+export const RHYTHM_JOINTS = ACTUATED_JOINTS;
 
 export interface JointRhythm {
   /** Per joint, in units of the joint's half range. */

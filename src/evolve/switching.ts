@@ -5,6 +5,7 @@
  * tick, and report response times and falls.
  */
 import type { SpiderWorld } from '../sim/world.js';
+import { FALL_CLEAR_SECONDS } from './drive-metrics.js';
 import { SpiderDriver, type DriverController } from './driver.js';
 import { meanResponseTimes, switchResponses, type SpeedSample, type SwitchResponse } from './response.js';
 
@@ -23,13 +24,14 @@ export interface SwitchReport {
   switches: number;
 }
 
-const FALL_CLEAR_TICKS = 60;
 
 export function runSwitchExperiment(world: SpiderWorld, walk: DriverController, stand: DriverController, opts: SwitchOptions): SwitchReport {
   const driver = new SpiderDriver(world, new Map([['walk', walk], ['stand', stand]]));
   driver.reset(opts.seed);
   while (!world.inControl) driver.tick();
   const hz = world.params.controlHz;
+  // Falls are counted as drive-metrics.ts counts them: a new one after FALL_CLEAR_SECONDS clear.
+  const clearNeeded = Math.round(FALL_CLEAR_SECONDS * hz);
   const ticks = Math.round(opts.duration * hz);
   const every = Math.round(opts.interval * hz);
   const trace: SpeedSample[] = [];
@@ -37,7 +39,7 @@ export function runSwitchExperiment(world: SpiderWorld, walk: DriverController, 
   driver.use(mode);
   let switches = 0;
   let falls = 0;
-  let clearTicks = FALL_CLEAR_TICKS;
+  let clearTicks = clearNeeded;
   for (let t = 0; t < ticks; t++) {
     if (t > 0 && t % every === 0) {
       mode = mode === 'walk' ? 'stand' : 'walk';
@@ -46,7 +48,7 @@ export function runSwitchExperiment(world: SpiderWorld, walk: DriverController, 
     }
     driver.tick();
     if (world.vitalContact) {
-      if (clearTicks >= FALL_CLEAR_TICKS) falls++;
+      if (clearTicks >= clearNeeded) falls++;
       clearTicks = 0;
     } else clearTicks++;
     trace.push({ t: (t + 1) / hz, speed: driver.speed(), mode });

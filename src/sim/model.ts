@@ -7,6 +7,9 @@ import { ARACHNOID_BODIES, ARACHNOID_HINGES } from './arachnoid-data.js';
 import type { BodyData, HingeData } from './model-types.js';
 import type { MassPreset } from './params.js';
 
+/** Actuated joints: 8 legs x 5 hinges (trochanter, femur, patella, tibia, tarsus); sensor slots 16..55. */
+export const ACTUATED_JOINTS = 40;
+
 export const LEGS = ['L1', 'L2', 'L3', 'L4', 'R1', 'R2', 'R3', 'R4'] as const;
 /** Joint kinds in the original's sensor order (alphabetical std::map order). */
 export const JOINT_KINDS = ['Femur', 'Patella', 'Tarsus', 'Tibia', 'Trochanter'] as const;
@@ -66,6 +69,7 @@ export function createSpiderModel(massPreset: MassPreset = 'paper'): SpiderModel
     }
   }
   const n = actuated.length;
+  if (n !== ACTUATED_JOINTS) throw new Error(`arachnoid has ${n} actuated joints, expected ${ACTUATED_JOINTS}`);
   const jointMid = new Float64Array(n);
   const jointHalf = new Float64Array(n);
   const jointLower = new Float64Array(n);

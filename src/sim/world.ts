@@ -19,6 +19,8 @@ const DISABLE_DEACTIVATION = 4;
 const STATIC_FILTER = 2;
 /** Floats per body in a frame: position x,y,z then quaternion x,y,z,w. */
 export const POSE_FLOATS = 7;
+/** Floats per body in `velocities`: linear (x, y, z) then angular (x, y, z). */
+export const VELOCITY_FLOATS = 6;
 
 /**
  * World y of a body's local z axis, the arachnoid's "up" (1 = level, < 0 = past 90 degrees):
@@ -163,7 +165,7 @@ export class SpiderWorld {
 
   /** Body poses (7 floats per body, model order); a live view, valid until the next step. */
   get poses(): Float32Array<ArrayBufferLike> { this.refreshViews(); return this.posesView; }
-  /** Linear then angular velocity (6 floats per body). Live view. */
+  /** Linear then angular velocity (VELOCITY_FLOATS per body). Live view. */
   get velocities(): Float32Array<ArrayBufferLike> { this.refreshViews(); return this.velocitiesView; }
   /** Hinge angles (rad, hinge order). Live view. */
   get angles(): Float32Array<ArrayBufferLike> { this.refreshViews(); return this.anglesView; }
@@ -285,7 +287,7 @@ export class SpiderWorld {
     const n = ep.bodies.length;
     const k = ep.hinges.length;
     this.posesView = new Float32Array(heap, ep.io.poses(), n * POSE_FLOATS);
-    this.velocitiesView = new Float32Array(heap, ep.io.velocities(), n * 6);
+    this.velocitiesView = new Float32Array(heap, ep.io.velocities(), n * VELOCITY_FLOATS);
     this.anglesView = new Float32Array(heap, ep.io.angles(), k);
     this.contactsView = new Int32Array(heap, ep.io.contacts(), n);
     this.motorsView = new Float32Array(heap, ep.io.motors(), 2 * k);

@@ -60,7 +60,7 @@ export class Hud {
     this.rows.time.textContent = `${f.time.toFixed(2)} s`;
     if (Number.isFinite(last)) this.rows.speed.textContent = `${last.toFixed(2)} m/s`;
     if (Number.isFinite(fwd)) this.rows.forward.textContent = `${fwd.toFixed(2)} m/s`;
-    this.rows.rate.textContent = `${Math.round(f.ticksPerSecond)} ticks/s (${(f.ticksPerSecond / 60).toFixed(1)}x)`;
+    this.rows.rate.textContent = `${Math.round(f.ticksPerSecond)} ticks/s (${(f.ticksPerSecond / f.controlHz).toFixed(1)}x)`;
     this.rows.state.textContent = f.fell ? 'fallen' : f.touching ? 'touching' : 'upright';
   }
 }

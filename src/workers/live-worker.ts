@@ -13,7 +13,7 @@
 import * as Comlink from 'comlink';
 import { instantiateAmmo } from '../sim/ammo.js';
 import type { AmmoModule } from '../sim/ammo-types.js';
-import { SpiderWorld } from '../sim/world.js';
+import { SpiderWorld, VELOCITY_FLOATS } from '../sim/world.js';
 import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams } from '../sim/params.js';
 import type { DriverController } from '../evolve/driver.js';
 import { DriveSession, REST, driveControllers, drivePhysics } from '../evolve/drive-session.js';
@@ -44,6 +44,8 @@ export interface LiveFrame {
   active: string;
   /** Measured stepping rate over the last second of wall time (control ticks per second). */
   ticksPerSecond: number;
+  /** The world's control rate (ticks per simulated second): ticksPerSecond / controlHz is the speed-up over real time. */
+  controlHz: number;
 }
 
 export interface LiveStatus {
@@ -88,7 +90,7 @@ class LiveSim {
   /** Horizontal sternum speed, windowed (the driver's measure, as `arachne switch` reports it). */
   get speed(): number { return this.session.speed(); }
   /** Sternum velocity along the world forward axis (+z, m/s). */
-  get forwardVelocity(): number { return this.world.velocities[this.world.model.sternum * 6 + 2]; }
+  get forwardVelocity(): number { return this.world.velocities[this.world.model.sternum * VELOCITY_FLOATS + 2]; }
 
   reset(seed: number): void {
     this.seed = seed;
@@ -203,6 +205,7 @@ function postFrame(s: LiveSim): void {
     touching: s.touching,
     active: s.active,
     ticksPerSecond: rateWindow.rate,
+    controlHz: s.controlHz,
   };
   pending.times.length = 0;
   pending.speeds.length = 0;
@@ -243,7 +246,7 @@ const api = {
     if (typeof cb !== 'function') throw new Error('live worker subscribe(cb): expected a callback (a Comlink proxy)');
     listener = cb;
   },
-  /** Ticks per second of wall time = 60 x speed; Infinity steps as fast as the worker can. */
+  /** Ticks per second of wall time = controlHz (60) x speed; Infinity steps as fast as the worker can. */
   setSpeed(x: number): void {
     speed = liveArg('setSpeed', 'x', 'speed', x);
     carry = 0;
