@@ -40,6 +40,8 @@ const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P
                      [--no-native] [--no-stock] [--json]
        arachne bench --evolve [--json]
        arachne bench --neat [--json] [--task xor|pole|both] [--xor-runs N] [--pole-runs N] [--generations G]
+       arachne bench --profile [--json] [--genome FILE] [--recipe NAME|FILE] [--stage K] [--rounds R]
+                     [--genomes N] [--checkpoint FILE] [--workers W] [--no-pool]
 
 Control ticks per second (one tick: read the state, set the motors, two 1/120 s substeps) of the
 spider holding its rest pose, for Arachne's Bullet 3.24 wasm build on one thread, native Bullet 3.24
@@ -61,6 +63,14 @@ options:
   --neat               instead: NEAT on XOR (100 seeds) and double-pole balancing with velocities
                        (120 seeds), evaluations, failures and hidden nodes next to the paper's
                        (bench/neat-bench.ts)
+  --profile            instead: where a robust evaluation's time goes (decode, world reset, preparation,
+                       physics, network ticks, the rest, hash, GC, worker protocol) for --genome
+                       (default public/genomes/arachne-walker-rhythm.json) on --recipe's --stage
+                       (default walker, 3), then robust evaluations/s per core with and without the
+                       phenome cache over --genomes N (default 16) raced genomes, --rounds R
+                       (default 2) interleaved; --checkpoint FILE: the genomes of a training
+                       checkpoint; --workers W: also through a W-worker pool; --no-pool: skip the
+                       one-worker round trip (bench/profile-bench.ts)
   -h, --help           this text
 
 example:
@@ -76,6 +86,7 @@ export async function run(argv: string[]): Promise<number> {
   if (printHelp(argv, HELP)) return 0;
   if (argv.includes('--evolve')) return runEvolve();
   if (argv.includes('--neat')) return (await import('../../bench/neat-bench.js')).run(argv.filter((a) => a !== '--neat'));
+  if (argv.includes('--profile')) return (await import('../../bench/profile-bench.js')).run(argv.filter((a) => a !== '--profile'));
   const { values } = parseArgs({
     args: argv,
     options: {

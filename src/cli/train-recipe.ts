@@ -24,8 +24,10 @@ const RECIPES_DIR = resolve(dirname(fileURLToPath(import.meta.url)), '../../publ
 interface Row {
   generation: number; stage: string; best: number; mean: number; species: number; bestEver: number;
   episodes: number; seconds: number; evalsPerSecond: number;
+  /** Control ticks simulated per second (EvalResult.ticks; preparation included); absent in rows from before it. */
+  ticksPerSecond?: number;
 }
-const COLUMNS: (keyof Row)[] = ['generation', 'stage', 'best', 'mean', 'species', 'bestEver', 'episodes', 'seconds', 'evalsPerSecond'];
+const COLUMNS: (keyof Row)[] = ['generation', 'stage', 'best', 'mean', 'species', 'bestEver', 'episodes', 'seconds', 'evalsPerSecond', 'ticksPerSecond'];
 
 /** Whether DIR holds a recipe run's checkpoint (so `train --resume` continues it as one). */
 export function isRecipeCheckpoint(path: string): boolean {
@@ -94,13 +96,14 @@ export async function runRecipe(argv: string[]): Promise<number> {
       const stageName = run.stageName;
       const t0 = performance.now();
       let episodes = 0;
-      const events = await run.step(evaluator, (_r, done) => { episodes = done; });
+      let ticks = 0;
+      const events = await run.step(evaluator, (r, done) => { episodes = done; ticks += r.ticks ?? 0; });
       const seconds = (performance.now() - t0) / 1000;
       for (const e of events) {
         if (e.kind === 'generation') {
           const r = e.record;
-          rows.push({ generation: r.generation, stage: stageName, best: r.best, mean: r.mean, species: r.species, bestEver: r.bestEver, episodes, seconds, evalsPerSecond: episodes / seconds });
-          log(`gen ${r.generation} [${stageName}]: best ${r.best.toFixed(4)} mean ${r.mean.toFixed(4)} species ${r.species} (${episodes} episodes, ${(episodes / seconds).toFixed(1)} evals/s)`);
+          rows.push({ generation: r.generation, stage: stageName, best: r.best, mean: r.mean, species: r.species, bestEver: r.bestEver, episodes, seconds, evalsPerSecond: episodes / seconds, ticksPerSecond: ticks / seconds });
+          log(`gen ${r.generation} [${stageName}]: best ${r.best.toFixed(4)} mean ${r.mean.toFixed(4)} species ${r.species} (${episodes} episodes, ${(episodes / seconds).toFixed(1)} evals/s, ${(ticks / seconds).toFixed(0)} ticks/s)`);
         } else if (e.champion) {
           const file = championFile(e.config, e.champion, new Date().toISOString());
           writeGenomeFile(join(out, `stage-${e.stage + 1}-${stageName}.json`), file);
@@ -109,7 +112,7 @@ export async function runRecipe(argv: string[]): Promise<number> {
       }
       writeFileAtomic(cpPath, JSON.stringify(run.toCheckpoint()));
       writeFileAtomic(statsPath, JSON.stringify(rows, null, 1));
-      writeFileAtomic(join(out, 'stats.csv'), [COLUMNS.join(','), ...rows.map((r) => COLUMNS.map((c) => String(r[c])).join(','))].join('\n') + '\n');
+      writeFileAtomic(join(out, 'stats.csv'), [COLUMNS.join(','), ...rows.map((r) => COLUMNS.map((c) => String(r[c] ?? '')).join(','))].join('\n') + '\n');
       const champ = run.current.champion;
       if (champ) writeGenomeFile(join(out, 'champion.json'), championFile(run.current.config, champ, new Date().toISOString()));
     }

@@ -58,9 +58,11 @@ export { simOverridesArg };
 interface TimedRecord extends GenerationRecord {
   seconds: number;
   evalsPerSecond: number;
+  /** Control ticks simulated per second (EvalResult.ticks; preparation and lead-ins included). */
+  ticksPerSecond: number;
 }
 
-const CSV_COLUMNS: (keyof TimedRecord)[] = ['generation', 'best', 'mean', 'species', 'compatThreshold', 'bestEver', 'failures', 'meanNodes', 'meanConnections', 'seconds', 'evalsPerSecond'];
+const CSV_COLUMNS: (keyof TimedRecord)[] = ['generation', 'best', 'mean', 'species', 'compatThreshold', 'bestEver', 'failures', 'meanNodes', 'meanConnections', 'seconds', 'evalsPerSecond', 'ticksPerSecond'];
 
 const HELP = `usage: arachne train --out DIR [--task TASK] [--population N] [--generations G] [--workers N]
                      [--seed S] [--seconds T] [options]
@@ -236,11 +238,12 @@ export async function run(argv: string[]): Promise<number> {
       bar?.start(size, 0, { gen: trainer.generation, best: last ? last.best.toFixed(3) : '-', species: last ? last.species : '-' });
       const t0 = performance.now();
       let episodes = 0;
-      const record = await trainer.runGeneration(evaluator, (_r, done, total) => { episodes = done; bar?.setTotal(total); bar?.update(done); });
+      let ticks = 0;
+      const record = await trainer.runGeneration(evaluator, (r, done, total) => { episodes = done; ticks += r.ticks ?? 0; bar?.setTotal(total); bar?.update(done); });
       const seconds = (performance.now() - t0) / 1000;
       bar?.stop();
       // Episodes per second (with robust scoring a genome takes several).
-      timed.push({ ...record, seconds, evalsPerSecond: episodes / seconds });
+      timed.push({ ...record, seconds, evalsPerSecond: episodes / seconds, ticksPerSecond: ticks / seconds });
       writeOutputs(out, trainer, timed);
       log(`gen ${record.generation}: best ${record.best.toFixed(4)} mean ${record.mean.toFixed(4)} species ${record.species} ` +
         `(${episodes} episodes, ${(episodes / seconds).toFixed(1)} evals/s, ${seconds.toFixed(1)} s)${record.failures ? `, ${record.failures} failed` : ''}`);
@@ -257,7 +260,7 @@ export async function run(argv: string[]): Promise<number> {
 function writeOutputs(out: string, trainer: Trainer, timed: TimedRecord[]): void {
   writeFileAtomic(join(out, 'checkpoint.json'), JSON.stringify(trainer.toCheckpoint()));
   writeFileAtomic(join(out, 'stats.json'), JSON.stringify(timed, null, 1));
-  const rows = timed.map((r) => CSV_COLUMNS.map((c) => String(r[c])).join(','));
+  const rows = timed.map((r) => CSV_COLUMNS.map((c) => String(r[c] ?? '')).join(',')); // rows from before a column: empty
   writeFileAtomic(join(out, 'stats.csv'), [CSV_COLUMNS.join(','), ...rows].join('\n') + '\n');
   if (trainer.champion) writeGenomeFile(join(out, 'champion.json'), championFile(trainer.config, trainer.champion, new Date().toISOString()));
 }

@@ -1,0 +1,49 @@
+/**
+ * `arachne train`'s stats.csv / stats.json: the old columns in their old order, then ticksPerSecond
+ * (control ticks simulated per second, from EvalResult.ticks), for a plain run and a recipe run;
+ * a resumed run whose earlier rows have no ticksPerSecond writes them empty, not "undefined".
+ */
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { run as trainRun } from '../../src/cli/train.js';
+
+const dir = mkdtempSync(join(tmpdir(), 'arachne-stats-'));
+
+async function silently(fn: () => Promise<number>): Promise<number> {
+  const o = process.stdout.write.bind(process.stdout);
+  const e = process.stderr.write.bind(process.stderr);
+  process.stdout.write = (() => true) as typeof process.stdout.write;
+  process.stderr.write = (() => true) as typeof process.stderr.write;
+  try { return await fn(); } finally { process.stdout.write = o; process.stderr.write = e; }
+}
+
+const csv = (out: string): string[][] => readFileSync(join(out, 'stats.csv'), 'utf8').trim().split('\n').map((l) => l.split(','));
+
+describe('arachne train stats', () => {
+  it('appends ticksPerSecond after the old columns, and a resume keeps older rows empty in it', async () => {
+    const out = join(dir, 'plain');
+    const base = ['--task', 'walk', '--population', '4', '--seconds', '0.25', '--workers', '1', '--quiet', '--out', out];
+    expect(await silently(() => trainRun([...base, '--generations', '1']))).toBe(0);
+    const rows = csv(out);
+    expect(rows[0]).toEqual(['generation', 'best', 'mean', 'species', 'compatThreshold', 'bestEver', 'failures', 'meanNodes', 'meanConnections', 'seconds', 'evalsPerSecond', 'ticksPerSecond']);
+    expect(Number(rows[1][11])).toBeGreaterThan(0);
+    const json = JSON.parse(readFileSync(join(out, 'stats.json'), 'utf8')) as Record<string, number>[];
+    expect(json[0].ticksPerSecond).toBeGreaterThan(json[0].evalsPerSecond * 61); // every episode prepares for 61 ticks
+    // A stats.json written before the column, then a resume.
+    writeFileSync(join(out, 'stats.json'), JSON.stringify(json.map(({ ticksPerSecond: _t, ...r }) => r)));
+    expect(await silently(() => trainRun([...base, '--resume', '--generations', '2']))).toBe(0);
+    const after = csv(out);
+    expect(after[1][11]).toBe('');
+    expect(Number(after[2][11])).toBeGreaterThan(0);
+  });
+
+  it('writes it for recipe runs too', async () => {
+    const out = join(dir, 'recipe');
+    expect(await silently(() => trainRun(['--recipe', 'tests/fixtures/recipes/tiny.json', '--out', out, '--workers', '1', '--quiet']))).toBe(0);
+    const rows = csv(out);
+    expect(rows[0]).toEqual(['generation', 'stage', 'best', 'mean', 'species', 'bestEver', 'episodes', 'seconds', 'evalsPerSecond', 'ticksPerSecond']);
+    expect(rows.slice(1).every((r) => Number(r[9]) > 0)).toBe(true);
+  });
+});
