@@ -3,7 +3,7 @@
  * `--workers 2` run gives, to the bit: the same stats (all but the timings), champion and checkpoint;
  * also when a worker is SIGKILLed mid-generation (BullMQ's stalled-job check retries its job, and the
  * jobs done add up to the jobs sent), and when the trainer is SIGKILLed mid-generation and resumed
- * (the jobs it left in the queue are reused).
+ * (the jobs it left in the queue are reused), and when Redis restarts mid-generation, losing its jobs.
  *
  * Kept small for a 2-core machine: 8 genomes, 2 generations, 1 s episodes; one worker thread each.
  */
@@ -129,6 +129,19 @@ describe('train --redis with arachne worker processes', () => {
     await finished(second);
     expect(second.text()).toMatch(/resuming walk from generation 1/);
     expect(second.text()).toMatch(/result\(s\) already in the queue, reused/);
+    expect(outcome(out)).toEqual(local);
+    w.signal('SIGTERM');
+    await finished(w);
+  });
+
+  it('Redis restarted mid-generation (its jobs lost): the trainer sends them again and the results are the same', async () => {
+    const out = join(dir, 'restart');
+    const trainer = start([...RUN, '--redis', redis.url, '--queue', 'restart', '--out', out]);
+    const w = worker('restart');
+    await w.waitFor(/ done eval-/);
+    await redis.restart();
+    await finished(trainer);
+    expect(trainer.text()).toMatch(/job\(s\) missing from Redis \(restarted or flushed\?\): sent again/);
     expect(outcome(out)).toEqual(local);
     w.signal('SIGTERM');
     await finished(w);
