@@ -42,6 +42,8 @@ const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P
        arachne bench --neat [--json] [--task xor|pole|both] [--xor-runs N] [--pole-runs N] [--generations G]
        arachne bench --profile [--json] [--genome FILE] [--recipe NAME|FILE] [--stage K] [--rounds R]
                      [--genomes N] [--checkpoint FILE] [--workers W] [--no-pool]
+       arachne bench --time-to-walker [--seeds N] [--workers N] [--json] [--recipe NAME|FILE] [--max-minutes M]
+                     [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]
 
 Control ticks per second (one tick: read the state, set the motors, two 1/120 s substeps) of the
 spider holding its rest pose, for Arachne's Bullet 3.24 wasm build on one thread, native Bullet 3.24
@@ -71,6 +73,17 @@ options:
                        (default 2) interleaved; --checkpoint FILE: the genomes of a training
                        checkpoint; --workers W: also through a W-worker pool; --no-pool: skip the
                        one-worker round trip (bench/profile-bench.ts)
+  --time-to-walker     instead: run --recipe (default walker) from NEAT's minimal seed for run seeds
+                       1..--seeds (default 3) until the champion first passes the walker criterion,
+                       at most --max-minutes (default 30) per seed; prints per seed wall seconds and
+                       generations, the success rate and evals/s (--json: seconds, generations and
+                       success per seed, success_rate, evals_per_s). The criterion (the project's
+                       walker target, >= 15 units in 10 s without falling, from perturbed starts):
+                       after each generation the stage's champion, if new, is re-evaluated from
+                       --starts (8) starts perturbed by --noise (restNoise 0.01; the same starts for
+                       every seed), --check-seconds (10) each, no stall stop or kicks, in its stage's
+                       physics; it passes with a mean forward distance >= --distance (15) units per
+                       10 s and at most --falls (0) falls (bench/time-to-walker.ts)
   -h, --help           this text
 
 example:
@@ -87,6 +100,7 @@ export async function run(argv: string[]): Promise<number> {
   if (argv.includes('--evolve')) return runEvolve();
   if (argv.includes('--neat')) return (await import('../../bench/neat-bench.js')).run(argv.filter((a) => a !== '--neat'));
   if (argv.includes('--profile')) return (await import('../../bench/profile-bench.js')).run(argv.filter((a) => a !== '--profile'));
+  if (argv.includes('--time-to-walker')) return (await import('../../bench/time-to-walker.js')).run(argv.filter((a) => a !== '--time-to-walker'));
   const { values } = parseArgs({
     args: argv,
     options: {

@@ -1,0 +1,149 @@
+/**
+ * `arachne bench --time-to-walker [--seeds 3] [--workers N] [--json] [--recipe NAME|FILE]
+ *   [--max-minutes M] [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]`:
+ * how long the walker recipe takes from NEAT's minimal seed to a walker, per run seed 1..N.
+ *
+ * The walker criterion is the project's walker target (docs/RESULTS.md: at least 15 units in 10 s
+ * without falling) made robust the way `arachne rank` checks a gait (src/evolve/rank.ts): the
+ * champion is re-evaluated from K = 8 starts perturbed by restNoise 0.01 (rank seeds of base 1, the
+ * same starts for every run), T = 10 s each, no stall stop, no kicks, in its stage's physics, and
+ * passes when the mean forward distance is >= D = 15 units per 10 s and at most F = 0 starts fell.
+ * The champion checked after each generation is the current stage's (the one train --recipe writes
+ * as champion.json, and each stage's at its end); each new champion is checked once. A seed ends at
+ * the first champion that passes (success), when the recipe ends without one, or at --max-minutes
+ * (checked between generations). Seconds are wall time from the start of the seed, checks included;
+ * evals/s counts the recipe's training episodes over all seeds' wall time.
+ */
+import { parseArgs } from 'node:util';
+import { availableParallelism, cpus, loadavg } from 'node:os';
+import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
+import { SerialEvaluator, type Evaluator } from '../src/evolve/evaluator.js';
+import { createNodePool } from '../src/workers/node-pool.js';
+import { RecipeRun } from '../src/evolve/recipe.js';
+import { rankRequests, rankResults, rankSeeds } from '../src/evolve/rank.js';
+import { oscillatorForTask } from '../src/evolve/controller-kinds.js';
+import type { Champion, TrainConfig } from '../src/evolve/trainer.js';
+import { readRecipe } from '../src/cli/train-recipe.js';
+import { intArg, numArg } from '../src/cli/args.js';
+
+export interface WalkerCriterion {
+  /** Mean forward distance per 10 s at least this (units). */
+  distance: number;
+  /** Perturbed starts. */
+  starts: number;
+  /** Control seconds per start. */
+  seconds: number;
+  /** restNoise of the starts (rad). */
+  noise: number;
+  /** Starts allowed to fall. */
+  falls: number;
+}
+
+export const WALKER_CRITERION: Readonly<WalkerCriterion> = Object.freeze({ distance: 15, starts: 8, seconds: 10, noise: 0.01, falls: 0 });
+/** Base seed of the check's starts: the same starts for every run and seed. */
+const CHECK_SEED = 1;
+
+export interface WalkerCheck { passed: boolean; per10s: number; falls: number }
+
+/** Re-evaluates `champion` (trained under `config`) on the criterion's starts. */
+export async function checkWalker(evaluator: Evaluator, champion: Champion, config: TrainConfig, c: WalkerCriterion): Promise<WalkerCheck> {
+  const candidate = {
+    label: 'champion', genome: champion.genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io),
+    task: config.task, sim: { ...config.sim, restNoise: c.noise }, seconds: c.seconds,
+  };
+  const seeds = rankSeeds(CHECK_SEED, c.starts);
+  const [entry] = rankResults([candidate], seeds, await evaluator.evaluate(rankRequests([candidate], seeds)));
+  const per10s = (entry.meanDistance * 10) / c.seconds;
+  return { passed: per10s >= c.distance && entry.falls <= c.falls, per10s, falls: entry.falls };
+}
+
+interface SeedOutcome { seed: number; success: boolean; seconds: number; generations: number; episodes: number; stage: string; why: string; best: WalkerCheck | null }
+
+export async function run(argv: string[]): Promise<number> {
+  const { values } = parseArgs({
+    args: argv,
+    options: {
+      seeds: { type: 'string', default: '3' },
+      workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
+      json: { type: 'boolean', default: false },
+      recipe: { type: 'string', default: 'walker' },
+      'max-minutes': { type: 'string', default: '30' },
+      distance: { type: 'string', default: String(WALKER_CRITERION.distance) },
+      starts: { type: 'string', default: String(WALKER_CRITERION.starts) },
+      'check-seconds': { type: 'string', default: String(WALKER_CRITERION.seconds) },
+      noise: { type: 'string', default: String(WALKER_CRITERION.noise) },
+      falls: { type: 'string', default: String(WALKER_CRITERION.falls) },
+    },
+  });
+  const seeds = intArg('seeds', values.seeds, 1, 1000);
+  const workers = intArg('workers', values.workers, 1, 256);
+  const maxMinutes = numArg('max-minutes', values['max-minutes'], 0, 1e6);
+  const c: WalkerCriterion = {
+    distance: numArg('distance', values.distance, -1e6, 1e6),
+    starts: intArg('starts', values.starts, 1, 1000),
+    seconds: numArg('check-seconds', values['check-seconds'], 0.1, 3600),
+    noise: numArg('noise', values.noise, 0, 1),
+    falls: intArg('falls', values.falls, 0, 1000),
+  };
+  const recipe = readRecipe(values.recipe);
+  if (recipe.task !== 'walk') throw new Error(`--time-to-walker needs a walking recipe (${recipe.name} trains ${recipe.task})`);
+  const log = (s: string): void => void process.stderr.write(s + '\n');
+  const load0 = loadavg()[0];
+  const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
+  const outcomes: SeedOutcome[] = [];
+  try {
+    for (let seed = 1; seed <= seeds; seed++) {
+      const t0 = performance.now(); // benchmarks may read the clock; src/evolve may not
+      const elapsed = (): number => (performance.now() - t0) / 1000;
+      const run = RecipeRun.create(recipe, seed);
+      let episodes = 0;
+      let checked = '';
+      let best: WalkerCheck | null = null;
+      let outcome: SeedOutcome | null = null;
+      while (!outcome) {
+        const stage = run.stageName;
+        const events = await run.step(evaluator, () => { episodes++; });
+        // The stage's champion: at a stage's end the event's (the run has moved on), else the current one.
+        const ended = events.find((e) => e.kind === 'stage-end');
+        const champ = ended?.kind === 'stage-end' ? { champion: ended.champion, config: ended.config } : { champion: run.current.champion, config: run.current.config };
+        let note = '';
+        const key = champ.champion ? JSON.stringify(champ.champion.genome) : '';
+        if (champ.champion && key !== checked) {
+          checked = key;
+          const check = await checkWalker(evaluator, champ.champion, champ.config, c);
+          if (!best || check.per10s > best.per10s) best = check;
+          note = `; check: ${check.per10s.toFixed(2)} units per 10 s, ${check.falls} of ${c.starts} fell${check.passed ? ': a walker' : ''}`;
+          if (check.passed) outcome = { seed, success: true, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'walker', best: check };
+        }
+        const rec = events[0].kind === 'generation' ? events[0].record : null;
+        log(`seed ${seed} gen ${run.generation - 1} [${stage}]: best ${rec ? rec.best.toFixed(3) : '-'}, ${elapsed().toFixed(0)} s${note}`);
+        if (outcome) break;
+        if (run.done) outcome = { seed, success: false, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'the recipe ended without a walker', best };
+        else if (elapsed() >= maxMinutes * 60) outcome = { seed, success: false, seconds: elapsed(), generations: run.generation, episodes, stage, why: `--max-minutes ${maxMinutes} reached`, best };
+      }
+      outcomes.push(outcome);
+      process.stdout.write(`seed ${seed}: ${outcome.success ? `walker after ${outcome.generations} generations` : `no walker (${outcome.why}) after ${outcome.generations} generations`}, ` +
+        `${outcome.seconds.toFixed(1)} s (stage ${outcome.stage}; ${outcome.episodes} episodes)\n`);
+    }
+  } finally {
+    await evaluator.close();
+  }
+  const wall = outcomes.reduce((a, o) => a + o.seconds, 0);
+  const evalsPerS = outcomes.reduce((a, o) => a + o.episodes, 0) / wall;
+  const wins = outcomes.filter((o) => o.success).length;
+  const r2 = (v: number): number => Math.round(v * 100) / 100;
+  process.stdout.write(`success ${wins} of ${outcomes.length}; ${evalsPerS.toFixed(2)} evals/s with ${workers} worker(s); criterion: mean >= ${c.distance} units per 10 s ` +
+    `over ${c.starts} starts of ${c.seconds} s (restNoise ${c.noise}), at most ${c.falls} fell; recipe ${recipe.name}; ` +
+    `${availableParallelism()} cores (${cpus()[0]?.model ?? 'unknown'}), 1-min load ${load0.toFixed(2)} -> ${loadavg()[0].toFixed(2)}\n`);
+  if (values.json) {
+    process.stdout.write(JSON.stringify({
+      recipe: recipe.name, workers, max_minutes: maxMinutes, criterion: c,
+      seconds: outcomes.map((o) => r2(o.seconds)), generations: outcomes.map((o) => o.generations), success: outcomes.map((o) => o.success),
+      success_rate: wins / outcomes.length, evals_per_s: r2(evalsPerS), episodes: outcomes.map((o) => o.episodes),
+      stage: outcomes.map((o) => o.stage), why: outcomes.map((o) => o.why),
+      best_check: outcomes.map((o) => (o.best ? { per10s: r2(o.best.per10s), falls: o.best.falls } : null)),
+      cores: availableParallelism(), load_avg_1min: [r2(load0), r2(loadavg()[0])], node: process.version,
+    }) + '\n');
+  }
+  return 0;
+}

@@ -1,0 +1,38 @@
+/**
+ * `arachne bench --time-to-walker` on the tiny test recipe, in seconds: with a criterion any champion
+ * passes, every seed succeeds after its first generation; with the real criterion and no time, the
+ * --max-minutes cap ends the seed as a failure; the JSON line has the fields the issue asks for.
+ */
+import { describe, expect, it } from 'vitest';
+import { run as benchRun } from '../../src/cli/bench.js';
+import { captured } from './capture.js';
+
+const TINY = ['--time-to-walker', '--recipe', 'tests/fixtures/recipes/tiny.json', '--workers', '1', '--json'];
+const lastJson = (out: string): Record<string, unknown> => JSON.parse(out.trim().split('\n').pop()!) as Record<string, unknown>;
+
+describe('arachne bench --time-to-walker', () => {
+  it('reports seconds, generations and success per seed, the success rate and evals/s', async () => {
+    const out = await captured(() => benchRun([...TINY, '--seeds', '2', '--distance=-1000', '--falls', '2', '--starts', '2', '--check-seconds', '1']));
+    const j = lastJson(out);
+    expect(j.generations).toEqual([1, 1]);
+    expect(j.success).toEqual([true, true]);
+    expect(j.success_rate).toBe(1);
+    expect((j.seconds as number[]).every((s) => s > 0)).toBe(true);
+    expect(j.evals_per_s).toBeGreaterThan(0);
+    expect(out).toMatch(/seed 1: walker after 1 generations/);
+    expect(out).toMatch(/success 2 of 2/);
+  });
+
+  it('stops a seed at --max-minutes, as a failure', async () => {
+    const j = lastJson(await captured(() => benchRun([...TINY, '--seeds', '1', '--max-minutes', '0', '--starts', '1', '--check-seconds', '1'])));
+    expect(j.success).toEqual([false]);
+    expect(j.generations).toEqual([1]);
+    expect(j.why).toEqual(['--max-minutes 0 reached']);
+    expect(j.criterion).toEqual({ distance: 15, starts: 1, seconds: 1, noise: 0.01, falls: 0 });
+  });
+
+  it('states the criterion in --help', async () => {
+    const help = await captured(() => benchRun(['--help']));
+    expect(help).toMatch(/--time-to-walker[\s\S]*--max-minutes[\s\S]*>= 15 units in 10 s without falling[\s\S]*at most --falls/);
+  });
+});
