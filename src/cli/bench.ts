@@ -22,7 +22,8 @@
  * install, and the other rows still run.
  *
  * `arachne bench --evolve [--json]` runs bench/evolve-bench.ts (a script that reads its options
- * from process.argv); `arachne bench --neat ...` runs bench/neat-bench.ts.
+ * from process.argv); `arachne bench --neat ...` runs bench/neat-bench.ts; `arachne bench --redis URL` runs
+ * bench/queue-bench.ts (the queue against the local pool).
  */
 import { availableParallelism, loadavg, cpus } from 'node:os';
 import { parseArgs } from 'node:util';
@@ -40,6 +41,7 @@ const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P
                      [--no-native] [--no-stock] [--json]
        arachne bench --evolve [--json]
        arachne bench --neat [--json] [--task xor|pole|both] [--xor-runs N] [--pole-runs N] [--generations G]
+       arachne bench --redis URL [--json] [--evals N] [--seconds T] [--rounds R] [--max-workers W]
        arachne bench --profile [--json] [--genome FILE] [--recipe NAME|FILE] [--stage K] [--rounds R]
                      [--genomes N] [--checkpoint FILE] [--workers W] [--no-pool]
        arachne bench --time-to-walker [--seeds N] [--workers N] [--json] [--recipe NAME|FILE] [--max-minutes M]
@@ -65,6 +67,9 @@ options:
   --neat               instead: NEAT on XOR (100 seeds) and double-pole balancing with velocities
                        (120 seeds), evaluations, failures and hidden nodes next to the paper's
                        (bench/neat-bench.ts)
+  --redis URL          instead: evaluations/s through the BullMQ queue on that Redis (1..W \`arachne
+                       worker\` processes started here) against the local pool (1..W threads), the
+                       same walk evaluations (--evals 24 of --seconds 10, --rounds 3) (bench/queue-bench.ts)
   --profile            instead: where a robust evaluation's time goes (decode, world reset, preparation,
                        physics, network ticks, the rest, hash, GC, worker protocol) for --genome
                        (default public/genomes/arachne-walker-rhythm.json) on --recipe's --stage
@@ -99,6 +104,7 @@ export async function run(argv: string[]): Promise<number> {
   if (printHelp(argv, HELP)) return 0;
   if (argv.includes('--evolve')) return runEvolve();
   if (argv.includes('--neat')) return (await import('../../bench/neat-bench.js')).run(argv.filter((a) => a !== '--neat'));
+  if (argv.includes('--redis')) return (await import('../../bench/queue-bench.js')).run(argv);
   if (argv.includes('--profile')) return (await import('../../bench/profile-bench.js')).run(argv.filter((a) => a !== '--profile'));
   if (argv.includes('--time-to-walker')) return (await import('../../bench/time-to-walker.js')).run(argv.filter((a) => a !== '--time-to-walker'));
   const { values } = parseArgs({

@@ -17,6 +17,7 @@ import { failedResult, type EvalRequest, type EvalResult } from '../evolve/evalu
 import { codeFingerprint } from './code-fingerprint.js';
 import { CODE_MISMATCH, JOB_FORMAT, JOB_NAME, jobId, parseJobResult, type JobData } from './jobs.js';
 import { connectionFor, redactRedisUrl } from './redis-url.js';
+import { pingRedis } from './redis-check.js';
 
 export interface QueueEvaluatorOptions {
   url: string;
@@ -84,6 +85,7 @@ export class QueueEvaluator implements Evaluator {
   }
 
   static async open(opts: QueueEvaluatorOptions): Promise<QueueEvaluator> {
+    await pingRedis(opts.url);
     const connection = connectionFor(opts.url);
     const queue = new Queue(opts.queue, { connection });
     const events = new QueueEvents(opts.queue, { connection });

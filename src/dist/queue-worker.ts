@@ -16,6 +16,7 @@ import type { EvalResult } from '../evolve/evaluate.js';
 import { codeFingerprint } from './code-fingerprint.js';
 import { JobRejected, parseJob } from './jobs.js';
 import { connectionFor } from './redis-url.js';
+import { pingRedis } from './redis-check.js';
 
 export interface ServeOptions {
   url: string;
@@ -35,6 +36,7 @@ export interface QueueService {
 }
 
 export async function serveQueue(opts: ServeOptions): Promise<QueueService> {
+  await pingRedis(opts.url);
   const code = codeFingerprint();
   const pools: WorkerPool[] = Array.from({ length: opts.concurrency }, () => createNodePool(1));
   const free = [...pools];

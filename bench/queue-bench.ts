@@ -1,0 +1,135 @@
+/**
+ * `arachne bench --redis URL [--evals N] [--seconds T] [--rounds R] [--max-workers W] [--json]`:
+ * evaluations per second through the BullMQ queue (src/dist/) against the local pool, on this
+ * machine. For w = 1..W: the local pool with w threads, and the queue with w `arachne worker`
+ * processes of one thread each (started here, on a queue of their own); the same N requests of a
+ * walk run's first generation, T-second episodes, new seeds every round (so no job is ever reused),
+ * rounds interleaved local / queue so that load from other processes falls on both alike. Both keep
+ * their threads across rounds and get an untimed warm-up round. Overhead = 1 - queue / local at the
+ * same w, from each side's best round; the median rounds are printed too.
+ */
+import { spawn, type ChildProcess } from 'node:child_process';
+import { availableParallelism, loadavg } from 'node:os';
+import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
+import { Trainer, defaultTrainConfig } from '../src/evolve/trainer.js';
+import type { EvalRequest } from '../src/evolve/evaluate.js';
+import type { Evaluator } from '../src/evolve/evaluator.js';
+import { deriveSeed } from '../src/core/rng.js';
+import { createNodePool } from '../src/workers/node-pool.js';
+import { QueueEvaluator } from '../src/dist/queue-evaluator.js';
+import { checkRedisUrl, redactRedisUrl } from '../src/dist/redis-url.js';
+
+const MAIN = fileURLToPath(new URL('../src/cli/main.ts', import.meta.url));
+const int = (name: string, s: string | undefined, lo: number, hi: number): number => {
+  const n = Number(s);
+  if (!Number.isInteger(n) || n < lo || n > hi) throw new Error(`--${name} must be an integer in [${lo}, ${hi}] (got ${s})`);
+  return n;
+};
+
+interface Row { workers: number; local: number[]; queue: number[] }
+
+export async function run(argv: string[]): Promise<number> {
+  const { values } = parseArgs({
+    args: argv,
+    options: {
+      redis: { type: 'string' },
+      evals: { type: 'string', default: '24' },
+      seconds: { type: 'string', default: '10' },
+      rounds: { type: 'string', default: '3' },
+      'max-workers': { type: 'string', default: String(availableParallelism()) },
+      json: { type: 'boolean', default: false },
+    },
+  });
+  const url = checkRedisUrl(values.redis ?? '');
+  const evals = int('evals', values.evals, 1, 10000);
+  const seconds = int('seconds', values.seconds, 1, 600);
+  const rounds = int('rounds', values.rounds, 1, 100);
+  const maxWorkers = int('max-workers', values['max-workers'], 1, 64);
+  const log = (s: string): void => void process.stderr.write(s + '\n');
+  const queueName = `bench-${process.pid}-${Date.now()}`;
+  const base = Trainer.create(defaultTrainConfig('walk', { seed: 1, seconds, populationSize: evals })).requests();
+  let round = 0;
+  /** The base requests with seeds of their own (a new round never reuses a job). */
+  const fresh = (): EvalRequest[] => { round++; return base.map((r, i) => ({ ...r, seed: deriveSeed(0x42454e43, round, i) })); };
+  const timeRound = async (ev: Evaluator): Promise<number> => {
+    const reqs = fresh();
+    const t0 = performance.now();
+    await ev.evaluate(reqs);
+    return reqs.length / ((performance.now() - t0) / 1000);
+  };
+
+  const loadBefore = loadavg()[0];
+  const queue = await QueueEvaluator.open({ url, queue: queueName, log: () => {} });
+  const procs: ChildProcess[] = [];
+  const rows: Row[] = [];
+  try {
+    for (let w = 1; w <= maxWorkers; w++) {
+      procs.push(await startWorker(url, queueName));
+      const pool = createNodePool(w);
+      try {
+        await timeRound(pool); // warm-up: threads, wasm, decode caches
+        await timeRound(queue);
+        const row: Row = { workers: w, local: [], queue: [] };
+        for (let r = 0; r < rounds; r++) {
+          row.local.push(await timeRound(pool));
+          row.queue.push(await timeRound(queue));
+          log(`${w} worker(s), round ${r + 1}/${rounds}: local pool ${row.local[r].toFixed(2)}, queue ${row.queue[r].toFixed(2)} evals/s`);
+        }
+        rows.push(row);
+      } finally {
+        await pool.close();
+      }
+    }
+  } finally {
+    await queue.close();
+    await Promise.all(procs.map(stopWorker));
+  }
+  const loadAfter = loadavg()[0];
+
+  const best = (xs: number[]): number => Math.max(...xs);
+  const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  const overhead = (r: Row): number => 1 - best(r.queue) / best(r.local);
+  const last = rows[rows.length - 1];
+  const lines = [
+    `evaluations/s, ${evals} walk evaluations of ${seconds} s per round, ${rounds} rounds interleaved (best; median)`,
+    'workers  local pool (threads)  queue (worker processes)  overhead',
+    ...rows.map((r) => `${String(r.workers).padStart(7)}  ${fmt(best(r.local), median(r.local)).padStart(20)}  ${fmt(best(r.queue), median(r.queue)).padStart(24)}  ${(overhead(r) * 100).toFixed(1).padStart(7)}%`),
+    '',
+    `queue overhead with ${last.workers} worker(s): ${(overhead(last) * 100).toFixed(1)}% (target <= 5% for 10 s episodes); ` +
+      (rows.length > 1 ? `queue with ${last.workers} workers / 1 worker: ${(best(last.queue) / best(rows[0].queue)).toFixed(2)} x` : 'one worker only'),
+    `Redis ${redactRedisUrl(url)}; ${availableParallelism()} cores; 1-min load ${loadBefore.toFixed(2)} -> ${loadAfter.toFixed(2)}`,
+  ];
+  process.stdout.write(lines.join('\n') + '\n');
+  if (values.json) {
+    process.stdout.write(JSON.stringify({
+      evals, seconds, rounds,
+      rows: rows.map((r) => ({ workers: r.workers, local: r.local.map(round3), queue: r.queue.map(round3), overhead: round3(overhead(r)) })),
+      scaling: rows.length > 1 ? round3(best(last.queue) / best(rows[0].queue)) : null,
+      load_avg_1min: [round3(loadBefore), round3(loadAfter)],
+    }) + '\n');
+  }
+  return 0;
+}
+
+const round3 = (v: number): number => Math.round(v * 1000) / 1000;
+const fmt = (b: number, m: number): string => `${b.toFixed(2)}; ${m.toFixed(2)}`;
+
+/** One `arachne worker --concurrency 1` process, resolved once it serves the queue. */
+function startWorker(url: string, queue: string): Promise<ChildProcess> {
+  const child = spawn(process.execPath, ['--import', 'tsx', MAIN, 'worker', '--redis', url, '--queue', queue, '--concurrency', '1'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  return new Promise((resolve, reject) => {
+    let out = '';
+    const onData = (d: Buffer): void => {
+      out += d.toString();
+      if (out.includes('serving queue')) { child.stdout!.off('data', onData); child.stdout!.resume(); resolve(child); }
+    };
+    child.stdout!.on('data', onData);
+    child.once('exit', (code) => reject(new Error(`arachne worker exited with code ${code}:\n${out}`)));
+  });
+}
+
+function stopWorker(child: ChildProcess): Promise<void> {
+  if (child.exitCode !== null || child.signalCode !== null) return Promise.resolve();
+  return new Promise((resolve) => { child.once('exit', () => resolve()); child.kill('SIGTERM'); });
+}
