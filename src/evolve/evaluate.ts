@@ -19,7 +19,7 @@ import type { SimParams } from '../sim/params.js';
 import { SpiderWorld } from '../sim/world.js';
 import type { CppnGenome } from './genome-types.js';
 import type { SubstrateSettings } from './substrate.js';
-import { EpisodeRunner, type Kicks } from './episode.js';
+import { EpisodeRunner, type EpisodeOptions, type Kicks } from './episode.js';
 import type { Phenome } from './control-loop.js';
 import { buildPhenome, type ControllerSpec } from './controller.js';
 import type { TaskName, TaskRules } from './tasks.js';
@@ -48,6 +48,9 @@ export interface EvalRequest {
   /** Another controller that drives for lead.seconds first; the candidate takes over without a reset. */
   lead?: LeadRequest;
 }
+
+/** Called after every control tick of the candidate, with the world and the tick's outputs. */
+export type TickObserver = NonNullable<EpisodeOptions['onTick']>;
 
 export interface EvalResult {
   index: number;
@@ -120,16 +123,20 @@ export class EvalContext {
     this.phenomes = new PhenomeCache(options.phenomeCache ?? PHENOME_CACHE_SIZE);
   }
 
-  evaluate(req: EvalRequest): EvalResult {
-    return withMath(req.math ?? MATH_RULE, () => this.evaluateNow(req));
+  /**
+   * `onTick` watches every control tick of the candidate (replay's trace); it is not part of the
+   * request, since a function cannot cross to a worker, and it changes nothing in the result.
+   */
+  evaluate(req: EvalRequest, onTick?: TickObserver): EvalResult {
+    return withMath(req.math ?? MATH_RULE, () => this.evaluateNow(req, onTick));
   }
 
-  private evaluateNow(req: EvalRequest): EvalResult {
+  private evaluateNow(req: EvalRequest, onTick?: TickObserver): EvalResult {
     try {
       const world = this.worldFor(req.sim);
       const phenome = this.phenomes.get(req);
       const lead = req.lead ? { phenome: this.leadPhenome(req.lead), oscillator: req.lead.oscillator, seconds: req.lead.seconds } : undefined;
-      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}) });
+      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
       return {
         index: req.index,
         fitness: r.nan ? 0 : r.fitness.value,
