@@ -26,6 +26,7 @@ import { parseArgs } from 'node:util';
 import { readFileSync } from 'node:fs';
 import { availableParallelism, cpus, loadavg } from 'node:os';
 import { PerformanceObserver } from 'node:perf_hooks';
+import { Session } from 'node:inspector/promises';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
 import type { AmmoModule } from '../src/sim/ammo-types.js';
@@ -131,6 +132,7 @@ export async function run(argv: string[]): Promise<number> {
   profiler.dispose();
   const mean = Object.fromEntries([...PART_NAMES, 'total'].map((p) => [p, samples.reduce((a, s) => a + s.parts[p as keyof Parts], 0) / samples.length])) as unknown as Parts;
   const ticks = samples.reduce((a, s) => a + s.ticks, 0) / samples.length;
+  const sampled = await sampledShares(ammo, draws, rounds);
   const proto = protocolCost(draws[0], { ...fakeResult(), ticks: Math.round(ticks) });
   let pool: { inThreadMs: number; poolMs: number; overheadMs: number } | null = null;
   if (!values['no-pool']) pool = await poolRoundTrip(draws, mean.total);
@@ -144,6 +146,8 @@ export async function run(argv: string[]): Promise<number> {
       [PART_LABEL.total, mean.total.toFixed(2), '100.0%']]),
     `physics (reset + preparation + control steps): ${pct(mean.reset + mean.prep + mean.physics)}; ` +
       `network ticks ${(1000 * mean.network / Math.max(1, ticks - 61)).toFixed(1)} us each; physics ${(ticks / ((mean.prep + mean.physics) / 1000)).toFixed(0)} ticks/s`,
+    `the same draws through EvalContext (no clocks inside), V8's sampling profiler: ` +
+      Object.entries(sampled).map(([k, v]) => `${k} ${(100 * v).toFixed(1)}%`).join(', '),
     `GC pauses during the profiled episodes: ${(gcMs * profiledMs / windowMs / samples.length).toFixed(2)} ms per evaluation (inside the parts above)`,
     `worker protocol per evaluation: request ${proto.requestMs.toFixed(3)} ms (${proto.requestBytes} bytes as JSON), result ${proto.resultMs.toFixed(3)} ms ` +
       `(structured clone + validation), ${pct(proto.requestMs + proto.resultMs)} of an evaluation`,
@@ -215,6 +219,7 @@ export async function run(argv: string[]): Promise<number> {
       genome: values.genome, recipe: recipe.name, stage: stage + 1, seconds: config.seconds, draws: robust.draws,
       evaluation_ms: Object.fromEntries(Object.entries(mean).map(([k, v]) => [k, r3(v)])),
       share: Object.fromEntries(PART_NAMES.map((p) => [p, r3(mean[p] / mean.total)])),
+      sampled_share: Object.fromEntries(Object.entries(sampled).map(([k, v]) => [k, r3(v)])),
       control_ticks: r3(ticks), same_bits: sameBits, gc_ms_per_evaluation: r3((gcMs * profiledMs) / windowMs / samples.length),
       protocol_ms: { request: proto.requestMs, result: proto.resultMs }, pool_ms: pool,
       robust: { genomes: genomes.length, episodes: runs.before[0].evals, decodes_before: runs.before[0].decodes, decodes_after: runs.after[0].decodes,
@@ -268,6 +273,58 @@ class EpisodeProfiler {
   }
 
   dispose(): void { this.world.dispose(); }
+}
+
+interface ProfileNode { id: number; callFrame: { functionName: string; url: string }; children?: number[] }
+
+/**
+ * The draws evaluated by EvalContext (phenome cache off, so every draw decodes) under V8's sampling
+ * profiler, samples put in the category of the nearest frame on their stack that has one: Bullet's
+ * wasm and world.ts (the JS side of a step: motor commands, state views) are physics; the substrate
+ * network and the rhythm's tick are the network; cppn.ts, decoder.ts and decodeRhythm the decode; GC
+ * is the collector's own samples; the rest (sensors, tracker, episode loop) is everything else.
+ */
+async function sampledShares(ammo: AmmoModule, draws: EvalRequest[], rounds: number): Promise<Record<string, number>> {
+  const ctx = new EvalContext(ammo, { phenomeCache: 0 });
+  const session = new Session();
+  session.connect();
+  try {
+    await session.post('Profiler.enable');
+    await session.post('Profiler.setSamplingInterval', { interval: 200 });
+    await session.post('Profiler.start');
+    for (let r = 0; r < rounds; r++) for (const req of draws) ctx.evaluate(req);
+    const { profile } = await session.post('Profiler.stop') as { profile: { nodes: ProfileNode[]; samples: number[]; timeDeltas: number[] } };
+    const byId = new Map(profile.nodes.map((n) => [n.id, n]));
+    const parent = new Map<number, number>();
+    for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
+    const own = (n: ProfileNode): string | null => {
+      const { functionName: f, url } = n.callFrame;
+      if (f.startsWith('wasm-function') || url.endsWith('/world.ts')) return 'physics';
+      if (f === '(garbage collector)') return 'GC';
+      if (f === '(idle)') return 'idle';
+      if (url.endsWith('/substrate-network.ts') || (url.endsWith('/rhythm.ts') && f === 'tick')) return 'network';
+      if (url.endsWith('/cppn.ts') || url.endsWith('/decoder.ts') || f === 'decodeRhythm') return 'decode';
+      return null;
+    };
+    const category = new Map<number, string>();
+    const of = (id: number): string => {
+      const known = category.get(id);
+      if (known) return known;
+      const n = byId.get(id)!;
+      const p = parent.get(id);
+      const c = own(n) ?? (p === undefined ? 'rest' : of(p));
+      category.set(id, c);
+      return c;
+    };
+    const totals: Record<string, number> = { physics: 0, network: 0, decode: 0, rest: 0, GC: 0 };
+    profile.samples.forEach((id, i) => { const c = of(id); if (c !== 'idle') totals[c] = (totals[c] ?? 0) + profile.timeDeltas[i]; });
+    const sum = Object.values(totals).reduce((a, b) => a + b, 0);
+    return Object.fromEntries(Object.entries(totals).map(([k, v]) => [k, v / sum]));
+  } finally {
+    await session.post('Profiler.disable').catch(() => undefined);
+    session.disconnect();
+    ctx.dispose();
+  }
 }
 
 /** Sums GC pause durations (entries arrive asynchronously: flush() before reading). */
