@@ -41,7 +41,11 @@ options:
                     S, until speed < 0.1), start_time_p50/p95 (after W, until speed > 1.5),
                     turn_rate_left/right (rad/s while the turner runs), their event counts,
                     unreached counts and lower_bounds (percentiles an unreached event may hold
-                    down: an unreached time counts as its hold's length)
+                    down: an unreached time counts as its hold's length), falls_by_controller,
+                    falls_after_switch (within 2 s of a switch) and stalls_after (the controller
+                    the walk took over from)
+  --events          after the table, every fall and stall: session, time, the controller running,
+                    seconds since it took over, and the one before it
   -h, --help        this text
 
 A stall is a walk hold of 3 s or more with a 1 s window, 2 s or more after the switch, of mean
@@ -97,6 +101,7 @@ export async function run(argv: string[]): Promise<number> {
       seed: { type: 'string', default: '1' },
       set: { type: 'string' },
       json: { type: 'boolean', default: false },
+      events: { type: 'boolean', default: false },
       help: { type: 'boolean', short: 'h', default: false },
     },
   });
@@ -137,6 +142,7 @@ export async function run(argv: string[]): Promise<number> {
     }
     const ms = rows.map((r) => r.m);
     process.stdout.write(table(count > 1 ? [...rows, { label: 'all', m: pooled(ms), fellAt: null }] : rows));
+    if (values.events) process.stdout.write(eventList(rows));
     if (values.json) {
       const out = { ...summarize(ms), sessions_fallen: fallen, nan_restarts: nanRestarts, seed, set: values.set ?? 'public/genomes/default-set.json', physics, schedule: values.keys ?? `random ${count} x ${values.minutes} min` };
       process.stdout.write(JSON.stringify(out) + '\n');
@@ -145,6 +151,17 @@ export async function run(argv: string[]): Promise<number> {
   } finally {
     world.dispose();
   }
+}
+
+/** Every fall and stall, one line each: where it happened and what had just been switched from. */
+function eventList(rows: readonly { label: string; m: SessionMetrics }[]): string {
+  const lines = ['session  time (s)  event  controller   since switch (s)  after'];
+  for (const r of rows) {
+    for (const e of r.m.events) {
+      lines.push(`${r.label.padStart(7)}  ${e.at.toFixed(1).padStart(8)}  ${e.kind.padEnd(5)}  ${e.controller.padEnd(11)}  ${e.sinceSwitch.toFixed(2).padStart(16)}  ${e.from || '(start)'}`);
+    }
+  }
+  return lines.length > 1 ? lines.join('\n') + '\n' : 'no falls and no stalls\n';
 }
 
 /** All sessions' metrics as one (for the table's total row; summarize pools them the same way). */
@@ -156,5 +173,6 @@ function pooled(ms: readonly SessionMetrics[]): SessionMetrics {
     turnLeft: { radians: add((m) => m.turnLeft.radians), seconds: add((m) => m.turnLeft.seconds) },
     turnRight: { radians: add((m) => m.turnRight.radians), seconds: add((m) => m.turnRight.seconds) },
     walkTicks: add((m) => m.walkTicks), walkSpeedSum: add((m) => m.walkSpeedSum),
+    events: ms.flatMap((m) => m.events),
   };
 }

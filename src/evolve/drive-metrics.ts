@@ -61,7 +61,24 @@ export interface SessionMetrics {
   /** Ticks under the walk controller and the sum of their speeds (for the mean). */
   walkTicks: number;
   walkSpeedSum: number;
+  /** Every fall and stall, with the controller that ran and how long since the switch to it. */
+  events: DriveEvent[];
 }
+
+/** A fall or a stall in its context: which controller was running, since when, after which. */
+export interface DriveEvent {
+  kind: 'fall' | 'stall';
+  /** Seconds into the trace (a fall: its first down tick; a stall: the start of the slow window). */
+  at: number;
+  controller: string;
+  /** Seconds since that controller took over (a stall: since the walk began). */
+  sinceSwitch: number;
+  /** The controller before it ('' when it ran from the start of the trace). */
+  from: string;
+}
+
+/** A fall this soon after a switch counts as the switch's (summarize's falls_after_switch). */
+export const SWITCH_FALL_SECONDS = 2;
 
 interface Period { name: string; from: string; start: number; end: number; switched: boolean }
 
@@ -82,13 +99,13 @@ function response(t: DriveTrace, p: Period, crossed: (speed: number) => boolean)
   return { at: p.start / t.hz, seconds: (p.end - p.start) / t.hz, reached: false };
 }
 
-/** Whether a walk period stalls (see the header); `sums` are prefix sums of the speed. */
-function stalls(t: DriveTrace, p: Period, sums: Float64Array): boolean {
+/** The first tick of a walk period's stall (see the header), or -1; `sums` are prefix sums of the speed. */
+function stallTick(t: DriveTrace, p: Period, sums: Float64Array): number {
   const win = Math.round(STALL.windowSeconds * t.hz);
   for (let s = p.start + Math.round(STALL.skipSeconds * t.hz); s + win <= p.end; s++) {
-    if ((sums[s + win] - sums[s]) / win < STALL.below) return true;
+    if ((sums[s + win] - sums[s]) / win < STALL.below) return s;
   }
-  return false;
+  return -1;
 }
 
 function wrap(d: number): number {
@@ -101,15 +118,21 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
   for (let i = 0; i < n; i++) sums[i + 1] = sums[i] + t.speed[i];
   const m: SessionMetrics = {
     seconds: n / t.hz, falls: 0, stalls: 0, walkPeriods: 0, stops: [], starts: [],
-    turnLeft: { radians: 0, seconds: 0 }, turnRight: { radians: 0, seconds: 0 }, walkTicks: 0, walkSpeedSum: 0,
+    turnLeft: { radians: 0, seconds: 0 }, turnRight: { radians: 0, seconds: 0 }, walkTicks: 0, walkSpeedSum: 0, events: [],
   };
-  for (const p of periods(t)) {
+  const all = periods(t);
+  const context = (p: Period) => ({ controller: p.name, from: p.switched ? p.from : '' });
+  for (const p of all) {
     if (p.name === 'stand' && p.switched) m.stops.push(response(t, p, (s) => s < STOP_BELOW));
     if (p.name === 'walk') {
       if (p.switched && STARTS_FROM.includes(p.from)) m.starts.push(response(t, p, (s) => s > START_ABOVE));
       if (p.end - p.start >= Math.round(STALL.minHoldSeconds * t.hz)) {
         m.walkPeriods++;
-        if (stalls(t, p, sums)) m.stalls++;
+        const s = stallTick(t, p, sums);
+        if (s >= 0) {
+          m.stalls++;
+          m.events.push({ kind: 'stall', at: s / t.hz, sinceSwitch: (s - p.start) / t.hz, ...context(p) });
+        }
       }
       m.walkTicks += p.end - p.start;
       m.walkSpeedSum += sums[p.end] - sums[p.start];
@@ -122,12 +145,18 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
   }
   const clear = Math.round(FALL_CLEAR_SECONDS * t.hz);
   let upTicks = clear;
+  let pi = 0;
   for (let i = 0; i < n; i++) {
     if (t.down[i]) {
-      if (upTicks >= clear) m.falls++;
+      if (upTicks >= clear) {
+        m.falls++;
+        while (all[pi].end <= i) pi++;
+        m.events.push({ kind: 'fall', at: i / t.hz, sinceSwitch: (i - all[pi].start) / t.hz, ...context(all[pi]) });
+      }
       upTicks = 0;
     } else upTicks++;
   }
+  m.events.sort((a, b) => a.at - b.at);
   return m;
 }
 
@@ -147,6 +176,13 @@ export function percentile(events: readonly ResponseEvent[], p: number): Percent
 
 const round = (x: number): number => Math.round(x * 1e4) / 1e4;
 
+/** Counts per name, in sorted key order (so the JSON line is the same for the same events). */
+function countBy(names: readonly string[]): Record<string, number> {
+  const out: Record<string, number> = {};
+  for (const n of [...names].sort()) out[n] = (out[n] ?? 0) + 1;
+  return out;
+}
+
 /** The run's figures over all sessions (events pooled), as `arachne drive --json` prints them. */
 export function summarize(sessions: readonly SessionMetrics[]) {
   const all = <K extends 'stops' | 'starts'>(k: K) => sessions.flatMap((s) => s[k]);
@@ -158,6 +194,7 @@ export function summarize(sessions: readonly SessionMetrics[]) {
     return r ? round(r.seconds) : null;
   };
   const rate = (radians: number, seconds: number, sign: number) => (seconds > 0 ? round((sign * radians) / seconds) : null);
+  const falls = sessions.flatMap((s) => s.events).filter((e) => e.kind === 'fall');
   const stops = all('stops');
   const starts = all('starts');
   const walkTicks = sum((s) => s.walkTicks);
@@ -181,5 +218,9 @@ export function summarize(sessions: readonly SessionMetrics[]) {
     turn_seconds_right: round(sum((s) => s.turnRight.seconds)),
     walk_speed_mean: walkTicks > 0 ? round(sum((s) => s.walkSpeedSum) / walkTicks) : null,
     lower_bounds: lowerBounds,
+    // Where the falls happen: under which controller, and how many within SWITCH_FALL_SECONDS of a switch.
+    falls_by_controller: countBy(falls.map((e) => e.controller)),
+    falls_after_switch: falls.filter((e) => e.from !== '' && e.sinceSwitch < SWITCH_FALL_SECONDS).length,
+    stalls_after: countBy(sessions.flatMap((s) => s.events).filter((e) => e.kind === 'stall').map((e) => e.from || 'start')),
   };
 }

@@ -60,6 +60,27 @@ describe('drive metrics', () => {
     expect(s.lower_bounds).toEqual(['stop_time_p95', 'start_time_p95']);
     const walkSum = 0.5 + 1.0 + 1.4 + 1.6 + 26 * 2.0 + 10 * 0.2 + 10 * 0.1;
     expect(s.walk_speed_mean).toBeCloseTo(walkSum / 50, 4);
+
+    // The events in context: the first slow window starts at tick 24 of the first walk (from rest:
+    // 2.0 + 9 x 0.2 over 10 ticks is 0.38 < 0.5);
+    // the first fall at tick 50 under stand, 1 s after its switch at tick 40 (from walk); the
+    // second at tick 90 under turn_right, 0.5 s after its switch at tick 85 (from turn_left).
+    expect(m.events).toEqual([
+      { kind: 'stall', at: 2.4, controller: 'walk', sinceSwitch: 2.4, from: 'rest' },
+      { kind: 'fall', at: 5, controller: 'stand', sinceSwitch: 1, from: 'walk' },
+      { kind: 'fall', at: 9, controller: 'turn_right', sinceSwitch: 0.5, from: 'turn_left' },
+    ]);
+    expect(s.falls_by_controller).toEqual({ stand: 1, turn_right: 1 });
+    expect(s.falls_after_switch).toBe(2); // both within SWITCH_FALL_SECONDS of their switch
+    expect(s.stalls_after).toEqual({ rest: 1 });
+  });
+
+  it('a fall under the controller that ran from the start of the trace has no switch to blame', () => {
+    const t = trace('walk', [['walk', 50, () => 2]]);
+    t.down[30] = true;
+    const m = sessionMetrics(t);
+    expect(m.events).toEqual([{ kind: 'fall', at: 3, controller: 'walk', sinceSwitch: 3, from: '' }]);
+    expect(summarize([m]).falls_after_switch).toBe(0);
   });
 
   it('the stall window: a mean of exactly 0.5 is no stall, 0.49 is; a walk under 3 s is never judged', () => {
