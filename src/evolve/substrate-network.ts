@@ -22,11 +22,15 @@
  *   adds a*0 = +-0, which leaves a finite sum unchanged. So the results are MultiNEAT's to the
  *   bit (up to the sign of a zero), not merely close. Dense blocks are only used when every
  *   activation is bounded (a*0 would be NaN for an infinite a) and the links are unique.
+ * - Where the engine has WebAssembly SIMD, a dense block runs in dense-kernel.ts's wasm function
+ *   (the same operations in the same order, two targets per instruction: the same bits, ~4x as
+ *   fast); its matrix and the working arrays then live in that thread's kernel arena.
  */
 import { ACTIVATION_CODE, activate } from './activations.js';
 import type { ActivationName } from './genome-types.js';
 import { NEURON_COUNT, SLOT_COUNT, SUBSTRATE_PASSES } from './substrate.js';
 import { exp, tanh } from '../core/det-math.js';
+import { SLOT_PARTS, kernelArena, type DenseKernel, type KernelArena } from './dense-kernel.js';
 
 export type Link = [source: number, target: number, weight: number];
 
@@ -35,6 +39,8 @@ export interface SubstrateNetworkOptions {
   outputActivation: ActivationName;
   /** @default 8 */
   passes?: number;
+  /** Run dense blocks in the wasm SIMD kernel where the engine has it (same bits; false: the JS loop). @default true */
+  kernel?: boolean;
 }
 
 /** Links as parallel arrays, in the order MultiNEAT would hold them. */
@@ -64,6 +70,8 @@ interface Block {
   src: Int32Array;
   w: Float64Array;
   matrix: Float64Array;
+  /** Byte offset of the block's interleaved matrix in the kernel arena (dense-kernel.ts), or -1: the JS loops. */
+  kernel: number;
 }
 
 function buildBlock(width: number, offset: number, links: { s: number; t: number; w: number }[], denseAllowed: boolean): Block {
@@ -79,12 +87,21 @@ function buildBlock(width: number, offset: number, links: { s: number; t: number
     if (dense) matrix[l.t * width + l.s - offset] = l.w;
     else { src[fill[l.t]] = l.s - offset; w[fill[l.t]++] = l.w; }
   }
-  return { width, dense, start, src, w, matrix };
+  return { width, dense, start, src, w, matrix, kernel: -1 };
+}
+
+/** The dense block moved into the arena at byte offset `at`, interleaved by eight targets (dense-kernel.ts). */
+function intoArena(b: Block, heap: Float64Array, at: number): Block {
+  const n = b.width;
+  const base = at / 8;
+  for (let t = 0; t < NON_INPUT; t++) for (let j = 0; j < n; j++) heap[base + ((t >> 3) * n + j) * 8 + (t & 7)] = b.matrix[t * n + j];
+  return { ...b, matrix: new Float64Array(0), kernel: at };
 }
 
 /** sums[t] = init[t] + sum over the block's links of act[source] * w, for t in [from, to). */
-function accumulate(b: Block, act: Float64Array, init: Float64Array, sums: Float64Array, from: number, to: number): void {
-  if (b.dense) accumulateDense(b.matrix, b.width, act, init, sums, from, to);
+function accumulate(b: Block, act: Float64Array, init: Float64Array, sums: Float64Array, from: number, to: number, kernel: DenseKernel | null): void {
+  if (b.kernel >= 0) kernel!(b.kernel, b.width, act.byteOffset, init.byteOffset, sums.byteOffset, from, to); // all in the arena
+  else if (b.dense) accumulateDense(b.matrix, b.width, act, init, sums, from, to);
   else accumulateSparse(b.start, b.src, b.w, act, init, sums, from, to);
 }
 
@@ -127,13 +144,17 @@ export class SubstrateNetwork {
   private readonly outputCode: number;
   private readonly input: Block; // inputs -> outputs and hidden
   private readonly recurrent: Block; // outputs and hidden (index = neuron - 56) -> the same
-  // Re-usable working arrays: a tick allocates nothing.
-  private readonly inp = new Float64Array(SLOT_COUNT);
-  private readonly zeros = new Float64Array(NON_INPUT);
-  private readonly base = new Float64Array(NON_INPUT);
-  private readonly sums = new Float64Array(NON_INPUT);
-  private readonly act = new Float64Array(NON_INPUT);
+  // Re-usable working arrays: a tick allocates nothing. With a dense block in the kernel, all but
+  // `next` are views into this network's arena slot (re-made when the arena's memory grew).
+  private inp = new Float64Array(SLOT_COUNT);
+  private zeros = new Float64Array(NON_INPUT);
+  private base = new Float64Array(NON_INPUT);
+  private sums = new Float64Array(NON_INPUT);
+  private act = new Float64Array(NON_INPUT);
   private readonly next = new Float64Array(NON_INPUT);
+  private readonly arena: KernelArena | null;
+  private readonly slot: number = -1;
+  private buffer: ArrayBufferLike | null = null;
 
   constructor(links: LinkArrays, options: SubstrateNetworkOptions) {
     const { sources, targets, weights } = links;
@@ -164,8 +185,31 @@ export class SubstrateNetwork {
     fromInputs.sort(bySource);
     fromOthers.sort(bySource);
     const denseAllowed = seen.size === n && BOUNDED.has(this.hiddenActivation) && BOUNDED.has(this.outputActivation);
-    this.input = buildBlock(SLOT_COUNT, 0, fromInputs, denseAllowed);
-    this.recurrent = buildBlock(NON_INPUT, SLOT_COUNT, fromOthers, denseAllowed);
+    let input = buildBlock(SLOT_COUNT, 0, fromInputs, denseAllowed);
+    let recurrent = buildBlock(NON_INPUT, SLOT_COUNT, fromOthers, denseAllowed);
+    this.arena = options.kernel !== false && (input.dense || recurrent.dense) ? kernelArena() : null;
+    if (this.arena) {
+      this.slot = this.arena.alloc(this);
+      const heap = new Float64Array(this.arena.memory.buffer);
+      if (input.dense) input = intoArena(input, heap, this.slot);
+      if (recurrent.dense) recurrent = intoArena(recurrent, heap, this.slot + SLOT_PARTS.inputMatrix);
+      this.bindViews();
+    }
+    this.input = input;
+    this.recurrent = recurrent;
+  }
+
+  /** The working arrays as views into the arena slot (after the matrices; see dense-kernel.ts SLOT_PARTS). */
+  private bindViews(): void {
+    const buffer = this.arena!.memory.buffer;
+    let at = this.slot + SLOT_PARTS.inputMatrix + SLOT_PARTS.recurrentMatrix;
+    const view = (n: number): Float64Array<ArrayBuffer> => { const v = new Float64Array(buffer, at, n); at += n * 8; return v; };
+    this.inp = view(SLOT_COUNT);
+    this.zeros = view(NON_INPUT);
+    this.base = view(NON_INPUT);
+    this.sums = view(NON_INPUT);
+    this.act = view(NON_INPUT);
+    this.buffer = buffer;
   }
 
   /** Build from [source, target, weight] triples (e.g. a file or a test). */
@@ -182,8 +226,8 @@ export class SubstrateNetwork {
   }
 
   /** Which weight blocks are stored dense (for benchmarks and tests). */
-  get layout(): { inputDense: boolean; recurrentDense: boolean } {
-    return { inputDense: this.input.dense, recurrentDense: this.recurrent.dense };
+  get layout(): { inputDense: boolean; recurrentDense: boolean; kernel: boolean } {
+    return { inputDense: this.input.dense, recurrentDense: this.recurrent.dense, kernel: this.arena !== null };
   }
 
   /** Every link as [source, target, weight], MultiNEAT numbering, in the order given. */
@@ -200,19 +244,21 @@ export class SubstrateNetwork {
   /** One control tick: Flush, set the 56 inputs, `passes` synchronous passes, write the 56 outputs. */
   tick(inputs: ArrayLike<number>, outputs: Float64Array | number[]): void {
     if (inputs.length < SLOT_COUNT || outputs.length < SLOT_COUNT) throw new RangeError('tick needs 56 inputs and room for 56 outputs');
+    if (this.arena && this.arena.memory.buffer !== this.buffer) this.bindViews();
     const { inp, base, sums, act } = this;
+    const kernel = this.arena ? this.arena.dense : null;
     const P = this.passes;
     if (P === 0) {
       for (let o = 0; o < SLOT_COUNT; o++) outputs[o] = 0;
       return;
     }
     for (let i = 0; i < SLOT_COUNT; i++) inp[i] = inputs[i];
-    accumulate(this.input, inp, this.zeros, base, 0, NON_INPUT);
+    accumulate(this.input, inp, this.zeros, base, 0, NON_INPUT, kernel);
     // Pass 1: every non-input activation is 0 after the Flush, so only the input sums count.
     this.squash(base, P === 1);
     for (let p = 2; p <= P; p++) {
       const last = p === P;
-      accumulate(this.recurrent, act, base, sums, 0, last ? SLOT_COUNT : NON_INPUT);
+      accumulate(this.recurrent, act, base, sums, 0, last ? SLOT_COUNT : NON_INPUT, kernel);
       // A pass that changes nothing is a fixed point: every later pass would repeat it exactly.
       if (!this.squash(sums, last)) break;
     }
