@@ -20,7 +20,7 @@ import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../src/evolve/evaluator.js';
 import { createNodePool } from '../src/workers/node-pool.js';
 import { RecipeRun } from '../src/evolve/recipe.js';
-import { rankRequests, rankResults, rankSeeds } from '../src/evolve/rank.js';
+import { rankRequests, rankResults, rankSeeds, type RankCandidate } from '../src/evolve/rank.js';
 import { oscillatorForTask } from '../src/evolve/controller-kinds.js';
 import type { Champion, TrainConfig } from '../src/evolve/trainer.js';
 import { readRecipe } from '../src/cli/train-recipe.js';
@@ -47,9 +47,12 @@ export interface WalkerCheck { passed: boolean; per10s: number; falls: number }
 
 /** Re-evaluates `champion` (trained under `config`) on the criterion's starts. */
 export async function checkWalker(evaluator: Evaluator, champion: Champion, config: TrainConfig, c: WalkerCriterion): Promise<WalkerCheck> {
-  const candidate = {
-    label: 'champion', genome: champion.genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io),
-    task: config.task, sim: { ...config.sim, restNoise: c.noise }, seconds: c.seconds,
+  const candidate: RankCandidate = {
+    label: 'champion',
+    request: (seed) => ({
+      genome: champion.genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io),
+      task: config.task, sim: { ...config.sim, restNoise: c.noise }, seconds: c.seconds, seed,
+    }),
   };
   const seeds = rankSeeds(CHECK_SEED, c.starts);
   const [entry] = rankResults([candidate], seeds, await evaluator.evaluate(rankRequests([candidate], seeds)));

@@ -19,10 +19,14 @@ import { SerialEvaluator, type Evaluator } from '../evolve/evaluator.js';
 import { Trainer, type TrainConfig, type TrainerCheckpoint, CHECKPOINT_FORMAT } from '../evolve/trainer.js';
 import { RECIPE_CHECKPOINT_FORMAT } from '../evolve/recipe.js';
 import { oscillatorForTask } from '../evolve/controller.js';
-import { isTaskName } from '../evolve/tasks.js';
+import { TASK_RULES, isTaskName } from '../evolve/tasks.js';
 import { rankRequests, rankResults, rankSeeds, type RankCandidate, type RankEntry } from '../evolve/rank.js';
 import { championFile } from '../evolve/champion-file.js';
-import { parseGenomeFile, recordedEvaluation, type GenomeFile } from '../evolve/genome-file.js';
+import { parseGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
+import { fileRequest, type FileRequestOverrides } from '../evolve/file-request.js';
+import type { CppnGenome } from '../evolve/genome-types.js';
+import { drawLeadSeconds } from '../evolve/lead.js';
+import { MATH_RULE } from '../core/det-math.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { writeGenomeFile } from './genome-io.js';
 import { intArg, printHelp, simOverridesArg } from './args.js';
@@ -47,25 +51,49 @@ function checkedSim(sim: Record<string, unknown>, where: string): Record<string,
   return sim as Record<string, number | string>;
 }
 
-function fromCheckpoint(config: TrainConfig, genomes: RankCandidate['genome'][], labels: string[]): RankCandidate[] {
-  const lead = config.lead ? {
-    genome: config.lead.file.cppn.genome, substrate: config.lead.file.substrate,
-    oscillator: config.lead.file.controller.oscillator, secondsRange: config.lead.seconds,
-  } : undefined;
-  return genomes.map((genome, i) => ({
-    label: labels[i], genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io), task: config.task,
-    sim: config.sim, seconds: config.seconds, ...(config.stallSeconds ? { stallSeconds: config.stallSeconds } : {}), ...(lead ? { lead } : {}),
-  }));
+/** What the command line changes for every candidate (absent: each candidate's own). */
+interface RankOverrides {
+  sim: Record<string, unknown>;
+  seconds?: number;
+  stallSeconds?: number;
 }
 
-function fromFile(path: string, file: GenomeFile): RankCandidate {
+/** The run's champion and next generation, evaluated as the run evaluates (its config). */
+function fromCheckpoint(config: TrainConfig, genomes: CppnGenome[], labels: string[], o: RankOverrides): RankCandidate[] {
+  const lead = config.lead?.file;
+  const range = config.lead?.seconds;
+  const stallSeconds = o.stallSeconds ?? config.stallSeconds ?? 0;
+  return genomes.map((genome, i) => {
+    const sim = checkedSim({ ...config.sim, ...o.sim }, labels[i]);
+    return {
+      label: labels[i],
+      request: (seed) => ({
+        genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io), task: config.task,
+        sim, seconds: o.seconds ?? config.seconds, seed,
+        ...(stallSeconds ? { stallSeconds } : {}),
+        ...(lead && range ? { lead: { genome: lead.cppn.genome, substrate: lead.substrate, oscillator: lead.controller.oscillator, seconds: drawLeadSeconds(seed, range) } } : {}),
+      }),
+    };
+  });
+}
+
+/**
+ * A genome file, evaluated as recorded (physics, episode length, stall stop, lead) but, as rank
+ * has always done, under today's task and math rules and without its kicks: one measure for
+ * files of every session.
+ */
+function fromFile(path: string, file: GenomeFile, o: RankOverrides): RankCandidate {
   if (!isTaskName(file.task)) throw new Error(`${path}: cannot rank task ${file.task}`);
-  const { seconds, stallSeconds } = recordedEvaluation(file);
+  const overrides: FileRequestOverrides = { sim: o.sim, seconds: o.seconds, stallSeconds: o.stallSeconds, rules: TASK_RULES, math: MATH_RULE, kicks: null };
   return {
-    label: path, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator, task: file.task,
-    sim: file.params.sim as Record<string, number | string>, seconds,
-    ...(stallSeconds ? { stallSeconds } : {}),
-    ...(file.lead ? { lead: { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator, secondsRange: file.lead.secondsRange } } : {}),
+    label: path,
+    request: (seed) => {
+      try {
+        return fileRequest(file, { ...overrides, seed });
+      } catch (err) {
+        throw new Error(`${path}: ${(err as Error).message}`);
+      }
+    },
   };
 }
 
@@ -116,6 +144,11 @@ export async function run(argv: string[]): Promise<number> {
   const seeds = rankSeeds(intArg('seed', values.seed, 0, 0xffffffff), intArg('seeds', values.seeds, 1, 1000));
   const workers = intArg('workers', values.workers, 1, 256);
   const top = intArg('top', values.top, 1, 100000);
+  const simOverride = values.sim !== undefined ? simOverridesArg(values.sim) : {};
+  const seconds = values.seconds !== undefined ? Number(values.seconds) : undefined;
+  if (seconds !== undefined && !(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
+  const stall = values['stall-stop'] !== undefined ? intArg('stall-stop', values['stall-stop'], 0, 3600) : undefined;
+  const overrides: RankOverrides = { sim: simOverride, seconds, stallSeconds: stall };
   let first = readJson(positionals[0]) as { format?: unknown; trainer?: unknown };
   // A recipe run's checkpoint holds its current stage's trainer checkpoint.
   if (first?.format === RECIPE_CHECKPOINT_FORMAT) first = first.trainer as { format?: unknown };
@@ -127,25 +160,17 @@ export async function run(argv: string[]): Promise<number> {
     const next = trainer.nextGenomes;
     const genomes = [...(trainer.champion ? [trainer.champion.genome] : []), ...next];
     const labels = [...(trainer.champion ? [`champion (gen ${trainer.champion.generation})`] : []), ...next.map((_, i) => `gen ${trainer!.generation} #${i}`)];
-    candidates = fromCheckpoint(trainer.config, genomes, labels);
+    candidates = fromCheckpoint(trainer.config, genomes, labels, overrides);
   } else {
     if (values.out !== undefined) throw new Error('--out needs a training checkpoint (genome files are already genome files)');
-    candidates = positionals.map((p, i) => fromFile(p, parseGenomeFile(i === 0 ? JSON.stringify(first) : readFileSync(p, 'utf8'))));
+    candidates = positionals.map((p, i) => fromFile(p, parseGenomeFile(i === 0 ? JSON.stringify(first) : readFileSync(p, 'utf8')), overrides));
   }
-  const simOverride = values.sim !== undefined ? simOverridesArg(values.sim) : {};
-  const seconds = values.seconds !== undefined ? Number(values.seconds) : undefined;
-  if (seconds !== undefined && !(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
-  const stall = values['stall-stop'] !== undefined ? intArg('stall-stop', values['stall-stop'], 0, 3600) : undefined;
-  candidates = candidates.map((c) => {
-    const { stallSeconds: recorded, ...rest } = c;
-    const stallSeconds = stall ?? recorded ?? 0;
-    return { ...rest, sim: checkedSim({ ...c.sim, ...simOverride }, c.label), seconds: seconds ?? c.seconds, ...(stallSeconds ? { stallSeconds } : {}) };
-  });
 
+  // Built before any worker starts: a candidate whose physics do not validate fails here.
+  const requests = rankRequests(candidates, seeds);
   const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
   let entries: RankEntry[];
   try {
-    const requests = rankRequests(candidates, seeds);
     entries = rankResults(candidates, seeds, await evaluator.evaluate(requests));
   } finally {
     await evaluator.close();
@@ -155,7 +180,7 @@ export async function run(argv: string[]): Promise<number> {
     // Record a typical draw, not the luckiest or the worst: the seed of the (lower) median fitness.
     const k = medianIndex(best.fitness);
     const r0 = best.results[k];
-    const c = candidates[best.candidate];
+    const c = requests[best.candidate * seeds.length + k];
     const config = { ...trainer.config, sim: c.sim, seconds: c.seconds, ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}) };
     const file = championFile(config, {
       genome: c.genome, fitness: r0.fitness, terms: r0.terms, generation: trainer.champion && best.candidate === 0 ? trainer.champion.generation : trainer.generation,

@@ -27,17 +27,14 @@
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
-import { POSE_FLOATS, SpiderWorld, upAxisY } from '../sim/world.js';
-import { EpisodeRunner } from '../evolve/episode.js';
-import { buildPhenome } from '../evolve/controller.js';
+import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
 import { TASKS, TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evolve/tasks.js';
-import { recordedEvaluation } from '../evolve/genome-file.js';
-import { validateSimParams } from '../sim/params.js';
+import { EvalContext, type EvalRequest } from '../evolve/evaluate.js';
+import { fileRequest } from '../evolve/file-request.js';
 import { readGenomeFile, writeFileAtomic } from './genome-io.js';
 import { printHelp, simOverridesArg } from './args.js';
-import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS, drawLeadSeconds } from '../evolve/lead.js';
-import type { LeadIn } from '../evolve/episode.js';
-import { MATH_RULE, MATH_RULES, isMathRule, withMath } from '../core/det-math.js';
+import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS } from '../evolve/lead.js';
+import { MATH_RULE, MATH_RULES, isMathRule } from '../core/det-math.js';
 
 const HELP = `usage: arachne replay FILE [--seconds T] [--seed S] [--task TASK] [--rules N|current] [--math RULE] [options] [--json]
 
@@ -98,89 +95,111 @@ export async function run(argv: string[]): Promise<number> {
   const file = readGenomeFile(path);
   const task = values.task ?? file.task;
   if (!isTaskName(task)) throw new Error(`cannot replay task ${task}`);
-  const overrides: Record<string, unknown> = {};
-  if (values.gain !== undefined) overrides.motorGain = Number(values.gain);
-  if (values.masses !== undefined) overrides.massPreset = values.masses;
-  if (values.sim !== undefined) Object.assign(overrides, simOverridesArg(values.sim));
-  const sim = validateSimParams({ ...file.params.sim, ...overrides });
-  if (!sim.ok) throw new Error(`${path}: ${sim.errors.join('; ')}`);
-  const recorded = recordedEvaluation(file);
-  const seconds = values.seconds !== undefined ? Number(values.seconds) : recorded.seconds;
-  if (!(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
-  const seed = values.seed !== undefined ? Number(values.seed) : recorded.seed;
-  const rules = values.rules === undefined ? recorded.rules : values.rules === 'current' ? TASK_RULES : Number(values.rules);
-  if (!isTaskRules(rules)) throw new Error(`--rules must be current or one of ${TASK_RULES_VERSIONS.join(', ')}`);
-  const math = values.math === undefined ? recorded.math : values.math === 'current' ? MATH_RULE : values.math;
-  if (!isMathRule(math)) throw new Error(`--math must be current or one of ${MATH_RULES.join(', ')}`);
-  const stallSeconds = values['stall-stop'] !== undefined ? Number(values['stall-stop']) : recorded.stallSeconds;
-  if (!(Number.isInteger(stallSeconds) && stallSeconds >= 0 && stallSeconds <= 3600)) throw new Error('--stall-stop must be whole seconds in [0, 3600] (0: off)');
+  const sim: Record<string, unknown> = {};
+  if (values.gain !== undefined) sim.motorGain = Number(values.gain);
+  if (values.masses !== undefined) sim.massPreset = values.masses;
+  if (values.sim !== undefined) Object.assign(sim, simOverridesArg(values.sim));
+  const seconds = values.seconds !== undefined ? Number(values.seconds) : undefined;
+  if (seconds !== undefined && !(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
+  const seed = values.seed !== undefined ? Number(values.seed) : undefined;
+  const rules = values.rules === undefined ? undefined : values.rules === 'current' ? TASK_RULES : Number(values.rules);
+  if (rules !== undefined && !isTaskRules(rules)) throw new Error(`--rules must be current or one of ${TASK_RULES_VERSIONS.join(', ')}`);
+  const math = values.math === undefined ? undefined : values.math === 'current' ? MATH_RULE : values.math;
+  if (math !== undefined && !isMathRule(math)) throw new Error(`--math must be current or one of ${MATH_RULES.join(', ')}`);
+  const stallSeconds = values['stall-stop'] !== undefined ? Number(values['stall-stop']) : undefined;
+  if (stallSeconds !== undefined && !(Number.isInteger(stallSeconds) && stallSeconds >= 0 && stallSeconds <= 3600)) throw new Error('--stall-stop must be whole seconds in [0, 3600] (0: off)');
   if (values['no-lead'] && (values.lead !== undefined || values['lead-seconds'] !== undefined)) throw new Error('--no-lead contradicts --lead / --lead-seconds');
   const leadFile = values.lead !== undefined ? readGenomeFile(values.lead) : undefined;
-  const leadSpec = values['no-lead'] ? undefined
-    : leadFile ? { genome: leadFile.cppn.genome, substrate: leadFile.substrate, oscillator: leadFile.controller.oscillator }
-      : file.lead ? { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator }
-        : undefined;
-  let leadSeconds = 0;
-  if (leadSpec) {
-    leadSeconds = values['lead-seconds'] !== undefined ? Number(values['lead-seconds'])
-      : values.seed === undefined && file.lead ? file.lead.seconds
-        : drawLeadSeconds(seed, file.lead?.secondsRange ?? DEFAULT_LEAD_SECONDS);
-    if (!(leadSeconds >= 0 && leadSeconds <= MAX_LEAD_SECONDS)) throw new Error(`--lead-seconds must be in [0, ${MAX_LEAD_SECONDS}]`);
-  } else if (values['lead-seconds'] !== undefined) throw new Error(`--lead-seconds: ${path} records no lead; pass --lead FILE`);
-  const ammo = await loadAmmoNode();
-  const world = new SpiderWorld(ammo, sim.params);
+  const leadSeconds = values['lead-seconds'] !== undefined ? Number(values['lead-seconds']) : undefined;
+  if (leadSeconds !== undefined && !leadFile && !file.lead) throw new Error(`--lead-seconds: ${path} records no lead; pass --lead FILE`);
+  if (leadSeconds !== undefined && !(leadSeconds >= 0 && leadSeconds <= MAX_LEAD_SECONDS)) throw new Error(`--lead-seconds must be in [0, ${MAX_LEAD_SECONDS}]`);
+  let req: EvalRequest;
   try {
-    // Decoding and the episode both compute with the math rule (decoded weights depend on it).
-    const { phenome, lead } = withMath(math, () => ({
-      phenome: buildPhenome({ genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator }),
-      lead: (leadSpec ? { phenome: buildPhenome(leadSpec), oscillator: leadSpec.oscillator, seconds: leadSeconds } : undefined) as LeadIn | undefined,
-    }));
+    req = fileRequest(file, {
+      task, sim, seconds, seed, rules, math, stallSeconds, leadSeconds,
+      ...(values['no-lead'] ? { lead: null } : leadFile ? { lead: leadFile } : {}),
+      ...(values['no-kicks'] ? { kicks: null } : {}),
+    });
+  } catch (err) {
+    throw new Error(`${path}: ${(err as Error).message}`);
+  }
+  const ctx = new EvalContext(await loadAmmoNode());
+  try {
     const t0 = performance.now();
-    const rows: string[] = ['t,x,y,z,upright,fell'];
-    const s = world.model.sternum * POSE_FLOATS;
-    // Forward distance (z) per 10 s of the candidate's control: a gait that stops shows as a tail of ~0s.
-    const per10s: number[] = [];
-    let ticks = 0;
-    let zMark = NaN;
-    const onTick = (w: SpiderWorld): void => {
-      const p = w.poses;
-      const hz = w.params.controlHz;
-      if (ticks === 0) zMark = p[s + 2];
-      ticks++;
-      if (ticks % (10 * hz) === 0) { per10s.push(p[s + 2] - zMark); zMark = p[s + 2]; }
-      if (values.trace === undefined) return;
-      const up = upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]);
-      rows.push(`${(rows.length / hz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
-    };
-    const kicks = values['no-kicks'] ? undefined : recorded.kicks;
-    const r = withMath(math, () => new EpisodeRunner().run(world, phenome, { task, rules, seconds, seed, stallSeconds, ...(kicks ? { kicks } : {}), io: { oscillator: file.controller.oscillator }, ...(lead ? { lead } : {}), onTick }));
-    if (values.trace !== undefined) writeFileAtomic(values.trace, rows.join('\n') + '\n');
+    const trace = new TickTrace(values.trace !== undefined);
+    const r = ctx.evaluate(req, trace.onTick);
+    // A physics blow-up is a result (nan: true); anything else that failed is an error here.
+    if (r.error && !r.nan) throw new Error(`${path}: ${r.error}`);
+    if (values.trace !== undefined) writeFileAtomic(values.trace, trace.csv());
     const elapsed = (performance.now() - t0) / 1000;
+    const stall = req.stallSeconds ?? 0;
     const out = {
       task,
-      fitness: r.fitness.value,
+      fitness: r.fitness,
       recorded_fitness: file.fitness.value,
-      rules,
-      math,
-      terms: r.fitness.terms,
+      rules: req.rules,
+      math: req.math,
+      terms: r.terms,
       distance: r.distance,
-      distance_per_10s: per10s,
+      distance_per_10s: trace.per10s,
       fell: r.fell,
       fell_at: r.fellAt,
-      touched_at: r.touchedAt,
-      ...(stallSeconds > 0 ? { stall_stop: stallSeconds, stalled_at: r.fitness.terms.stalledAt >= 0 ? r.fitness.terms.stalledAt : null } : {}),
-      seconds,
-      seed,
-      ...(lead ? { lead: leadFile ? values.lead : 'recorded', lead_seconds: r.fitness.terms.leadSeconds, lead_fell: r.fitness.terms.leadFell === 1 } : {}),
+      touched_at: trace.touchedAt(),
+      ...(stall > 0 ? { stall_stop: stall, stalled_at: r.terms.stalledAt >= 0 ? r.terms.stalledAt : null } : {}),
+      seconds: req.seconds,
+      seed: req.seed,
+      ...(req.lead ? { lead: leadFile ? values.lead : 'recorded', lead_seconds: r.terms.leadSeconds, lead_fell: r.terms.leadFell === 1 } : {}),
       nan: r.nan,
       hash: r.hash,
       wall_seconds: Math.round(elapsed * 1000) / 1000,
     };
     if (values.json) process.stdout.write(JSON.stringify(out) + '\n');
     else process.stdout.write(`${task}: fitness ${out.fitness.toFixed(4)} (recorded ${out.recorded_fitness.toFixed(4)}), distance ${out.distance.toFixed(3)}, ` +
-      `fell ${out.fell ? `at ${out.fell_at?.toFixed(2)} s` : 'no'}${lead ? `, after a ${r.fitness.terms.leadSeconds.toFixed(3)} s lead-in` : ''}, hash ${out.hash}\n`);
+      `fell ${out.fell ? `at ${out.fell_at?.toFixed(2)} s` : 'no'}${req.lead ? `, after a ${r.terms.leadSeconds.toFixed(3)} s lead-in` : ''}, hash ${out.hash}\n`);
     return 0;
   } finally {
-    world.dispose();
+    ctx.dispose();
   }
+}
+
+/**
+ * What replay watches tick by tick (EvalContext's onTick): the sternum per control tick for
+ * --trace, the forward distance per whole 10 s of the candidate's control (a gait that stops
+ * shows as a tail of ~0s), and when a vital part first touched the ground.
+ */
+class TickTrace {
+  readonly per10s: number[] = [];
+  private readonly rows: string[] = ['t,x,y,z,upright,fell'];
+  private ticks = 0;
+  private zMark = NaN;
+  private world: SpiderWorld | null = null;
+  /** Control ticks before the candidate's first (the lead-in's). */
+  private leadTicks = 0;
+
+  constructor(private readonly recordRows: boolean) {}
+
+  readonly onTick = (w: SpiderWorld): void => {
+    const s = w.model.sternum * POSE_FLOATS;
+    const p = w.poses;
+    const hz = w.params.controlHz;
+    if (this.ticks === 0) {
+      this.zMark = p[s + 2];
+      this.world = w;
+      this.leadTicks = w.controlTicks - 1;
+    }
+    this.ticks++;
+    if (this.ticks % (10 * hz) === 0) { this.per10s.push(p[s + 2] - this.zMark); this.zMark = p[s + 2]; }
+    if (!this.recordRows) return;
+    const up = upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]);
+    this.rows.push(`${(this.rows.length / hz).toFixed(4)},${p[s].toFixed(4)},${p[s + 1].toFixed(4)},${p[s + 2].toFixed(4)},${up.toFixed(4)},${w.fell ? 1 : 0}`);
+  };
+
+  /** Seconds into the candidate's control of the first vital contact, as the episode counts it (null: none). */
+  touchedAt(): number | null {
+    const w = this.world;
+    if (!w || w.touchedAtTick < this.leadTicks) return null;
+    return (w.touchedAtTick - this.leadTicks) / w.params.controlHz;
+  }
+
+  csv(): string { return this.rows.join('\n') + '\n'; }
 }

@@ -8,26 +8,16 @@
  * case). Pure: requests out, results in; any Evaluator runs them.
  */
 import { deriveSeed } from '../core/rng.js';
-import type { SimParams } from '../sim/params.js';
-import type { Oscillator } from '../sim/sensors.js';
-import type { CppnGenome } from './genome-types.js';
-import type { SubstrateSettings } from './substrate.js';
 import type { EvalRequest, EvalResult } from './evaluate.js';
-import type { TaskName } from './tasks.js';
-import { drawLeadSeconds } from './lead.js';
 
-/** One controller to rank, with everything its evaluation needs. */
+/** One controller to rank. */
 export interface RankCandidate {
   label: string;
-  genome: CppnGenome;
-  substrate: SubstrateSettings;
-  oscillator: Oscillator;
-  task: TaskName;
-  sim: Partial<SimParams>;
-  seconds: number;
-  stallSeconds?: number;
-  /** A lead-in, its seconds drawn per seed from the range as in training. */
-  lead?: { genome: CppnGenome; substrate: SubstrateSettings; oscillator: Oscillator; secondsRange: readonly [number, number] };
+  /**
+   * Its evaluation on `seed` (the index is set by rankRequests). Per seed, since a lead-in's
+   * seconds are drawn from the evaluation seed, as in training (file-request.ts for a genome file).
+   */
+  request(seed: number): Omit<EvalRequest, 'index'>;
 }
 
 export interface RankEntry {
@@ -58,18 +48,11 @@ export function rankSeeds(seed: number, n: number): number[] {
 
 /** Every (candidate, seed) evaluation, candidate-major: request index = candidate * seeds.length + k. */
 export function rankRequests(candidates: readonly RankCandidate[], seeds: readonly number[]): EvalRequest[] {
-  const out: EvalRequest[] = [];
-  candidates.forEach((c, ci) => {
-    seeds.forEach((seed, k) => {
-      out.push({
-        index: ci * seeds.length + k,
-        genome: c.genome, substrate: c.substrate, oscillator: c.oscillator, task: c.task, sim: c.sim, seconds: c.seconds, seed,
-        ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}),
-        ...(c.lead ? { lead: { genome: c.lead.genome, substrate: c.lead.substrate, oscillator: c.lead.oscillator, seconds: drawLeadSeconds(seed, c.lead.secondsRange) } } : {}),
-      });
-    });
-  });
-  return out;
+  return candidates.flatMap((c, ci) => seeds.map((seed, k): EvalRequest => {
+    const req = c.request(seed);
+    if (req.seed !== seed) throw new Error(`${c.label}: its request for seed ${seed} has seed ${req.seed}`);
+    return { ...req, index: ci * seeds.length + k };
+  }));
 }
 
 /** Entries sorted best first: by mean fitness, then by the worst seed. */

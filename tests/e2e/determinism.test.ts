@@ -15,11 +15,10 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RUN_E2E, openApp, startHarness, type Harness } from './harness.js';
-import { parseGenomeFile, recordedEvaluation } from '../../src/evolve/genome-file.js';
+import { parseGenomeFile } from '../../src/evolve/genome-file.js';
+import { fileRequest } from '../../src/evolve/file-request.js';
 import { EvalContext } from '../../src/evolve/evaluate.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
-import { validateSimParams } from '../../src/sim/params.js';
-import type { TaskName } from '../../src/evolve/tasks.js';
 import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
 import { SerialEvaluator } from '../../src/evolve/evaluator.js';
 import { championFile } from '../../src/evolve/champion-file.js';
@@ -39,14 +38,8 @@ describe.runIf(RUN_E2E)('determinism across Node and the browser', () => {
       const text = JSON.stringify(file);
       const seconds = 3;
       const seed = 4242;
-      const { rules, stallSeconds } = recordedEvaluation(file);
-      const sim = validateSimParams(file.params.sim);
-      if (!sim.ok) throw new Error(sim.errors.join('; '));
-      const node = new EvalContext(await loadAmmoNode()).evaluate({
-        index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
-        task: file.task as TaskName, sim: sim.params, seconds, seed, rules, math: 'portable',
-        ...(stallSeconds ? { stallSeconds } : {}),
-      });
+      // As the page's Insight score builds it (live/insight.ts): the file's own physics and rules, no lead-in, no kicks.
+      const node = new EvalContext(await loadAmmoNode()).evaluate(fileRequest(file, { seconds, seed, lead: null, kicks: null }));
       const { page, errors } = await openApp(h);
       const browser = await page.evaluate(
         ([raw, s, sd]) => (window as any).__arachne.parts.live.api.evaluate(JSON.parse(raw as string), s, sd, false),

@@ -12,8 +12,9 @@ import type { AmmoModule } from '../../src/sim/ammo-types.js';
 import { SpiderWorld, insertionOrderOf } from '../../src/sim/world.js';
 import { createSpiderModel } from '../../src/sim/model.js';
 import { ORIGINAL_SIM_PARAMS, validateSimParams } from '../../src/sim/params.js';
-import { parseGenomeFile, recordedEvaluation, type GenomeFile } from '../../src/evolve/genome-file.js';
-import { EvalContext, type EvalRequest } from '../../src/evolve/evaluate.js';
+import { parseGenomeFile, type GenomeFile } from '../../src/evolve/genome-file.js';
+import { fileRequest } from '../../src/evolve/file-request.js';
+import { EvalContext } from '../../src/evolve/evaluate.js';
 import type { TaskName } from '../../src/evolve/tasks.js';
 
 let ammo: AmmoModule;
@@ -130,19 +131,10 @@ describe('files trained in JSON order', () => {
     it(`${name} replays to the hash and fitness it had before the order was a parameter`, () => {
       const file = load(name);
       expect(file.params.sim.insertionOrder).toBeUndefined(); // absent means 'json'
-      const rec = recordedEvaluation(file);
-      const lead = file.lead
-        ? { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator, seconds: file.lead.seconds }
-        : undefined;
-      const checked = validateSimParams(file.params.sim);
-      if (!checked.ok) throw new Error(checked.errors.join('; '));
-      const req: EvalRequest = {
-        index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
-        task: file.task as TaskName, sim: checked.params, seconds: rec.seconds, seed: rec.seed, rules: rec.rules,
-        ...(rec.stallSeconds ? { stallSeconds: rec.stallSeconds } : {}), ...(lead ? { lead } : {}),
-      };
-      expect(rec.math).toBe('native'); // recorded before the math rule: Node's Math
-      const r = ctx.evaluate({ ...req, math: rec.math });
+      // The file's recorded evaluation (seed, length, rules, math, stall stop, lead-in), as replay runs it.
+      const req = fileRequest(file);
+      expect(req.math).toBe('native'); // recorded before the math rule: Node's Math
+      const r = ctx.evaluate(req);
       expect(r.hash).toBe(hash);
       expect(r.fitness).toBe(fitness);
       expect(r.fitness).toBe(file.fitness.value);

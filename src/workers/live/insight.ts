@@ -4,11 +4,12 @@
  */
 import * as Comlink from 'comlink';
 import type { AmmoModule } from '../../sim/ammo-types.js';
-import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams } from '../../sim/params.js';
-import { recordedEvaluation, validateGenomeFile, type GenomeFile } from '../../evolve/genome-file.js';
+import { JSON_ORDER_TRAINING_SIM_PARAMS } from '../../sim/params.js';
+import { validateGenomeFile, type GenomeFile } from '../../evolve/genome-file.js';
+import { fileRequest } from '../../evolve/file-request.js';
 import { decode } from '../../evolve/decoder.js';
 import { EvalContext, type EvalResult } from '../../evolve/evaluate.js';
-import { TASK_RULES, type TaskName } from '../../evolve/tasks.js';
+import { TASK_RULES } from '../../evolve/tasks.js';
 import { MATH_RULE } from '../../core/det-math.js';
 
 export interface SubstrateLinks {
@@ -30,21 +31,17 @@ export function substrateLinks(raw: GenomeFile): SubstrateLinks {
  * given seed; in the file's own physics, or training's with `defaultPhysics`.
  */
 export function evaluateFile(ammo: AmmoModule, raw: GenomeFile, seconds: number, seed: number, defaultPhysics: boolean): EvalResult {
-  const file = validateGenomeFile(raw);
-  const simParams = validateSimParams(defaultPhysics ? { ...JSON_ORDER_TRAINING_SIM_PARAMS } : file.params.sim);
-  if (!simParams.ok) throw new Error(simParams.errors.join('; '));
-  const recorded = recordedEvaluation(file);
+  const request = fileRequest(validateGenomeFile(raw), {
+    seconds, seed,
+    // The file's own physics scores under its own task and math rules (reproducing its record);
+    // training physics under today's.
+    ...(defaultPhysics ? { physics: JSON_ORDER_TRAINING_SIM_PARAMS, rules: TASK_RULES, math: MATH_RULE } : {}),
+    // As Insight has always scored: the controller alone, with no lead-in and no kicks.
+    lead: null, kicks: null,
+  });
   const ctx = new EvalContext(ammo);
   try {
-    return ctx.evaluate({
-      index: 0, genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
-      task: file.task as TaskName, sim: simParams.params, seconds, seed,
-      // The file's own physics scores under its own rules (reproducing its record); training physics under today's.
-      rules: defaultPhysics ? TASK_RULES : recorded.rules,
-      // Likewise the math rule: the file's own (its record, 'native' before the field) or today's.
-      math: defaultPhysics ? MATH_RULE : recorded.math,
-      ...(recorded.stallSeconds ? { stallSeconds: recorded.stallSeconds } : {}),
-    });
+    return ctx.evaluate(request);
   } finally {
     ctx.dispose();
   }
