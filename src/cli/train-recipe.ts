@@ -1,5 +1,5 @@
 /**
- * `arachne train --recipe NAME|FILE --out DIR [--seed S] [--workers N] [--resume]`: runs a training
+ * `arachne train --recipe NAME|FILE --out DIR [--seed S] [--workers N | --redis URL [--queue NAME]] [--resume]`: runs a training
  * recipe (src/evolve/recipe.ts) from NEAT's minimal seed through all its stages. NAME is a shipped
  * recipe (public/recipes/NAME.json). After every generation DIR holds checkpoint.json (the whole
  * run, recipe included: --resume continues exactly, mid-stage too), stats.csv / stats.json (with
@@ -18,6 +18,7 @@ import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { championFile } from '../evolve/champion-file.js';
 import { writeFileAtomic, writeGenomeFile } from './genome-io.js';
 import { intArg } from './args.js';
+import { openQueueEvaluator } from './queue-evaluator-arg.js';
 
 const RECIPES_DIR = resolve(dirname(fileURLToPath(import.meta.url)), '../../public/recipes');
 
@@ -62,6 +63,8 @@ export async function runRecipe(argv: string[]): Promise<number> {
       workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
       resume: { type: 'boolean', default: false },
       quiet: { type: 'boolean', default: false },
+      redis: { type: 'string' },
+      queue: { type: 'string', default: 'arachne-eval' },
     },
   });
   if (!values.out) throw new Error('--out DIR is required');
@@ -83,7 +86,8 @@ export async function runRecipe(argv: string[]): Promise<number> {
   }
   if (run.done) { log('this recipe run has finished'); return 0; }
   mkdirSync(out, { recursive: true });
-  const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
+  const evaluator: Evaluator = values.redis !== undefined ? await openQueueEvaluator(values.redis, values.queue, log)
+    : workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
   let stop = false;
   const onSignal = (): void => {
     if (stop) process.exit(130);

@@ -67,7 +67,7 @@ const CSV_COLUMNS: (keyof TimedRecord)[] = ['generation', 'best', 'mean', 'speci
 const HELP = `usage: arachne train --out DIR [--task TASK] [--population N] [--generations G] [--workers N]
                      [--seed S] [--seconds T] [options]
        arachne train --out DIR --resume [--generations G]
-       arachne train --recipe NAME|FILE --out DIR [--seed S] [--workers N] [--resume]
+       arachne train --recipe NAME|FILE --out DIR [--seed S] [--workers N | --redis URL] [--resume]
 
 HyperNEAT training: Arachne's NEAT evolves CPPNs, each decoded onto the paper's substrate and scored
 on TASK in the training physics (the defaults plus TRAINING_SIM_PARAMS, then --sim; recorded in the
