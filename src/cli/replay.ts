@@ -29,7 +29,9 @@ import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
 import { TASKS, TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evolve/tasks.js';
-import { EvalContext, type EvalRequest } from '../evolve/evaluate.js';
+import type { AmmoModule } from '../sim/ammo-types.js';
+import { EvalContext, type EvalRequest, type EvalResult } from '../evolve/evaluate.js';
+import type { GenomeFile } from '../evolve/genome-file.js';
 import { fileRequest } from '../evolve/file-request.js';
 import { readGenomeFile, writeFileAtomic } from './genome-io.js';
 import { printHelp, simOverridesArg } from './args.js';
@@ -69,6 +71,27 @@ example:
 
 export async function run(argv: string[]): Promise<number> {
   if (printHelp(argv, HELP)) return 0;
+  const args = parseReplayArgs(argv);
+  const done = replay(args, await loadAmmoNode());
+  if (args.trace !== undefined) writeFileAtomic(args.trace, done.trace.csv());
+  const out = report(args, done);
+  process.stdout.write(args.json ? JSON.stringify(out) + '\n' : summary(out));
+  return 0;
+}
+
+/** A replay as the command line asks for it. */
+interface ReplayArgs {
+  path: string;
+  file: GenomeFile;
+  /** --lead FILE's path, when another lead controller was given. */
+  leadPath?: string;
+  request: EvalRequest;
+  trace?: string;
+  json: boolean;
+}
+
+/** Parsing: flags checked with the command line's messages, then the file's request with them. */
+function parseReplayArgs(argv: string[]): ReplayArgs {
   const { values, positionals } = parseArgs({
     args: argv,
     allowPositionals: true,
@@ -113,9 +136,9 @@ export async function run(argv: string[]): Promise<number> {
   const leadSeconds = values['lead-seconds'] !== undefined ? Number(values['lead-seconds']) : undefined;
   if (leadSeconds !== undefined && !leadFile && !file.lead) throw new Error(`--lead-seconds: ${path} records no lead; pass --lead FILE`);
   if (leadSeconds !== undefined && !(leadSeconds >= 0 && leadSeconds <= MAX_LEAD_SECONDS)) throw new Error(`--lead-seconds must be in [0, ${MAX_LEAD_SECONDS}]`);
-  let req: EvalRequest;
+  let request: EvalRequest;
   try {
-    req = fileRequest(file, {
+    request = fileRequest(file, {
       task, sim, seconds, seed, rules, math, stallSeconds, leadSeconds,
       ...(values['no-lead'] ? { lead: null } : leadFile ? { lead: leadFile } : {}),
       ...(values['no-kicks'] ? { kicks: null } : {}),
@@ -123,43 +146,64 @@ export async function run(argv: string[]): Promise<number> {
   } catch (err) {
     throw new Error(`${path}: ${(err as Error).message}`);
   }
-  const ctx = new EvalContext(await loadAmmoNode());
+  return {
+    path, file, request, json: values.json,
+    ...(leadFile ? { leadPath: values.lead } : {}),
+    ...(values.trace !== undefined ? { trace: values.trace } : {}),
+  };
+}
+
+interface Replayed {
+  result: EvalResult;
+  trace: TickTrace;
+  wallSeconds: number;
+}
+
+/** The work: one evaluation of the request, watched tick by tick. */
+function replay(args: ReplayArgs, ammo: AmmoModule): Replayed {
+  const ctx = new EvalContext(ammo);
   try {
     const t0 = performance.now();
-    const trace = new TickTrace(values.trace !== undefined);
-    const r = ctx.evaluate(req, trace.onTick);
+    const trace = new TickTrace(args.trace !== undefined);
+    const result = ctx.evaluate(args.request, trace.onTick);
     // A physics blow-up is a result (nan: true); anything else that failed is an error here.
-    if (r.error && !r.nan) throw new Error(`${path}: ${r.error}`);
-    if (values.trace !== undefined) writeFileAtomic(values.trace, trace.csv());
-    const elapsed = (performance.now() - t0) / 1000;
-    const stall = req.stallSeconds ?? 0;
-    const out = {
-      task,
-      fitness: r.fitness,
-      recorded_fitness: file.fitness.value,
-      rules: req.rules,
-      math: req.math,
-      terms: r.terms,
-      distance: r.distance,
-      distance_per_10s: trace.per10s,
-      fell: r.fell,
-      fell_at: r.fellAt,
-      touched_at: trace.touchedAt(),
-      ...(stall > 0 ? { stall_stop: stall, stalled_at: r.terms.stalledAt >= 0 ? r.terms.stalledAt : null } : {}),
-      seconds: req.seconds,
-      seed: req.seed,
-      ...(req.lead ? { lead: leadFile ? values.lead : 'recorded', lead_seconds: r.terms.leadSeconds, lead_fell: r.terms.leadFell === 1 } : {}),
-      nan: r.nan,
-      hash: r.hash,
-      wall_seconds: Math.round(elapsed * 1000) / 1000,
-    };
-    if (values.json) process.stdout.write(JSON.stringify(out) + '\n');
-    else process.stdout.write(`${task}: fitness ${out.fitness.toFixed(4)} (recorded ${out.recorded_fitness.toFixed(4)}), distance ${out.distance.toFixed(3)}, ` +
-      `fell ${out.fell ? `at ${out.fell_at?.toFixed(2)} s` : 'no'}${req.lead ? `, after a ${r.terms.leadSeconds.toFixed(3)} s lead-in` : ''}, hash ${out.hash}\n`);
-    return 0;
+    if (result.error && !result.nan) throw new Error(`${args.path}: ${result.error}`);
+    return { result, trace, wallSeconds: (performance.now() - t0) / 1000 };
   } finally {
     ctx.dispose();
   }
+}
+
+/** The output: what --json prints, field by field. */
+function report(args: ReplayArgs, { result: r, trace, wallSeconds }: Replayed) {
+  const req = args.request;
+  const stall = req.stallSeconds ?? 0;
+  return {
+    task: req.task,
+    fitness: r.fitness,
+    recorded_fitness: args.file.fitness.value,
+    rules: req.rules,
+    math: req.math,
+    terms: r.terms,
+    distance: r.distance,
+    distance_per_10s: trace.per10s,
+    fell: r.fell,
+    fell_at: r.fellAt,
+    touched_at: trace.touchedAt(),
+    ...(stall > 0 ? { stall_stop: stall, stalled_at: r.terms.stalledAt >= 0 ? r.terms.stalledAt : null } : {}),
+    seconds: req.seconds,
+    seed: req.seed,
+    ...(req.lead ? { lead: args.leadPath ?? 'recorded', lead_seconds: r.terms.leadSeconds, lead_fell: r.terms.leadFell === 1 } : {}),
+    nan: r.nan,
+    hash: r.hash,
+    wall_seconds: Math.round(wallSeconds * 1000) / 1000,
+  };
+}
+
+/** The output without --json: one line. */
+function summary(out: ReturnType<typeof report>): string {
+  return `${out.task}: fitness ${out.fitness.toFixed(4)} (recorded ${out.recorded_fitness.toFixed(4)}), distance ${out.distance.toFixed(3)}, ` +
+    `fell ${out.fell ? `at ${out.fell_at?.toFixed(2)} s` : 'no'}${out.lead_seconds !== undefined ? `, after a ${out.lead_seconds.toFixed(3)} s lead-in` : ''}, hash ${out.hash}\n`;
 }
 
 /**
