@@ -7,6 +7,11 @@
  * rounds interleaved local / queue so that load from other processes falls on both alike. Both keep
  * their threads across rounds and get an untimed warm-up round. Overhead = 1 - queue / local at the
  * same w, from each side's best round; the median rounds are printed too.
+ *
+ * Wall-clock rates swing with whatever else the machine runs, so each round also counts the CPU time
+ * it cost everything involved: this process (the trainer side and the local pool's threads), the
+ * worker processes (/proc, Linux) and the Redis server (INFO cpu). CPU-seconds per evaluation, queue
+ * against local, is the overhead in work, which other load changes much less.
  */
 import { spawn, type ChildProcess } from 'node:child_process';
 import { availableParallelism, loadavg } from 'node:os';
@@ -19,6 +24,8 @@ import { deriveSeed } from '../src/core/rng.js';
 import { createNodePool } from '../src/workers/node-pool.js';
 import { QueueEvaluator } from '../src/dist/queue-evaluator.js';
 import { checkRedisUrl, redactRedisUrl } from '../src/dist/redis-url.js';
+import { readFileSync } from 'node:fs';
+import { Redis } from 'ioredis';
 
 const MAIN = fileURLToPath(new URL('../src/cli/main.ts', import.meta.url));
 const int = (name: string, s: string | undefined, lo: number, hi: number): number => {
@@ -27,7 +34,7 @@ const int = (name: string, s: string | undefined, lo: number, hi: number): numbe
   return n;
 };
 
-interface Row { workers: number; local: number[]; queue: number[] }
+interface Row { workers: number; local: number[]; queue: number[]; localCpu: number[]; queueCpu: number[] }
 
 export async function run(argv: string[]): Promise<number> {
   const { values } = parseArgs({
@@ -52,16 +59,30 @@ export async function run(argv: string[]): Promise<number> {
   let round = 0;
   /** The base requests with seeds of their own (a new round never reuses a job). */
   const fresh = (): EvalRequest[] => { round++; return base.map((r, i) => ({ ...r, seed: deriveSeed(0x42454e43, round, i) })); };
-  const timeRound = async (ev: Evaluator): Promise<number> => {
+  const procs: ChildProcess[] = [];
+  const redisInfo = new Redis(url, { maxRetriesPerRequest: 1 });
+  redisInfo.on('error', () => {});
+  /** CPU-seconds so far of this process, the worker processes and the Redis server (null: unreadable). */
+  const cpuNow = async (): Promise<number | null> => {
+    const own = process.cpuUsage();
+    const workers = procs.map((p) => procCpuSeconds(p.pid));
+    const server = await redisCpuSeconds(redisInfo);
+    if (server === null || workers.some((w) => w === null)) return null;
+    return (own.user + own.system) / 1e6 + workers.reduce((a: number, b) => a + b!, 0) + server;
+  };
+  /** One round: evaluations per wall second, and CPU-seconds per evaluation. */
+  const timeRound = async (ev: Evaluator): Promise<{ rate: number; cpu: number | null }> => {
     const reqs = fresh();
+    const c0 = await cpuNow();
     const t0 = performance.now();
     await ev.evaluate(reqs);
-    return reqs.length / ((performance.now() - t0) / 1000);
+    const rate = reqs.length / ((performance.now() - t0) / 1000);
+    const c1 = await cpuNow();
+    return { rate, cpu: c0 === null || c1 === null ? null : (c1 - c0) / reqs.length };
   };
 
   const loadBefore = loadavg()[0];
   const queue = await QueueEvaluator.open({ url, queue: queueName, log: () => {} });
-  const procs: ChildProcess[] = [];
   const rows: Row[] = [];
   try {
     for (let w = 1; w <= maxWorkers; w++) {
@@ -70,11 +91,15 @@ export async function run(argv: string[]): Promise<number> {
       try {
         await timeRound(pool); // warm-up: threads, wasm, decode caches
         await timeRound(queue);
-        const row: Row = { workers: w, local: [], queue: [] };
+        const row: Row = { workers: w, local: [], queue: [], localCpu: [], queueCpu: [] };
         for (let r = 0; r < rounds; r++) {
-          row.local.push(await timeRound(pool));
-          row.queue.push(await timeRound(queue));
-          log(`${w} worker(s), round ${r + 1}/${rounds}: local pool ${row.local[r].toFixed(2)}, queue ${row.queue[r].toFixed(2)} evals/s`);
+          const l = await timeRound(pool);
+          const q = await timeRound(queue);
+          row.local.push(l.rate);
+          row.queue.push(q.rate);
+          if (l.cpu !== null && q.cpu !== null) { row.localCpu.push(l.cpu); row.queueCpu.push(q.cpu); }
+          log(`${w} worker(s), round ${r + 1}/${rounds}: local pool ${l.rate.toFixed(2)}, queue ${q.rate.toFixed(2)} evals/s` +
+            (l.cpu !== null && q.cpu !== null ? `; CPU-s per evaluation ${l.cpu.toFixed(3)} local, ${q.cpu.toFixed(3)} queue` : ''));
         }
         rows.push(row);
       } finally {
@@ -84,19 +109,23 @@ export async function run(argv: string[]): Promise<number> {
   } finally {
     await queue.close();
     await Promise.all(procs.map(stopWorker));
+    redisInfo.disconnect();
   }
   const loadAfter = loadavg()[0];
 
   const best = (xs: number[]): number => Math.max(...xs);
   const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
   const overhead = (r: Row): number => 1 - best(r.queue) / best(r.local);
+  const cpuOverhead = (r: Row): number | null => (r.localCpu.length ? median(r.queueCpu) / median(r.localCpu) - 1 : null);
+  const pct = (x: number | null): string => (x === null ? '-' : `${(x * 100).toFixed(1)}%`);
   const last = rows[rows.length - 1];
   const lines = [
     `evaluations/s, ${evals} walk evaluations of ${seconds} s per round, ${rounds} rounds interleaved (best; median)`,
-    'workers  local pool (threads)  queue (worker processes)  overhead',
-    ...rows.map((r) => `${String(r.workers).padStart(7)}  ${fmt(best(r.local), median(r.local)).padStart(20)}  ${fmt(best(r.queue), median(r.queue)).padStart(24)}  ${(overhead(r) * 100).toFixed(1).padStart(7)}%`),
+    'workers  local pool (threads)  queue (worker processes)  overhead  CPU-s/eval local; queue (median)  CPU overhead',
+    ...rows.map((r) => `${String(r.workers).padStart(7)}  ${fmt(best(r.local), median(r.local)).padStart(20)}  ${fmt(best(r.queue), median(r.queue)).padStart(24)}  ${pct(overhead(r)).padStart(8)}` +
+      `  ${(r.localCpu.length ? `${median(r.localCpu).toFixed(3)}; ${median(r.queueCpu).toFixed(3)}` : '-').padStart(32)}  ${pct(cpuOverhead(r)).padStart(12)}`),
     '',
-    `queue overhead with ${last.workers} worker(s): ${(overhead(last) * 100).toFixed(1)}% (target <= 5% for 10 s episodes); ` +
+    `queue overhead with ${last.workers} worker(s): ${pct(overhead(last))} of throughput, ${pct(cpuOverhead(last))} more CPU per evaluation (target <= 5% for 10 s episodes); ` +
       (rows.length > 1 ? `queue with ${last.workers} workers / 1 worker: ${(best(last.queue) / best(rows[0].queue)).toFixed(2)} x` : 'one worker only'),
     `Redis ${redactRedisUrl(url)}; ${availableParallelism()} cores; 1-min load ${loadBefore.toFixed(2)} -> ${loadAfter.toFixed(2)}`,
   ];
@@ -104,7 +133,10 @@ export async function run(argv: string[]): Promise<number> {
   if (values.json) {
     process.stdout.write(JSON.stringify({
       evals, seconds, rounds,
-      rows: rows.map((r) => ({ workers: r.workers, local: r.local.map(round3), queue: r.queue.map(round3), overhead: round3(overhead(r)) })),
+      rows: rows.map((r) => ({
+        workers: r.workers, local: r.local.map(round3), queue: r.queue.map(round3), overhead: round3(overhead(r)),
+        cpu_per_eval_local: r.localCpu.map(round4), cpu_per_eval_queue: r.queueCpu.map(round4), cpu_overhead: cpuOverhead(r) === null ? null : round3(cpuOverhead(r)!),
+      })),
       scaling: rows.length > 1 ? round3(best(last.queue) / best(rows[0].queue)) : null,
       load_avg_1min: [round3(loadBefore), round3(loadAfter)],
     }) + '\n');
@@ -113,6 +145,31 @@ export async function run(argv: string[]): Promise<number> {
 }
 
 const round3 = (v: number): number => Math.round(v * 1000) / 1000;
+const round4 = (v: number): number => Math.round(v * 1e4) / 1e4;
+
+/** A child process's user + system CPU-seconds from /proc (Linux; null elsewhere). */
+function procCpuSeconds(pid: number | undefined): number | null {
+  try {
+    const stat = readFileSync(`/proc/${pid}/stat`, 'utf8');
+    const fields = stat.slice(stat.lastIndexOf(')') + 2).split(' ');
+    // utime and stime are fields 14 and 15 of stat(5), in clock ticks (100 per second on Linux).
+    return (Number(fields[11]) + Number(fields[12])) / 100;
+  } catch {
+    return null;
+  }
+}
+
+/** The Redis server's own CPU-seconds (INFO cpu), or null. */
+async function redisCpuSeconds(client: Redis): Promise<number | null> {
+  try {
+    const info = await client.info('cpu');
+    const get = (k: string): number => Number(new RegExp(`${k}:([0-9.]+)`).exec(info)?.[1]);
+    const total = get('used_cpu_user') + get('used_cpu_sys');
+    return Number.isFinite(total) ? total : null;
+  } catch {
+    return null;
+  }
+}
 const fmt = (b: number, m: number): string => `${b.toFixed(2)}; ${m.toFixed(2)}`;
 
 /** One `arachne worker --concurrency 1` process, resolved once it serves the queue. */

@@ -64,7 +64,7 @@ export async function serveQueue(opts: ServeOptions): Promise<QueueService> {
     try {
       const [result] = await pool.evaluate([request]);
       took.set(job.id ?? '', (performance.now() - t0) / 1000);
-      return result;
+      return { ...result, index: request.index }; // the pool numbers its batch of one 0
     } finally {
       free.push(pool);
     }
