@@ -10,7 +10,8 @@ export function checkRedisUrl(text: string): string {
   try {
     url = new URL(text);
   } catch {
-    throw new Error(`--redis: not a URL: ${JSON.stringify(redactRedisUrl(text))} (expected redis://host:port or rediss://...)`);
+    // Not echoed: it may hold a password.
+    throw new Error('--redis: not a URL (expected redis://[user:password@]host:port or rediss://...)');
   }
   if (url.protocol !== 'redis:' && url.protocol !== 'rediss:') throw new Error(`--redis: expected a redis:// or rediss:// URL, got ${url.protocol}//...`);
   if (!url.hostname) throw new Error('--redis: the URL names no host');
