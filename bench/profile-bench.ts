@@ -44,12 +44,13 @@ import type { CppnGenome } from '../src/evolve/genome-types.js';
 import { race, raceEpisodes, type RobustScoring } from '../src/evolve/robust.js';
 import { Rng, deriveSeed } from '../src/core/rng.js';
 import { MATH_RULE, withMath } from '../src/core/det-math.js';
+import { useDenseKernel } from '../src/evolve/dense-kernel.js';
 import { PROTOCOL_VERSION, parseFromWorker, parseToWorker } from '../src/workers/protocol.js';
 import { createNodePool } from '../src/workers/node-pool.js';
 import { readRecipe } from '../src/cli/train-recipe.js';
 
 const DEFAULT_GENOME = 'public/genomes/arachne-walker-rhythm.json';
-const WORKER = (cache: boolean): URL => new URL(`./profile-worker.ts?cache=${cache ? 1 : 0}`, import.meta.url);
+const WORKER = (cache: boolean, kernel: boolean): URL => new URL(`./profile-worker.ts?cache=${cache ? 1 : 0}&kernel=${kernel ? 1 : 0}`, import.meta.url);
 
 interface Parts {
   decode: number; reset: number; prep: number; physics: number; network: number; rest: number; hash: number; total: number;
@@ -106,60 +107,43 @@ export async function run(argv: string[]): Promise<number> {
     `${robust.draws} draws, sim ${JSON.stringify(config.sim)}${config.kicks ? `, kicks ${config.kicks.count} x ${config.kicks.strength}` : ''}` +
     `${config.stallSeconds ? `, stall stop ${config.stallSeconds} s` : ''}`);
 
-  // Part 1: one evaluation taken apart.
+  // Part 1: one evaluation taken apart, before (JS network loops, a decode per request) and after.
   const gc = gcMeter();
-  const profiler = new EpisodeProfiler(ammo, config.sim);
-  const check = new EvalContext(ammo, { phenomeCache: 0 });
-  profiler.profile(draws[0]); // warm-up (JIT)
-  const samples: { parts: Parts; ticks: number; fell: boolean }[] = [];
-  let sameBits = true;
-  const gcBefore = gc.ms();
-  const wall0 = now();
-  for (let r = 0; r < rounds; r++) {
-    for (const req of draws) {
-      const s = profiler.profile(req);
-      samples.push(s);
-      const ref = check.evaluate(req);
-      if (ref.hash !== s.result.hash || ref.fitness !== s.result.fitness) sameBits = false;
-    }
-  }
-  await gc.flush();
-  const gcMs = gc.ms() - gcBefore;
-  // GC over the profiled episodes only: the check evaluations ran in the same window, as long again.
-  const profiledMs = samples.reduce((a, s) => a + s.parts.total, 0);
-  const windowMs = now() - wall0;
-  check.dispose();
-  profiler.dispose();
-  const mean = Object.fromEntries([...PART_NAMES, 'total'].map((p) => [p, samples.reduce((a, s) => a + s.parts[p as keyof Parts], 0) / samples.length])) as unknown as Parts;
-  const ticks = samples.reduce((a, s) => a + s.ticks, 0) / samples.length;
-  const sampled = await sampledShares(ammo, draws, rounds);
+  const parts: Record<'before' | 'after', PartResult> = { before: await profileParts(ammo, config, draws, rounds, gc, false), after: await profileParts(ammo, config, draws, rounds, gc, true) };
+  const sampled = { before: await sampledShares(ammo, draws, rounds, false), after: await sampledShares(ammo, draws, rounds, true) };
+  useDenseKernel(true);
+  const mean = parts.after.mean;
+  const ticks = parts.after.ticks;
   const proto = protocolCost(draws[0], { ...fakeResult(), ticks: Math.round(ticks) });
   let pool: { inThreadMs: number; poolMs: number; overheadMs: number } | null = null;
   if (!values['no-pool']) pool = await poolRoundTrip(draws, mean.total);
 
-  const pct = (v: number): string => `${((100 * v) / mean.total).toFixed(1)}%`;
+  const pct = (v: number, of: number): string => `${((100 * v) / of).toFixed(1)}%`;
+  const B = parts.before.mean;
   const lines = [
-    `one evaluation, mean of ${samples.length} (${robust.draws} draws x ${rounds} rounds; ${ticks.toFixed(0)} control ticks each, ` +
-      `${samples.filter((s) => s.fell).length} fell; same bits as EvalContext.evaluate: ${sameBits ? 'yes' : 'NO'})`,
-    formatTable([['part', 'ms', 'share'],
-      ...PART_NAMES.map((p) => [PART_LABEL[p], mean[p].toFixed(2), pct(mean[p])]),
-      [PART_LABEL.total, mean.total.toFixed(2), '100.0%']]),
-    `physics (reset + preparation + control steps): ${pct(mean.reset + mean.prep + mean.physics)}; ` +
-      `network ticks ${(1000 * mean.network / Math.max(1, ticks - 61)).toFixed(1)} us each; physics ${(ticks / ((mean.prep + mean.physics) / 1000)).toFixed(0)} ticks/s`,
-    `the same draws through EvalContext (no clocks inside), V8's sampling profiler: ` +
-      Object.entries(sampled).map(([k, v]) => `${k} ${(100 * v).toFixed(1)}%`).join(', '),
-    `GC pauses during the profiled episodes: ${(gcMs * profiledMs / windowMs / samples.length).toFixed(2)} ms per evaluation (inside the parts above)`,
+    `one evaluation, mean of ${parts.after.count} (${robust.draws} draws x ${rounds} rounds; ${ticks.toFixed(0)} control ticks each, ` +
+      `${parts.after.fell} fell; same bits as EvalContext.evaluate: ${parts.before.sameBits && parts.after.sameBits ? 'yes' : 'NO'})`,
+    formatTable([['part', 'before ms', 'share', 'after ms', 'share'],
+      ...PART_NAMES.map((p) => [PART_LABEL[p], B[p].toFixed(2), pct(B[p], B.total), mean[p].toFixed(2), pct(mean[p], mean.total)]),
+      [PART_LABEL.total, B.total.toFixed(2), '100.0%', mean.total.toFixed(2), '100.0%']]),
+    '(before: the JS network loops and a decode per request, as before this benchmark; after: the wasm network kernel; the',
+    'decode is per request here in both, the phenome cache saves it for a genome\'s later draws: part 2)',
+    `after: physics (reset + preparation + control steps) ${pct(mean.reset + mean.prep + mean.physics, mean.total)}; ` +
+      `network ticks ${(1000 * mean.network / Math.max(1, ticks - 61)).toFixed(1)} us each (before ${(1000 * B.network / Math.max(1, ticks - 61)).toFixed(1)}); ` +
+      `physics ${(ticks / ((mean.prep + mean.physics) / 1000)).toFixed(0)} ticks/s`,
+    `the same draws through EvalContext (no clocks inside), V8's sampling profiler: before ${shares(sampled.before)}; after ${shares(sampled.after)}`,
+    `GC pauses: ${parts.before.gcMs.toFixed(2)} / ${parts.after.gcMs.toFixed(2)} ms per evaluation before / after (inside the parts above)`,
     `worker protocol per evaluation: request ${proto.requestMs.toFixed(3)} ms (${proto.requestBytes} bytes as JSON), result ${proto.resultMs.toFixed(3)} ms ` +
-      `(structured clone + validation), ${pct(proto.requestMs + proto.resultMs)} of an evaluation`,
+      `(structured clone + validation), ${pct(proto.requestMs + proto.resultMs, mean.total)} of an evaluation`,
     pool ? `one-worker pool: ${pool.poolMs.toFixed(1)} ms per evaluation against ${pool.inThreadMs.toFixed(1)} ms in this thread (${pool.overheadMs >= 0 ? '+' : ''}${pool.overheadMs.toFixed(1)} ms: messages, scheduling, noise)` : 'one-worker pool: skipped (--no-pool)',
   ];
   process.stdout.write(lines.join('\n') + '\n\n');
 
-  // Part 2: robust evaluations/s per core, before and after the phenome cache.
+  // Part 2: robust evaluations/s per core, before and after, and each change alone.
   const genomes = values.checkpoint ? checkpointGenomes(values.checkpoint, count) : mutatedCopies(file.cppn.genome, config, count, seed);
   const source = values.checkpoint ? `the first ${genomes.length} genomes of ${values.checkpoint}` : `the genome and ${genomes.length - 1} mutated copies`;
-  const variants: { name: string; cache: boolean }[] = [{ name: 'before (decode every request)', cache: false }, { name: 'after (phenome cache)', cache: true }];
-  const runs: Record<string, { evals: number; seconds: number; cpuSeconds: number; decodes: number; scores: number[] }[]> = { before: [], after: [] };
+  const variants = VARIANTS;
+  const runs: Record<string, { evals: number; seconds: number; cpuSeconds: number; decodes: number; scores: number[] }[]> = Object.fromEntries(variants.map((v) => [v.key, []]));
   const poolRuns: Record<string, { evals: number; seconds: number }[]> = { before: [], after: [] };
   const raced = (ev: Evaluator) => race(genomes.length, robust, async (pairs) => {
     const reqs = pairs.map(([i, k], n) => ({ ...request(genomes[i], i, k), index: n }));
@@ -167,6 +151,7 @@ export async function run(argv: string[]): Promise<number> {
   });
   for (let r = 0; r < rounds; r++) {
     for (const v of variants) {
+      useDenseKernel(v.kernel);
       const ctx = new EvalContext(ammo, { phenomeCache: v.cache ? undefined : 0 });
       const ev = inThread(ctx);
       const c0 = process.cpuUsage();
@@ -174,62 +159,106 @@ export async function run(argv: string[]): Promise<number> {
       const outcome = await raced(ev);
       const seconds = (now() - t0) / 1000;
       const c = process.cpuUsage(c0);
-      runs[v.cache ? 'after' : 'before'].push({ evals: ev.count, seconds, cpuSeconds: (c.user + c.system) / 1e6, decodes: ctx.phenomes.misses, scores: outcome.scores });
+      runs[v.key].push({ evals: ev.count, seconds, cpuSeconds: (c.user + c.system) / 1e6, decodes: ctx.phenomes.misses, scores: outcome.scores });
       ctx.dispose();
-      log(`round ${r + 1}/${rounds}, ${v.name}: ${ev.count} episodes in ${seconds.toFixed(1)} s, ${ctx.phenomes.misses} decodes`);
+      log(`round ${r + 1}/${rounds}, ${v.label}: ${ev.count} episodes in ${seconds.toFixed(1)} s, ${ctx.phenomes.misses} decodes`);
     }
+    useDenseKernel(true);
     if (workers > 0) {
-      for (const v of variants) {
-        const p = createNodePool(workers, {}, WORKER(v.cache));
+      for (const v of variants.filter((x) => x.key === 'before' || x.key === 'after')) {
+        const p = createNodePool(workers, {}, WORKER(v.cache, v.kernel));
         try {
           await p.evaluate(draws.slice(0, workers)); // start-up and warm-up, untimed
           let evals = 0;
           const counting: Evaluator = { workers, evaluate: async (reqs) => { evals += reqs.length; return p.evaluate(reqs); }, close: () => p.close() };
           const t0 = now();
           await raced(counting);
-          poolRuns[v.cache ? 'after' : 'before'].push({ evals, seconds: (now() - t0) / 1000 });
-          log(`round ${r + 1}/${rounds}, ${workers} workers, ${v.name}: ${evals} episodes in ${((now() - t0) / 1000).toFixed(1)} s`);
+          poolRuns[v.key].push({ evals, seconds: (now() - t0) / 1000 });
+          log(`round ${r + 1}/${rounds}, ${workers} workers, ${v.label}: ${evals} episodes in ${((now() - t0) / 1000).toFixed(1)} s`);
         } finally {
           await p.close();
         }
       }
     }
   }
-  const same = runs.before.every((b, i) => JSON.stringify(b.scores) === JSON.stringify(runs.after[i].scores));
+  const same = variants.every((v) => runs[v.key].every((x, i) => JSON.stringify(x.scores) === JSON.stringify(runs.before[i].scores)));
   const best = (xs: { evals: number; seconds: number }[]): number => Math.max(...xs.map((x) => x.evals / x.seconds));
   const bestCpu = (xs: { evals: number; cpuSeconds: number }[]): number => Math.max(...xs.map((x) => x.evals / x.cpuSeconds));
   const before = best(runs.before), after = best(runs.after);
   const beforeCpu = bestCpu(runs.before), afterCpu = bestCpu(runs.after);
-  const rows = [['', 'episodes', 'decodes', 'best evals/s', 'per CPU-s'],
-    ['before (decode every request)', String(runs.before[0].evals), String(runs.before[0].decodes), before.toFixed(3), beforeCpu.toFixed(3)],
-    ['after (phenome cache)', String(runs.after[0].evals), String(runs.after[0].decodes), after.toFixed(3), afterCpu.toFixed(3)]];
+  const rows = [['', 'episodes', 'decodes', 'best evals/s', 'per CPU-s', 'x before (CPU-s)'],
+    ...variants.map((v) => [v.label, String(runs[v.key][0].evals), String(runs[v.key][0].decodes), best(runs[v.key]).toFixed(3), bestCpu(runs[v.key]).toFixed(3), (bestCpu(runs[v.key]) / beforeCpu).toFixed(3)])];
   const poolBefore = poolRuns.before.length ? best(poolRuns.before) / workers : null;
   const poolAfter = poolRuns.after.length ? best(poolRuns.after) / workers : null;
   const load1 = loadavg()[0];
   process.stdout.write([
     `robust evaluations per core: ${source}, ${robust.draws} draws ${robust.racing ? 'raced' : 'each'} (${raceEpisodes(genomes.length, robust)} episodes), in this thread, ${rounds} rounds interleaved`,
     formatTable(rows),
-    `after / before: ${(after / before).toFixed(3)} wall, ${(afterCpu / beforeCpu).toFixed(3)} per CPU-second; same scores to the bit (equal selection): ${same ? 'yes' : 'NO'}`,
+    `after / before: ${(after / before).toFixed(3)} wall, ${(afterCpu / beforeCpu).toFixed(3)} per CPU-second; same scores to the bit in every variant (equal selection): ${same ? 'yes' : 'NO'}`,
     ...(poolBefore !== null && poolAfter !== null ? [`${workers}-worker pool, evals/s per core: before ${poolBefore.toFixed(3)}, after ${poolAfter.toFixed(3)} (x ${(poolAfter / poolBefore).toFixed(3)})`] : []),
     `${availableParallelism()} cores (${cpus()[0]?.model ?? 'unknown'}); 1-min load ${load0.toFixed(2)} -> ${load1.toFixed(2)}`,
   ].join('\n') + '\n');
   if (values.json) {
     const r3 = (v: number): number => Math.round(v * 1000) / 1000;
+    const ms = (m: Parts): Record<string, number> => Object.fromEntries(Object.entries(m).map(([k, v]) => [k, r3(v)]));
     process.stdout.write(JSON.stringify({
       genome: values.genome, recipe: recipe.name, stage: stage + 1, seconds: config.seconds, draws: robust.draws,
-      evaluation_ms: Object.fromEntries(Object.entries(mean).map(([k, v]) => [k, r3(v)])),
-      share: Object.fromEntries(PART_NAMES.map((p) => [p, r3(mean[p] / mean.total)])),
-      sampled_share: Object.fromEntries(Object.entries(sampled).map(([k, v]) => [k, r3(v)])),
-      control_ticks: r3(ticks), same_bits: sameBits, gc_ms_per_evaluation: r3((gcMs * profiledMs) / windowMs / samples.length),
+      evaluation_ms: { before: ms(B), after: ms(mean) },
+      sampled_share: { before: rounded(sampled.before), after: rounded(sampled.after) },
+      control_ticks: r3(ticks), same_bits: parts.before.sameBits && parts.after.sameBits, gc_ms_per_evaluation: { before: r3(parts.before.gcMs), after: r3(parts.after.gcMs) },
       protocol_ms: { request: proto.requestMs, result: proto.resultMs }, pool_ms: pool,
-      robust: { genomes: genomes.length, episodes: runs.before[0].evals, decodes_before: runs.before[0].decodes, decodes_after: runs.after[0].decodes,
-        evals_per_s_before: r3(before), evals_per_s_after: r3(after), cpu_evals_per_s_before: r3(beforeCpu), cpu_evals_per_s_after: r3(afterCpu),
+      robust: {
+        genomes: genomes.length, episodes: runs.before[0].evals,
+        variants: Object.fromEntries(variants.map((v) => [v.key, { decodes: runs[v.key][0].decodes, evals_per_s: r3(best(runs[v.key])), cpu_evals_per_s: r3(bestCpu(runs[v.key])) }])),
         ratio: r3(after / before), ratio_cpu: r3(afterCpu / beforeCpu), same_scores: same,
-        ...(poolBefore !== null && poolAfter !== null ? { workers, pool_evals_per_s_per_core_before: r3(poolBefore), pool_evals_per_s_per_core_after: r3(poolAfter) } : {}) },
+        ...(poolBefore !== null && poolAfter !== null ? { workers, pool_evals_per_s_per_core_before: r3(poolBefore), pool_evals_per_s_per_core_after: r3(poolAfter) } : {}),
+      },
       cores: availableParallelism(), load_avg_1min: [r3(load0), r3(load1)], node: process.version,
     }) + '\n');
   }
-  return sameBits && same ? 0 : 1;
+  return parts.before.sameBits && parts.after.sameBits && same ? 0 : 1;
+}
+
+const VARIANTS = [
+  { key: 'before', label: 'before (decode every request, JS network)', cache: false, kernel: false },
+  { key: 'cache', label: 'phenome cache only', cache: true, kernel: false },
+  { key: 'kernel', label: 'wasm network kernel only', cache: false, kernel: true },
+  { key: 'after', label: 'after (both)', cache: true, kernel: true },
+] as const;
+
+const shares = (s: Record<string, number>): string => Object.entries(s).map(([k, v]) => `${k} ${(100 * v).toFixed(1)}%`).join(', ');
+const rounded = (s: Record<string, number>): Record<string, number> => Object.fromEntries(Object.entries(s).map(([k, v]) => [k, Math.round(v * 1000) / 1000]));
+
+interface PartResult { mean: Parts; ticks: number; count: number; fell: number; sameBits: boolean; gcMs: number }
+
+/** Part 1 for one variant: every draw `rounds` times through EpisodeProfiler, each checked against EvalContext. */
+async function profileParts(ammo: AmmoModule, config: TrainConfig, draws: EvalRequest[], rounds: number, gc: ReturnType<typeof gcMeter>, kernel: boolean): Promise<PartResult> {
+  useDenseKernel(kernel);
+  const profiler = new EpisodeProfiler(ammo, config.sim);
+  const check = new EvalContext(ammo, { phenomeCache: 0 });
+  try {
+    profiler.profile(draws[0]); // warm-up (JIT)
+    const samples: { parts: Parts; ticks: number; fell: boolean }[] = [];
+    let sameBits = true;
+    let gcMs = 0;
+    for (let r = 0; r < rounds; r++) {
+      for (const req of draws) {
+        await gc.flush();
+        const g0 = gc.ms();
+        const s = profiler.profile(req);
+        await gc.flush();
+        gcMs += gc.ms() - g0;
+        samples.push(s);
+        const ref = check.evaluate(req);
+        if (ref.hash !== s.result.hash || ref.fitness !== s.result.fitness) sameBits = false;
+      }
+    }
+    const mean = Object.fromEntries([...PART_NAMES, 'total'].map((p) => [p, samples.reduce((a, s) => a + s.parts[p as keyof Parts], 0) / samples.length])) as unknown as Parts;
+    return { mean, ticks: samples.reduce((a, s) => a + s.ticks, 0) / samples.length, count: samples.length, fell: samples.filter((s) => s.fell).length, sameBits, gcMs: gcMs / samples.length };
+  } finally {
+    check.dispose();
+    profiler.dispose();
+  }
 }
 
 /** EvalContext's evaluation path with a clock around each part (one world, reset per episode, as EvalContext). */
@@ -284,7 +313,8 @@ interface ProfileNode { id: number; callFrame: { functionName: string; url: stri
  * network and the rhythm's tick are the network; cppn.ts, decoder.ts and decodeRhythm the decode; GC
  * is the collector's own samples; the rest (sensors, tracker, episode loop) is everything else.
  */
-async function sampledShares(ammo: AmmoModule, draws: EvalRequest[], rounds: number): Promise<Record<string, number>> {
+async function sampledShares(ammo: AmmoModule, draws: EvalRequest[], rounds: number, kernel: boolean): Promise<Record<string, number>> {
+  useDenseKernel(kernel);
   const ctx = new EvalContext(ammo, { phenomeCache: 0 });
   const session = new Session();
   session.connect();
@@ -299,10 +329,10 @@ async function sampledShares(ammo: AmmoModule, draws: EvalRequest[], rounds: num
     for (const n of profile.nodes) for (const c of n.children ?? []) parent.set(c, n.id);
     const own = (n: ProfileNode): string | null => {
       const { functionName: f, url } = n.callFrame;
-      if (f.startsWith('wasm-function') || url.endsWith('/world.ts')) return 'physics';
+      if (f.startsWith('wasm-function') || url.endsWith('/world.ts')) return 'physics'; // Bullet's functions are unnamed
       if (f === '(garbage collector)') return 'GC';
       if (f === '(idle)') return 'idle';
-      if (url.endsWith('/substrate-network.ts') || (url.endsWith('/rhythm.ts') && f === 'tick')) return 'network';
+      if (url.endsWith('/substrate-network.ts') || (url.endsWith('/rhythm.ts') && f === 'tick') || f === 'dense') return 'network'; // dense: the wasm kernel
       if (url.endsWith('/cppn.ts') || url.endsWith('/decoder.ts') || f === 'decodeRhythm') return 'decode';
       return null;
     };
@@ -312,7 +342,9 @@ async function sampledShares(ammo: AmmoModule, draws: EvalRequest[], rounds: num
       if (known) return known;
       const n = byId.get(id)!;
       const p = parent.get(id);
-      const c = own(n) ?? (p === undefined ? 'rest' : of(p));
+      // The kernel is wasm too: known by its caller (and its name, where the engine shows it).
+      const kernel = n.callFrame.functionName.startsWith('wasm') && p !== undefined && byId.get(p)!.callFrame.url.endsWith('/substrate-network.ts');
+      const c = (kernel ? 'network' : own(n)) ?? (p === undefined ? 'rest' : of(p));
       category.set(id, c);
       return c;
     };
@@ -359,7 +391,7 @@ function fakeResult(): EvalResult {
 
 /** The draws through a one-worker pool (after an untimed warm-up batch), per evaluation, against this thread's mean. */
 async function poolRoundTrip(draws: EvalRequest[], inThreadMs: number): Promise<{ inThreadMs: number; poolMs: number; overheadMs: number }> {
-  const pool = createNodePool(1, {}, WORKER(false));
+  const pool = createNodePool(1, {}, WORKER(false, true));
   try {
     await pool.evaluate(draws);
     const t0 = now();

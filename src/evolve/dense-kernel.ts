@@ -17,8 +17,10 @@
  *
  * The arena. Every dense network of a thread lives in one WebAssembly.Memory, in a fixed-size slot
  * (both matrices and the working arrays the kernel reads and writes), because V8 reserves address
- * space per Memory and a few hundred live ones (the phenome cache holds 128) can exhaust it. A slot
- * is freed when its network is garbage-collected (FinalizationRegistry): when that happens varies,
+ * space per Memory and a few hundred live ones (a worker holds 64 cached networks, plus the dropped
+ * ones until the collector gets to them) can exhaust it. A slot is freed when its network is
+ * garbage-collected (FinalizationRegistry; measured: 3,000 decodes through a 64-entry cache level
+ * off at a 32 MB arena): when that happens varies,
  * but only which slot a network gets depends on it, never a value. Growing the memory replaces its
  * buffer, so networks re-make their views when the buffer changed (as SpiderWorld does for Bullet's).
  */
@@ -67,6 +69,7 @@ function kernelBytes(): Uint8Array<ArrayBuffer> {
     ...section(3, [1, 0]),
     ...section(7, [1, ...name('dense'), 0x00, 0]),
     ...section(10, [1, ...leb(func.length), ...func]),
+    ...section(0, [...name('name'), 1, ...leb(1 + 1 + name('dense').length), 1, 0, ...name('dense')]), // names it in profiles
   ]);
 }
 
@@ -74,6 +77,8 @@ function kernelBytes(): Uint8Array<ArrayBuffer> {
 export const SLOT_PARTS = { inputMatrix: 56 * 112 * 8, recurrentMatrix: 112 * 112 * 8, inp: 56 * 8, zeros: 112 * 8, base: 112 * 8, sums: 112 * 8, act: 112 * 8 } as const;
 const SLOT_BYTES = Object.values(SLOT_PARTS).reduce((a, b) => a + b, 0);
 const PAGE = 65536;
+/** Slots added beyond the one asked for when the memory grows. */
+const GROW_SLOTS = 16;
 
 export type DenseKernel = (m: number, n: number, act: number, init: number, sums: number, from: number, to: number) => void;
 
@@ -95,7 +100,7 @@ export class KernelArena {
       slot = this.used;
       this.used += SLOT_BYTES;
       const short = this.used - this.memory.buffer.byteLength;
-      if (short > 0) this.memory.grow(Math.max(Math.ceil(short / PAGE), this.memory.buffer.byteLength / PAGE)); // doubles: few regrowths
+      if (short > 0) this.memory.grow(Math.ceil((short + GROW_SLOTS * SLOT_BYTES) / PAGE)); // a few slots ahead: rare regrowths, little overshoot
     }
     new Uint8Array(this.memory.buffer, slot, SLOT_BYTES).fill(0);
     this.registry.register(owner, slot);
@@ -104,9 +109,16 @@ export class KernelArena {
 }
 
 let arena: KernelArena | null | undefined;
+let enabled = true;
 
-/** This thread's arena, or null where the engine has no wasm SIMD (then the JS loop runs). */
+/** Turns the kernel off (true: back on) for networks made from now on: benchmarks compare both; results are the same bits. */
+export function useDenseKernel(on: boolean): void {
+  enabled = on;
+}
+
+/** This thread's arena, or null where the engine has no wasm SIMD or the kernel is off (then the JS loop runs). */
 export function kernelArena(): KernelArena | null {
+  if (!enabled) return null;
   if (arena === undefined) {
     const bytes = kernelBytes();
     arena = typeof WebAssembly === 'object' && WebAssembly.validate(bytes) ? new KernelArena(new WebAssembly.Module(bytes)) : null;

@@ -68,8 +68,12 @@ export interface EvalResult {
   ticks?: number;
 }
 
-/** Decoded phenomes per context (LRU); 128 holds a whole generation of the default population (100-150) on one worker. */
-export const PHENOME_CACHE_SIZE = 128;
+/**
+ * Decoded phenomes per context (LRU). A dense walker network holds ~300 kB (its kernel slot and its
+ * link list), so 64 keep a worker near 20 MB; with the walker recipe's 100 genomes spread over the
+ * workers that still holds most genomes between a generation's rungs (`arachne bench --profile`).
+ */
+export const PHENOME_CACHE_SIZE = 64;
 
 /**
  * A bounded LRU of decoded phenomes keyed by everything the decode depends on: genome, substrate,
