@@ -1,11 +1,13 @@
 /**
- * `arachne bench --redis URL [--evals N] [--seconds T] [--rounds R] [--max-workers W] [--json]`:
+ * `arachne bench --redis URL [--evals N] [--seconds T] [--rounds R] [--max-workers W] [--genome FILE] [--json]`:
  * evaluations per second through the BullMQ queue (src/dist/) against the local pool, on this
  * machine. For w = 1..W: the local pool with w threads, and the queue with w `arachne worker`
- * processes of one thread each (started here, on a queue of their own); the same N requests of a
- * walk run's first generation, T-second episodes, new seeds every round (so no job is ever reused),
+ * processes of one thread each (started here, on a queue of their own); the same N requests of
+ * FILE's controller (default the shipped rhythm walker, which keeps walking: full T-second episodes,
+ * no stall stop), new seeds every round (so no job is ever reused),
  * rounds interleaved local / queue so that load from other processes falls on both alike. Both keep
- * their threads across rounds and get an untimed warm-up round. Overhead = 1 - queue / local at the
+ * their threads across rounds and get an untimed warm-up round (after it, the genome is decoded in
+ * every thread, so a round is physics and the queue's work only: the hardest case for the overhead). Overhead = 1 - queue / local at the
  * same w, from each side's best round; the median rounds are printed too.
  *
  * Wall-clock rates swing with whatever else the machine runs, so each round also counts the CPU time
@@ -17,7 +19,8 @@ import { spawn, type ChildProcess } from 'node:child_process';
 import { availableParallelism, loadavg } from 'node:os';
 import { fileURLToPath } from 'node:url';
 import { parseArgs } from 'node:util';
-import { Trainer, defaultTrainConfig } from '../src/evolve/trainer.js';
+import { fileRequest } from '../src/evolve/file-request.js';
+import { readGenomeFile } from '../src/cli/genome-io.js';
 import type { EvalRequest } from '../src/evolve/evaluate.js';
 import type { Evaluator } from '../src/evolve/evaluator.js';
 import { deriveSeed } from '../src/core/rng.js';
@@ -45,6 +48,7 @@ export async function run(argv: string[]): Promise<number> {
       seconds: { type: 'string', default: '10' },
       rounds: { type: 'string', default: '3' },
       'max-workers': { type: 'string', default: String(availableParallelism()) },
+      genome: { type: 'string', default: fileURLToPath(new URL('../public/genomes/arachne-walker-rhythm.json', import.meta.url)) },
       json: { type: 'boolean', default: false },
     },
   });
@@ -55,30 +59,35 @@ export async function run(argv: string[]): Promise<number> {
   const maxWorkers = int('max-workers', values['max-workers'], 1, 64);
   const log = (s: string): void => void process.stderr.write(s + '\n');
   const queueName = `bench-${process.pid}-${Date.now()}`;
-  const base = Trainer.create(defaultTrainConfig('walk', { seed: 1, seconds, populationSize: evals })).requests();
+  const file = readGenomeFile(values.genome);
   let round = 0;
-  /** The base requests with seeds of their own (a new round never reuses a job). */
-  const fresh = (): EvalRequest[] => { round++; return base.map((r, i) => ({ ...r, seed: deriveSeed(0x42454e43, round, i) })); };
+  /** N requests of the file's controller with seeds of their own (a new round never reuses a job). */
+  const fresh = (): EvalRequest[] => {
+    round++;
+    return Array.from({ length: evals }, (_, i) => fileRequest(file, { index: i, seconds, stallSeconds: 0, seed: deriveSeed(0x42454e43, round, i) }));
+  };
   const procs: ChildProcess[] = [];
   const redisInfo = new Redis(url, { maxRetriesPerRequest: 1 });
   redisInfo.on('error', () => {});
-  /** CPU-seconds so far of this process, the worker processes and the Redis server (null: unreadable). */
-  const cpuNow = async (): Promise<number | null> => {
+  /** CPU-seconds so far of [this process, the worker processes, the Redis server] (null: unreadable). */
+  const cpuNow = async (): Promise<[number, number, number] | null> => {
     const own = process.cpuUsage();
     const workers = procs.map((p) => procCpuSeconds(p.pid));
     const server = await redisCpuSeconds(redisInfo);
     if (server === null || workers.some((w) => w === null)) return null;
-    return (own.user + own.system) / 1e6 + workers.reduce((a: number, b) => a + b!, 0) + server;
+    return [(own.user + own.system) / 1e6, workers.reduce((a: number, b) => a + b!, 0), server];
   };
-  /** One round: evaluations per wall second, and CPU-seconds per evaluation. */
-  const timeRound = async (ev: Evaluator): Promise<{ rate: number; cpu: number | null }> => {
+  /** One round: evaluations per wall second, CPU-seconds per evaluation and its parts (this process, workers, Redis). */
+  const timeRound = async (ev: Evaluator): Promise<{ rate: number; cpu: number | null; parts: string }> => {
     const reqs = fresh();
     const c0 = await cpuNow();
     const t0 = performance.now();
     await ev.evaluate(reqs);
     const rate = reqs.length / ((performance.now() - t0) / 1000);
     const c1 = await cpuNow();
-    return { rate, cpu: c0 === null || c1 === null ? null : (c1 - c0) / reqs.length };
+    if (!c0 || !c1) return { rate, cpu: null, parts: '' };
+    const parts = c1.map((c, k) => (c - c0[k]) / reqs.length);
+    return { rate, cpu: parts[0] + parts[1] + parts[2], parts: parts.map((x) => x.toFixed(3)).join(' + ') };
   };
 
   const loadBefore = loadavg()[0];
@@ -99,7 +108,7 @@ export async function run(argv: string[]): Promise<number> {
           row.queue.push(q.rate);
           if (l.cpu !== null && q.cpu !== null) { row.localCpu.push(l.cpu); row.queueCpu.push(q.cpu); }
           log(`${w} worker(s), round ${r + 1}/${rounds}: local pool ${l.rate.toFixed(2)}, queue ${q.rate.toFixed(2)} evals/s` +
-            (l.cpu !== null && q.cpu !== null ? `; CPU-s per evaluation ${l.cpu.toFixed(3)} local, ${q.cpu.toFixed(3)} queue` : ''));
+            (l.cpu !== null && q.cpu !== null ? `; CPU-s per evaluation (this process + workers + Redis) local ${l.parts}, queue ${q.parts}` : ''));
         }
         rows.push(row);
       } finally {
@@ -120,7 +129,7 @@ export async function run(argv: string[]): Promise<number> {
   const pct = (x: number | null): string => (x === null ? '-' : `${(x * 100).toFixed(1)}%`);
   const last = rows[rows.length - 1];
   const lines = [
-    `evaluations/s, ${evals} walk evaluations of ${seconds} s per round, ${rounds} rounds interleaved (best; median)`,
+    `evaluations/s, ${evals} evaluations of ${seconds} s (${values.genome.split('/').pop()}) per round, ${rounds} rounds interleaved (best; median)`,
     'workers  local pool (threads)  queue (worker processes)  overhead  CPU-s/eval local; queue (median)  CPU overhead',
     ...rows.map((r) => `${String(r.workers).padStart(7)}  ${fmt(best(r.local), median(r.local)).padStart(20)}  ${fmt(best(r.queue), median(r.queue)).padStart(24)}  ${pct(overhead(r)).padStart(8)}` +
       `  ${(r.localCpu.length ? `${median(r.localCpu).toFixed(3)}; ${median(r.queueCpu).toFixed(3)}` : '-').padStart(32)}  ${pct(cpuOverhead(r)).padStart(12)}`),

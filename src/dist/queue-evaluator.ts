@@ -152,12 +152,15 @@ export class QueueEvaluator implements Evaluator {
   private async lookUp(b: Batch, ids: string[]): Promise<number> {
     let finished = 0;
     const missing: string[] = [];
+    // The state first (one small call); the job itself, with its data, only once it is finished.
     await Promise.all(ids.map(async (id) => {
+      const state = await this.queue.getJobState(id);
+      if (state === 'unknown') { missing.push(id); return; }
+      if (state !== 'completed' && state !== 'failed') return;
       const job = await this.queue.getJob(id);
       if (!job) { missing.push(id); return; }
-      const state = await job.getState();
-      if (state === 'completed') { finished++; this.settle(id, { value: job.returnvalue }); }
-      if (state === 'failed') { finished++; this.settle(id, { failedReason: job.failedReason }); }
+      finished++;
+      this.settle(id, state === 'completed' ? { value: job.returnvalue } : { failedReason: job.failedReason });
     }));
     const lost = missing.filter((id) => this.batch === b && !this.isDone(b, id));
     if (lost.length) {
