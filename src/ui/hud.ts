@@ -61,7 +61,9 @@ export class Hud {
     if (Number.isFinite(last)) this.rows.speed.textContent = `${last.toFixed(2)} m/s`;
     if (Number.isFinite(fwd)) this.rows.forward.textContent = `${fwd.toFixed(2)} m/s`;
     this.rows.rate.textContent = `${Math.round(f.ticksPerSecond)} ticks/s (${(f.ticksPerSecond / f.controlHz).toFixed(1)}x)`;
-    this.rows.state.textContent = f.fell ? 'fallen' : f.touching ? 'touching' : 'upright';
+    // "fallen" only while it is down: a spider that got up again shows upright, with its count of falls.
+    const falls = f.falls > 0 ? ` (${f.falls} fall${f.falls > 1 ? 's' : ''})` : '';
+    this.rows.state.textContent = (f.down ? 'fallen' : f.touching ? 'touching' : 'upright') + (f.down ? '' : falls);
   }
 }
 

@@ -32,7 +32,7 @@ export interface TestHook {
   parts: HookParts;
   extra: Record<string, unknown>;
   /** Sternum position, heading (yaw, rad; increases turning left) and speed of the latest frame. */
-  sim(): { time: number; x: number; z: number; heading: number; speed: number; active: string; controllers: string[]; fell: boolean; touching: boolean } | null;
+  sim(): { time: number; x: number; z: number; heading: number; speed: number; active: string; controllers: string[]; fell: boolean; down: boolean; falls: number; touching: boolean } | null;
   sample(): ReturnType<View['stage']['sample']>;
   library(): { id: string; name: string; task: string; source: string }[];
   /** The genome file of an entry, serialised (to compare round trips exactly). */
@@ -70,7 +70,7 @@ export function installTestHook(parts: HookParts): TestHook {
       return {
         time: f.time, x: p[sternum], z: p[sternum + 2], heading: euler[2],
         speed: f.speeds.length ? f.speeds[f.speeds.length - 1] : 0,
-        active: f.active, controllers: parts.live.status.controllers, fell: f.fell, touching: f.touching,
+        active: f.active, controllers: parts.live.status.controllers, fell: f.fell, down: f.down, falls: f.falls, touching: f.touching,
       };
     },
     sample: () => parts.view.stage.sample(),

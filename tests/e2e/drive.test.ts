@@ -3,7 +3,8 @@
  * on the keyboard, the live worker stepped tick by tick between the keys, against `arachne
  * drive`'s own playing of the same schedule in Node (the same DriveSession, controllers and
  * physics). Checks: the page's per-tick speeds equal Node's bit for bit, W moves the spider, S
- * stops it, and the HUD's fall state is the world's at every key.
+ * stops it, and the HUD's fall state is the world's at every key: "fallen" only while it is down,
+ * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
  * Measured with the default set of this commit: the spider falls at 22.1 s (during the D hold
  * after its second stand), so "never falls" is not asserted yet; the HUD must say so when it does.
@@ -14,6 +15,7 @@ import { Rng } from '../../src/core/rng.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { POSE_FLOATS, SpiderWorld } from '../../src/sim/world.js';
 import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../../src/evolve/drive-session.js';
+import { sessionMetrics } from '../../src/evolve/drive-metrics.js';
 import { KEY_CONTROLLER, randomSchedule, scheduleText } from '../../src/evolve/drive-schedule.js';
 import { DEFAULT_SET, readSet } from '../../src/cli/drive.js';
 
@@ -44,7 +46,7 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     await waitSimTime(page, PREP / HZ - 1e-6);
     const start = await simState(page);
     const hud = page.locator('#hud .row', { hasText: 'state' }).locator('b');
-    const at: { key: string; start: number; end: number; x: number; z: number; fell: boolean; hud: string }[] = [];
+    const at: { key: string; start: number; end: number; x: number; z: number; fell: boolean; down: boolean; falls: number; hud: string }[] = [];
     let tick = 0;
     let elapsed = 0;
     for (const hold of holds) {
@@ -57,8 +59,8 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
       const end = Math.round(elapsed * HZ);
       await page.evaluate(`${api}.step(${end - tick})`);
       await waitSimTime(page, (PREP + end) / HZ - 1e-6);
-      const st = await simState(page) as Awaited<ReturnType<typeof simState>> & { fell: boolean };
-      at.push({ key: hold.key, start: tick, end, x: st.x, z: st.z, fell: st.fell, hud: (await hud.textContent()) ?? '' });
+      const st = await simState(page) as Awaited<ReturnType<typeof simState>> & { fell: boolean; down: boolean; falls: number };
+      at.push({ key: hold.key, start: tick, end, x: st.x, z: st.z, fell: st.fell, down: st.down, falls: st.falls, hud: (await hud.textContent()) ?? '' });
       tick = end;
     }
     const trace = await page.evaluate(() => (window as any).__arachne.trace(0)) as { speed: number[] };
@@ -81,10 +83,14 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     console.log(`drive e2e: last second of W ${lastSecond(at[0].end).toFixed(2)} units/s, of the stand ${lastSecond(at[2].end).toFixed(2)}`);
     expect(lastSecond(at[2].end)).toBeLessThan(0.5 * lastSecond(at[0].end));
 
-    // The HUD's fall state is the world's at every key, and matches Node's.
+    // The HUD's fall state is the world's at every key, and matches Node's: down now, and the falls so far.
     for (const a of at) {
-      expect(a.hud).toBe(a.fell ? 'fallen' : 'upright');
       expect(a.fell).toBe(node.fellAt !== null && node.fellAt <= a.end / HZ + 1e-9);
+      expect(a.down).toBe(node.trace.down[a.end - 1]);
+      const sofar = { ...node.trace, active: node.trace.active.slice(0, a.end), speed: node.trace.speed.slice(0, a.end), heading: node.trace.heading.slice(0, a.end), down: node.trace.down.slice(0, a.end) };
+      expect(a.falls).toBe(sessionMetrics(sofar).falls);
+      const count = a.falls > 0 ? ` (${a.falls} fall${a.falls > 1 ? 's' : ''})` : '';
+      expect(a.hud).toBe(a.down ? 'fallen' : `upright${count}`);
     }
     expect(errors).toEqual([]);
     await page.close();

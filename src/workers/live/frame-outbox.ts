@@ -13,6 +13,8 @@ export interface FrameSource {
   frame(): Float32Array;
   readonly time: number;
   readonly fell: boolean;
+  readonly down: boolean;
+  readonly falls: number;
   readonly touching: boolean;
   readonly active: string;
   readonly controlHz: number;
@@ -60,6 +62,8 @@ export class FrameOutbox {
       time: s.time,
       epoch: this.epoch,
       fell: s.fell,
+      down: s.down,
+      falls: s.falls,
       touching: s.touching,
       active: s.active,
       ticksPerSecond,

@@ -8,12 +8,18 @@ import { SpiderWorld, VELOCITY_FLOATS } from '../../sim/world.js';
 import type { DriverController } from '../../evolve/driver.js';
 import { DriveSession, REST, driveControllers, drivePhysics } from '../../evolve/drive-session.js';
 import { validateGenomeFile } from '../../evolve/genome-file.js';
+import { FALL_CLEAR_SECONDS } from '../../evolve/drive-metrics.js';
 import type { LiveController } from './types.js';
 
 export class LiveSim {
   private world: SpiderWorld;
   private session!: DriveSession;
   private tasks = new Map<string, string>();
+  // Falls as `arachne drive` counts them: the world's own, then each return of its condition after
+  // FALL_CLEAR_SECONDS clear (a spider that gets up and falls again has fallen twice).
+  private fallCount = 0;
+  private clearTicks = 0;
+  private downNow = false;
 
   constructor(private readonly ammo: AmmoModule, public seed: number) {
     this.world = new SpiderWorld(ammo, {});
@@ -23,6 +29,10 @@ export class LiveSim {
   get controlHz(): number { return this.world.params.controlHz; }
   get time(): number { return this.world.time; }
   get fell(): boolean { return this.world.fell; }
+  /** Down at this tick (after a fall: the fall condition holds now); false while it is up again. */
+  get down(): boolean { return this.downNow; }
+  /** Falls since the world started, counted as drive-metrics.ts counts them. */
+  get falls(): number { return this.fallCount; }
   get touching(): boolean { return this.world.params.fallRule === 'never' && this.world.vitalContact; }
   /** The physics produced a non-finite state; the run is void and must restart. */
   get nan(): boolean { return this.world.nan; }
@@ -37,6 +47,7 @@ export class LiveSim {
   reset(seed: number): void {
     this.seed = seed;
     this.session.reset(seed);
+    this.resetFalls();
   }
 
   /** Builds every controller before replacing any: a bad file leaves the running ones as they were. */
@@ -53,12 +64,27 @@ export class LiveSim {
   }
 
   use(name: string): boolean { return this.session.use(name); }
-  tick(): void { this.session.tick(); }
+  tick(): void {
+    const wasFell = this.world.fell;
+    this.session.tick();
+    this.downNow = (this.world.fell && !wasFell) || (this.world.fell && this.session.downNow());
+    if (this.downNow) {
+      if (this.clearTicks >= Math.round(FALL_CLEAR_SECONDS * this.controlHz)) this.fallCount++;
+      this.clearTicks = 0;
+    } else this.clearTicks++;
+  }
   frame(): Float32Array { return this.world.frame(); }
   dispose(): void { this.world.dispose(); }
 
   private install(controllers: Map<string, DriverController>, first = REST): void {
     this.session = new DriveSession(this.world, controllers);
     this.session.reset(this.seed, first);
+    this.resetFalls();
+  }
+
+  private resetFalls(): void {
+    this.fallCount = 0;
+    this.clearTicks = Number.MAX_SAFE_INTEGER;
+    this.downNow = false;
   }
 }

@@ -15,7 +15,12 @@ export interface LiveFrame {
   time: number;
   /** Increments whenever the world restarts (reset, new controllers): earlier samples belong to another run. */
   epoch: number;
+  /** The world has fallen at some time in this run (SpiderWorld.fell: it latches). */
   fell: boolean;
+  /** Down now: the fall condition holds at this tick (false once the spider is up again). */
+  down: boolean;
+  /** Falls in this run, counted as `arachne drive` counts them (again after 1 s clear). */
+  falls: number;
   /**
    * A vital part touches the ground in a world whose fall rule is 'never' (the paper's walker is
    * scored that way): the HUD says "touching", not "fallen".
