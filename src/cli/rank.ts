@@ -16,7 +16,7 @@ import { availableParallelism } from 'node:os';
 import { validateSimParams } from '../sim/params.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/evaluator.js';
-import { Trainer, type TrainConfig, type TrainerCheckpoint, CHECKPOINT_FORMAT } from '../evolve/trainer.js';
+import { Trainer, leadRequest, type TrainConfig, type TrainerCheckpoint, CHECKPOINT_FORMAT } from '../evolve/trainer.js';
 import { RECIPE_CHECKPOINT_FORMAT } from '../evolve/recipe.js';
 import { oscillatorForTask } from '../evolve/controller.js';
 import { TASK_RULES, isTaskName } from '../evolve/tasks.js';
@@ -25,7 +25,6 @@ import { championFile } from '../evolve/champion-file.js';
 import { parseGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
 import { fileRequest, type FileRequestOverrides } from '../evolve/file-request.js';
 import type { CppnGenome } from '../evolve/genome-types.js';
-import { drawLeadSeconds } from '../evolve/lead.js';
 import { MATH_RULE } from '../core/det-math.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { writeGenomeFile } from './genome-io.js';
@@ -60,8 +59,7 @@ interface RankOverrides {
 
 /** The run's champion and next generation, evaluated as the run evaluates (its config). */
 function fromCheckpoint(config: TrainConfig, genomes: CppnGenome[], labels: string[], o: RankOverrides): RankCandidate[] {
-  const lead = config.lead?.file;
-  const range = config.lead?.seconds;
+  const lead = config.lead;
   const stallSeconds = o.stallSeconds ?? config.stallSeconds ?? 0;
   return genomes.map((genome, i) => {
     const sim = checkedSim({ ...config.sim, ...o.sim }, labels[i]);
@@ -71,7 +69,8 @@ function fromCheckpoint(config: TrainConfig, genomes: CppnGenome[], labels: stri
         genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io), task: config.task,
         sim, seconds: o.seconds ?? config.seconds, seed,
         ...(stallSeconds ? { stallSeconds } : {}),
-        ...(lead && range ? { lead: { genome: lead.cppn.genome, substrate: lead.substrate, oscillator: lead.controller.oscillator, seconds: drawLeadSeconds(seed, range) } } : {}),
+        // The run's own lead for this seed (a handover pool picks one per seed, as training does).
+        ...(lead ? { lead: leadRequest(lead, seed) } : {}),
       }),
     };
   });
