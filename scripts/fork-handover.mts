@@ -1,17 +1,31 @@
-// Forks a run's population into a handover-pool run (issue 9): the walker meets the stander and both
-// turners as leads. Usage: npx tsx scripts/fork-handover.mts SRC/checkpoint.json DST/checkpoint.json
-// (the champion and records start afresh: the old scores were measured without handovers).
+// Forks a run's evolved population into a handover-pool run (issue 9): each evaluation is first
+// driven by one of the lead files, as a person switches on the page. The champion and records
+// start afresh (the old scores were measured without handovers); the population, its species and
+// innovations carry on, so evolution resumes from a diverse population instead of one init genome.
+//   npx tsx scripts/fork-handover.mts SRC/checkpoint.json DST/checkpoint.json --lead A.json [--lead B.json ...]
+//     [--lead-seconds LO,HI (1,15)] [--draws K] [--seconds S] [--kicks N,S]
+// SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
+import { parseArgs } from 'node:util';
 import { parseGenomeFile } from '../src/evolve/genome-file.js';
-const [src, dst] = process.argv.slice(2);
+import { checkedLead } from '../src/evolve/trainer.js';
+
+const { values, positionals } = parseArgs({
+  allowPositionals: true,
+  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' } },
+});
+const [src, dst] = positionals;
+if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.mts SRC DST --lead FILE [--lead FILE ...]');
 const ck = JSON.parse(readFileSync(src, 'utf8'));
 const t = ck.format === 'arachne-recipe-checkpoint' ? ck.trainer : ck;
-const read = (p: string) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p });
-const [stand, left, right] = ['public/genomes/arachne-stander.json', 'public/genomes/arachne-turn-left-rhythm.json', 'public/genomes/arachne-turn-right-rhythm.json'].map(read);
-t.config.generations = 300;
-t.config.robust = { draws: 6, aggregate: 'lowerHalfMean', racing: true, keep: 0.5 };
-t.config.lead = { file: stand.file, path: stand.path, seconds: [1, 15], others: [left, right] };
+const leads = values.lead.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p }));
+const [lo, hi] = values['lead-seconds'].split(',').map(Number);
+t.config.generations = Math.max(300, t.population.generation + 1);
+if (values.draws) t.config.robust = { draws: Number(values.draws), aggregate: 'lowerHalfMean', racing: true, keep: 0.5 };
+if (values.seconds) t.config.seconds = Number(values.seconds);
+if (values.kicks) { const [count, strength] = values.kicks.split(',').map(Number); t.config.kicks = { count, strength }; }
+t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}) });
 t.records = [];
 t.champion = null;
 writeFileSync(dst, JSON.stringify(t));
-console.log('forked generation', t.population.generation, 'config', JSON.stringify({ ...t.config, lead: '3 leads', neat: '...', substrate: '...' }));
+console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s; config`, JSON.stringify({ ...t.config, lead: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
