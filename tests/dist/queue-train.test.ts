@@ -96,11 +96,12 @@ describe('train --redis with arachne worker processes', () => {
     const out = join(dir, 'kill');
     const trainer = start([...RUN, '--redis', redis.url, '--queue', 'kill', '--out', out]);
     const a = worker('kill');
-    const b = worker('kill');
-    // Right after its first job, a worker already holds the next one (BullMQ fetches it as it completes one).
+    // Right after a job, a worker already holds the next one (BullMQ fetches it as it completes one),
+    // and 7 of generation 0's 8 jobs are still to do: killed now, a leaves one job locked.
     await a.waitFor(/ done eval-/);
     a.signal('SIGKILL');
     expect(await a.exited).toBeNull();
+    const b = worker('kill');
     await finished(trainer);
     expect(outcome(out)).toEqual(local);
     const batches = summaries(trainer);
@@ -119,12 +120,15 @@ describe('train --redis with arachne worker processes', () => {
     const w = worker('resume');
     await first.waitFor(/^gen 0:/);
     const before = doneLines(w);
-    // Kill the trainer once the worker has done a job of generation 1; the rest stay in the queue.
+    // Once the worker has done a job of generation 1: pause it (so that the generation cannot finish),
+    // kill the trainer, let the worker go on; the jobs stay in the queue, done or to do.
     await new Promise<void>((resolve) => {
-      const t = setInterval(() => { if (doneLines(w) > before) { clearInterval(t); resolve(); } }, 20);
+      const t = setInterval(() => { if (doneLines(w) > before) { clearInterval(t); resolve(); } }, 5);
     });
+    w.signal('SIGSTOP');
     first.signal('SIGKILL');
     await first.exited;
+    w.signal('SIGCONT');
     const second = start([...RUN.filter((a) => a !== '--seed' && a !== '5'), '--redis', redis.url, '--queue', 'resume', '--out', out, '--resume']);
     await finished(second);
     expect(second.text()).toMatch(/resuming walk from generation 1/);
@@ -139,7 +143,9 @@ describe('train --redis with arachne worker processes', () => {
     const trainer = start([...RUN, '--redis', redis.url, '--queue', 'restart', '--out', out]);
     const w = worker('restart');
     await w.waitFor(/ done eval-/);
+    w.signal('SIGSTOP'); // generation 0 stays unfinished while Redis restarts
     await redis.restart();
+    w.signal('SIGCONT');
     await finished(trainer);
     expect(trainer.text()).toMatch(/job\(s\) missing from Redis \(restarted or flushed\?\): sent again/);
     expect(outcome(out)).toEqual(local);
