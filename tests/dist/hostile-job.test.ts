@@ -2,7 +2,9 @@
  * `arachne worker` against jobs nobody should send: each fails with a reason that says what is
  * wrong, and the worker goes on to evaluate the next good job exactly as a local evaluation does.
  * A job made by other evaluation code fails too, and then the worker stops (exit code 3).
+ * SIGTERM during a job: the worker finishes it, then exits 0.
  */
+import { fileURLToPath } from 'node:url';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { Queue, QueueEvents } from 'bullmq';
 import { startRedis, type RedisServer } from './redis-server.js';
@@ -12,6 +14,8 @@ import { EvalContext } from '../../src/evolve/evaluate.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { codeFingerprint } from '../../src/dist/code-fingerprint.js';
 import { JOB_NAME, jobId } from '../../src/dist/jobs.js';
+import { readGenomeFile } from '../../src/cli/genome-io.js';
+import { fileRequest } from '../../src/evolve/file-request.js';
 
 let redis: RedisServer;
 let queue: Queue;
@@ -70,5 +74,24 @@ describe('arachne worker and hostile jobs', () => {
     expect(await outcome({ v: 1, code: '0123456789abcdef', request }, 'h-code')).toMatch(/^failed: code mismatch: the job was made by evaluation code 0123456789abcdef/);
     expect(await worker.exited).toBe(3);
     expect(worker.text()).toMatch(/stopped: 1 job\(s\) done, 5 rejected; code mismatch/);
+  });
+
+  it('SIGTERM during a job: the worker finishes it, then exits 0', async () => {
+    const late = arachne(['worker', '--redis', redis.url, '--queue', 'hostile', '--concurrency', '1']);
+    try {
+      await late.waitFor(/serving queue hostile/);
+      // The shipped stander keeps standing: 40 s of physics is a job of a second or more.
+      const request = fileRequest(readGenomeFile(fileURLToPath(new URL('../../public/genomes/arachne-stander.json', import.meta.url))), { seconds: 40, stallSeconds: 0, seed: 11 });
+      const code = codeFingerprint();
+      const job = await queue.add(JOB_NAME, { v: 1, code, request }, { jobId: jobId(code, request) });
+      while ((await queue.getActiveCount()) === 0) await new Promise((r) => setTimeout(r, 10));
+      late.signal('SIGTERM');
+      const result = (await job.waitUntilFinished(events, 60_000)) as { fitness: number };
+      expect(result.fitness).toBeGreaterThan(0);
+      expect(await late.exited).toBe(0);
+      expect(late.text()).toMatch(/SIGTERM: stopping after the running jobs[\s\S]*done eval-0-[\s\S]*stopped: 1 job\(s\) done, 0 rejected/);
+    } finally {
+      late.signal('SIGKILL');
+    }
   });
 });
