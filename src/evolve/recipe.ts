@@ -10,8 +10,13 @@
  *   task     the controller kind it trains: walk | stand | turn_left | turn_right
  *   io       the IO scheme (controller.ts): paper | rhythm
  *   population  genomes (NEAT's population size)
- *   stages   [{ name, seconds, stallSeconds?, sim? (over TRAINING_SIM_PARAMS), draws?, aggregate?,
+ *   stages   [{ name, task?, seconds, stallSeconds?, sim? (over TRAINING_SIM_PARAMS), draws?, aggregate?,
  *              racing?, kicks?: { count, strength }, advance: { fitness?, minGenerations?, maxGenerations } }]
+ *
+ * A stage's `task` (default: the recipe's) may change what the population learns, within one
+ * controller kind (controller-kinds.ts: the same substrate and outputs): a turner recipe first
+ * evolves a gait on the walking task, then turns it, as the shipped turners were made by hand
+ * (`--init` the walker); `task` is then what the last stage trains.
  *
  * A stage ends when its best generation fitness reached `advance.fitness` after at least
  * `minGenerations` (default 1), or after `maxGenerations`. The next stage keeps the population (so
@@ -24,6 +29,7 @@ import { Trainer, defaultTrainConfig, type GenerationRecord, type TrainConfig, t
 import type { Evaluator } from './evaluator.js';
 import type { EvalResult } from './evaluate.js';
 import { IO_SCHEMES, type IoScheme } from './controller.js';
+import { controllerKind } from './controller-kinds.js';
 import { AGGREGATES, type Aggregate } from './robust.js';
 import { validateSimParams } from '../sim/params.js';
 
@@ -36,6 +42,7 @@ const real = (lo: number, hi: number) => v.pipe(v.number(), v.finite(), v.minVal
 
 const StageSchema = v.strictObject({
   name: v.pipe(v.string(), v.regex(/^[a-z0-9-]{1,40}$/, 'a stage name is 1-40 of a-z, 0-9, -')),
+  task: v.optional(v.picklist(['walk', 'stand', 'turn_left', 'turn_right'])),
   seconds: real(0.1, 3600),
   stallSeconds: v.optional(count(1, 3600)),
   sim: v.optional(v.record(v.string(), v.union([v.number(), v.string()]))),
@@ -73,7 +80,9 @@ export function parseRecipe(input: unknown): Recipe {
       const checked = validateSimParams(s.sim);
       if (!checked.ok) throw new Error(`recipe: stages.${k}.sim: ${checked.errors.join('; ')}`);
     }
-    if (s.stallSeconds !== undefined && recipe.task !== 'walk') throw new Error(`recipe: stages.${k}.stallSeconds: a stall stop is for walking recipes`);
+    const task = s.task ?? recipe.task;
+    if (controllerKind(task) !== controllerKind(recipe.task)) throw new Error(`recipe: stages.${k}.task: ${task} trains a ${controllerKind(task).name}, the recipe a ${controllerKind(recipe.task).name} (one population, one substrate)`);
+    if (s.stallSeconds !== undefined && task !== 'walk') throw new Error(`recipe: stages.${k}.stallSeconds: a stall stop is for walking stages`);
     if (s.stallSeconds !== undefined && s.stallSeconds >= s.seconds) throw new Error(`recipe: stages.${k}.stallSeconds must be shorter than its episode`);
   });
   return recipe;
@@ -97,7 +106,7 @@ export interface RecipeCheckpoint {
 /** The trainer config of one stage, for a run at `generation` (its generation budget ends the stage at the latest). */
 export function stageConfig(recipe: Recipe, k: number, seed: number, generation: number): TrainConfig {
   const s = recipe.stages[k];
-  const config = defaultTrainConfig(recipe.task, {
+  const config = defaultTrainConfig(s.task ?? recipe.task, {
     seed,
     populationSize: recipe.population,
     generations: generation + s.advance.maxGenerations,

@@ -5,7 +5,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { RecipeRun, parseRecipe, type Recipe, type StageEvent } from '../../src/evolve/recipe.js';
+import { RecipeRun, parseRecipe, stageConfig, type Recipe, type StageEvent } from '../../src/evolve/recipe.js';
 import { SerialEvaluator } from '../../src/evolve/evaluator.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 
@@ -60,5 +60,19 @@ describe('training recipes', () => {
     expect(bad((r) => { r.stages[1].sim = { restNoise: 5 }; })).toThrow(/stages\.1\.sim.*restNoise/);
     expect(bad((r) => { r.task = 'stand'; })).toThrow(/stall stop is for walking/);
     expect(bad((r) => { (r.stages[0] as Record<string, unknown>).extra = 1; })).toThrow(/extra|Invalid key/);
+    expect(bad((r) => { r.stages[2].task = 'stand'; })).toThrow(/stages\.2\.task: stand trains a stander, the recipe a mover/);
+    expect(bad((r) => { r.stages[1].task = 'turn_left'; })).toThrow(/stages\.1\.stallSeconds: a stall stop is for walking stages/);
+  });
+
+  it('a stage may change the task within the controller kind: the shipped turner recipes walk first, then turn', () => {
+    for (const side of ['left', 'right'] as const) {
+      const r = parseRecipe(JSON.parse(readFileSync(`public/recipes/turn_${side}.json`, 'utf8')));
+      expect(r.task).toBe(`turn_${side}`);
+      const tasks = r.stages.map((_, k) => stageConfig(r, k, 1, 0).task);
+      expect(tasks).toEqual(['walk', 'walk', `turn_${side}`]);
+      expect(stageConfig(r, 2, 1, 0).io).toBe('rhythm');
+    }
+    const index = JSON.parse(readFileSync('public/recipes/index.json', 'utf8')) as { recipes: { file: string }[] };
+    for (const { file } of index.recipes) expect(() => parseRecipe(JSON.parse(readFileSync(`public/recipes/${file}`, 'utf8')))).not.toThrow();
   });
 });
