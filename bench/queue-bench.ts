@@ -91,7 +91,8 @@ export async function run(argv: string[]): Promise<number> {
   };
 
   const loadBefore = loadavg()[0];
-  const queue = await QueueEvaluator.open({ url, queue: queueName, log: () => {} });
+  // The evaluator's per-batch summaries are left out; its other lines (jobs sent again, waiting) are news.
+  const queue = await QueueEvaluator.open({ url, queue: queueName, log: (l) => { if (!/^queue: \d+ job\(s\), /.test(l)) log(l); } });
   const rows: Row[] = [];
   try {
     for (let w = 1; w <= maxWorkers; w++) {
@@ -104,6 +105,7 @@ export async function run(argv: string[]): Promise<number> {
         for (let r = 0; r < rounds; r++) {
           const l = await timeRound(pool);
           const q = await timeRound(queue);
+          checkAlive(procs);
           row.local.push(l.rate);
           row.queue.push(q.rate);
           if (l.cpu !== null && q.cpu !== null) { row.localCpu.push(l.cpu); row.queueCpu.push(q.cpu); }
@@ -181,18 +183,28 @@ async function redisCpuSeconds(client: Redis): Promise<number | null> {
 }
 const fmt = (b: number, m: number): string => `${b.toFixed(2)}; ${m.toFixed(2)}`;
 
+/** Each worker process's last lines of output, for the error when one stops during the bench. */
+const recent = new WeakMap<ChildProcess, string[]>();
+
 /** One `arachne worker --concurrency 1` process, resolved once it serves the queue. */
 function startWorker(url: string, queue: string): Promise<ChildProcess> {
   const child = spawn(process.execPath, ['--import', 'tsx', MAIN, 'worker', '--redis', url, '--queue', queue, '--concurrency', '1'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  const lines: string[] = [];
+  recent.set(child, lines);
   return new Promise((resolve, reject) => {
-    let out = '';
-    const onData = (d: Buffer): void => {
-      out += d.toString();
-      if (out.includes('serving queue')) { child.stdout!.off('data', onData); child.stdout!.resume(); resolve(child); }
-    };
-    child.stdout!.on('data', onData);
-    child.once('exit', (code) => reject(new Error(`arachne worker exited with code ${code}:\n${out}`)));
+    child.stdout!.on('data', (d: Buffer) => {
+      lines.push(...d.toString().split('\n').filter(Boolean));
+      lines.splice(0, Math.max(0, lines.length - 10));
+      if (lines.some((l) => l.includes('serving queue'))) resolve(child);
+    });
+    child.once('exit', (code) => reject(new Error(`arachne worker exited with code ${code}:\n${lines.join('\n')}`)));
   });
+}
+
+/** A worker that stopped mid-bench (e.g. refusing jobs of other code: the tree changed since this bench started) voids the figures. */
+function checkAlive(procs: readonly ChildProcess[]): void {
+  const dead = procs.find((p) => p.exitCode !== null || p.signalCode !== null);
+  if (dead) throw new Error(`an arachne worker stopped during the bench (exit code ${dead.exitCode}):\n${(recent.get(dead) ?? []).join('\n')}`);
 }
 
 function stopWorker(child: ChildProcess): Promise<void> {
