@@ -18,10 +18,10 @@ import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { CompiledCppn } from '../src/evolve/cppn.js';
-import { decode, type DecodeStats } from '../src/evolve/decoder.js';
-import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../src/evolve/multineat.js';
-import type { Link } from '../src/evolve/substrate-network.js';
+import { CompiledCppn } from '../src/evolve/genome/cppn.js';
+import { decode, type DecodeStats } from '../src/evolve/hyperneat/decoder.js';
+import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../src/evolve/files/multineat.js';
+import type { Link } from '../src/evolve/hyperneat/substrate-network.js';
 import { ORIGINAL_DIR as CHAMPIONS } from '../tests/fixtures/original.js';
 const json = process.argv.includes('--json');
 

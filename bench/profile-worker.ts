@@ -6,7 +6,7 @@
 import { parentPort } from 'node:worker_threads';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { createEvalHandler } from '../src/workers/eval-handler.js';
-import { useDenseKernel } from '../src/evolve/dense-kernel.js';
+import { useDenseKernel } from '../src/evolve/hyperneat/dense-kernel.js';
 
 if (!parentPort) throw new Error('profile-worker must run in a worker thread');
 const port = parentPort;

@@ -17,12 +17,12 @@
 import { parseArgs } from 'node:util';
 import { availableParallelism, cpus, loadavg } from 'node:os';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
-import { SerialEvaluator, type Evaluator } from '../src/evolve/evaluator.js';
+import { SerialEvaluator, type Evaluator } from '../src/evolve/train/evaluator.js';
 import { createNodePool } from '../src/workers/node-pool.js';
-import { RecipeRun } from '../src/evolve/recipe.js';
-import { rankRequests, rankResults, rankSeeds, type RankCandidate } from '../src/evolve/rank.js';
-import { oscillatorForTask } from '../src/evolve/controller-kinds.js';
-import type { Champion, TrainConfig } from '../src/evolve/trainer.js';
+import { RecipeRun } from '../src/evolve/train/recipe.js';
+import { rankRequests, rankResults, rankSeeds, type RankCandidate } from '../src/evolve/train/seed-rank.js';
+import { oscillatorForTask } from '../src/evolve/episode/controller-kinds.js';
+import type { Champion, TrainConfig } from '../src/evolve/train/trainer.js';
 import { readRecipe } from '../src/cli/train-recipe.js';
 import { intArg, numArg } from '../src/cli/args.js';
 

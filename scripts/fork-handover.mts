@@ -7,8 +7,8 @@
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
-import { parseGenomeFile } from '../src/evolve/genome-file.js';
-import { checkedLead } from '../src/evolve/trainer.js';
+import { parseGenomeFile } from '../src/evolve/files/genome-file.js';
+import { checkedLead } from '../src/evolve/train/trainer.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,

@@ -9,10 +9,10 @@
 import { readFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { printHelp } from './args.js';
-import { decode, type DecodeStats } from '../evolve/decoder.js';
-import { parseGenomeFile } from '../evolve/genome-file.js';
-import type { CppnGenome } from '../evolve/genome-types.js';
-import { OUTPUT_OFFSET, SLOT_COUNT, SLOT_NAMES } from '../evolve/substrate.js';
+import { decode, type DecodeStats } from '../evolve/hyperneat/decoder.js';
+import { parseGenomeFile } from '../evolve/files/genome-file.js';
+import type { CppnGenome } from '../evolve/genome/genome-types.js';
+import { OUTPUT_OFFSET, SLOT_COUNT, SLOT_NAMES } from '../evolve/hyperneat/substrate.js';
 
 const USAGE = 'usage: arachne decode FILE [--json] [--input=v1,...,v56]\n'
   + '  (write --input=... when the first value is negative)\n';

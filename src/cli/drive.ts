@@ -9,11 +9,11 @@ import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SpiderWorld } from '../sim/world.js';
-import { parseControllerSet, setEntries } from '../evolve/controller-set.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds, type NamedGenome } from '../evolve/drive-session.js';
-import { parseKeySchedule, randomSchedule, type Hold } from '../evolve/drive-schedule.js';
-import { sessionMetrics, summarize, type SessionMetrics } from '../evolve/drive-metrics.js';
-import { baseTask, isTaskName } from '../evolve/tasks.js';
+import { parseControllerSet, setEntries } from '../evolve/drive/controller-set.js';
+import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds, type NamedGenome } from '../evolve/drive/drive-session.js';
+import { parseKeySchedule, randomSchedule, type Hold } from '../evolve/drive/drive-schedule.js';
+import { sessionMetrics, summarize, type SessionMetrics } from '../evolve/drive/drive-metrics.js';
+import { baseTask, isTaskName } from '../evolve/episode/tasks.js';
 import { readGenomeFile } from './genome-io.js';
 import { intArg, numArg } from './args.js';
 

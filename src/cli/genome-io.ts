@@ -1,6 +1,6 @@
 /** Reading and writing genome files on disk, for the CLI. */
 import { readFileSync, writeFileSync, renameSync } from 'node:fs';
-import { parseGenomeFile, serializeGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
+import { parseGenomeFile, serializeGenomeFile, type GenomeFile } from '../evolve/files/genome-file.js';
 
 export function readGenomeFile(path: string): GenomeFile {
   let text: string;

@@ -9,11 +9,11 @@
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { printHelp } from './args.js';
-import { decode, type DecodeStats } from '../evolve/decoder.js';
-import { createGenomeFile, serializeGenomeFile } from '../evolve/genome-file.js';
-import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../evolve/multineat.js';
+import { decode, type DecodeStats } from '../evolve/hyperneat/decoder.js';
+import { createGenomeFile, serializeGenomeFile } from '../evolve/files/genome-file.js';
+import { parseMultiNeatGenome, parseMultiNeatSubstrate } from '../evolve/files/multineat.js';
 import { withoutNewParams } from '../evolve/neat/params.js';
-import { controllerKind, feedbackSlotsFor, oscillatorForTask } from '../evolve/controller-kinds.js';
+import { controllerKind, feedbackSlotsFor, oscillatorForTask } from '../evolve/episode/controller-kinds.js';
 import { ORIGINAL_SIM_PARAMS } from '../sim/params.js';
 import { ARACHNE_VERSION } from '../core/version.js';
 

@@ -2,7 +2,7 @@
  * `train --redis URL [--queue NAME]`: the queue evaluator, loaded only when asked for, so that a
  * local run never loads BullMQ.
  */
-import type { Evaluator } from '../evolve/evaluator.js';
+import type { Evaluator } from '../evolve/train/evaluator.js';
 import { checkQueueName, checkRedisUrl, redactRedisUrl } from '../dist/redis-url.js';
 
 export async function openQueueEvaluator(url: string, queue: string, log: (line: string) => void): Promise<Evaluator> {

@@ -28,14 +28,14 @@
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../sim/world.js';
-import { TASKS, TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evolve/tasks.js';
+import { TASKS, TASK_RULES, TASK_RULES_VERSIONS, isTaskName, isTaskRules } from '../evolve/episode/tasks.js';
 import type { AmmoModule } from '../sim/ammo-types.js';
-import { EvalContext, type EvalRequest, type EvalResult } from '../evolve/evaluate.js';
-import type { GenomeFile } from '../evolve/genome-file.js';
-import { fileRequest } from '../evolve/file-request.js';
+import { EvalContext, type EvalRequest, type EvalResult } from '../evolve/train/eval-context.js';
+import type { GenomeFile } from '../evolve/files/genome-file.js';
+import { fileRequest } from '../evolve/train/file-request.js';
 import { readGenomeFile, writeFileAtomic } from './genome-io.js';
 import { printHelp, simOverridesArg } from './args.js';
-import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS } from '../evolve/lead.js';
+import { DEFAULT_LEAD_SECONDS, MAX_LEAD_SECONDS } from '../evolve/episode/lead.js';
 import { MATH_RULE, MATH_RULES, isMathRule } from '../core/det-math.js';
 
 const HELP = `usage: arachne replay FILE [--seconds T] [--seed S] [--task TASK] [--rules N|current] [--math RULE] [options] [--json]

@@ -8,9 +8,9 @@ import { writeFileSync } from 'node:fs';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SpiderWorld } from '../sim/world.js';
 import { validateSimParams } from '../sim/params.js';
-import { buildPhenome } from '../evolve/controller.js';
-import { runSwitchExperiment } from '../evolve/switching.js';
-import type { GenomeFile } from '../evolve/genome-file.js';
+import { buildPhenome } from '../evolve/hyperneat/controller.js';
+import { runSwitchExperiment } from '../evolve/drive/switching.js';
+import type { GenomeFile } from '../evolve/files/genome-file.js';
 import { readGenomeFile } from './genome-io.js';
 import { printHelp } from './args.js';
 

@@ -13,7 +13,7 @@
  */
 import { createHash } from 'node:crypto';
 import * as v from 'valibot';
-import type { EvalRequest, EvalResult } from '../evolve/evaluate.js';
+import type { EvalRequest, EvalResult } from '../evolve/train/eval-context.js';
 import { PROTOCOL_VERSION, parseFromWorker, parseToWorker } from '../workers/protocol.js';
 
 export const JOB_FORMAT = 1;

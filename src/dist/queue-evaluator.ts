@@ -12,8 +12,8 @@
  * says so.
  */
 import { Queue, QueueEvents } from 'bullmq';
-import type { Evaluator } from '../evolve/evaluator.js';
-import { failedResult, type EvalRequest, type EvalResult } from '../evolve/evaluate.js';
+import type { Evaluator } from '../evolve/train/evaluator.js';
+import { failedResult, type EvalRequest, type EvalResult } from '../evolve/train/eval-context.js';
 import { codeFingerprint } from './code-fingerprint.js';
 import { CODE_MISMATCH, JOB_FORMAT, JOB_NAME, jobId, parseJobResult, type JobData } from './jobs.js';
 import { connectionFor, redactRedisUrl } from './redis-url.js';

@@ -12,7 +12,7 @@
 import { UnrecoverableError, Worker, type Job } from 'bullmq';
 import { createNodePool } from '../workers/node-pool.js';
 import type { WorkerPool } from '../workers/pool.js';
-import type { EvalResult } from '../evolve/evaluate.js';
+import type { EvalResult } from '../evolve/train/eval-context.js';
 import { codeFingerprint } from './code-fingerprint.js';
 import { JobRejected, parseJob } from './jobs.js';
 import { connectionFor } from './redis-url.js';

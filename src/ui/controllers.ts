@@ -5,7 +5,7 @@
  */
 import type { GenomeLibrary } from './library/store.js';
 import type { LiveClient } from './live-client.js';
-import { baseTask, isTaskName, type BaseTask } from '../evolve/tasks.js';
+import { baseTask, isTaskName, type BaseTask } from '../evolve/episode/tasks.js';
 
 export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const satisfies readonly BaseTask[];
 export type Slot = BaseTask;

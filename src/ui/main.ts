@@ -20,7 +20,7 @@ import { errorText, toast } from './toast.js';
 import { installTestHook } from './test-hook.js';
 import { TrainPanel } from './train/panel.js';
 import { InsightPanel } from './insight/panel.js';
-import type { GenomeFile } from '../evolve/genome-file.js';
+import type { GenomeFile } from '../evolve/files/genome-file.js';
 
 async function main(): Promise<void> {
   let live: LiveClient | null = null;

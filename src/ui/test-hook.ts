@@ -14,7 +14,7 @@ import type { InsightPanel } from './insight/panel.js';
 import { createSpiderModel } from '../sim/model.js';
 import { POSE_FLOATS } from '../sim/world.js';
 import { eulerAngles } from '../sim/sensors.js';
-import { serializeGenomeFile } from '../evolve/genome-file.js';
+import { serializeGenomeFile } from '../evolve/files/genome-file.js';
 
 export interface HookParts {
   view: View;

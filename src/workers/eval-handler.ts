@@ -4,7 +4,7 @@
  * error naming the problem, never a crash.
  */
 import type { AmmoModule } from '../sim/ammo-types.js';
-import { EvalContext, type EvalContextOptions } from '../evolve/evaluate.js';
+import { EvalContext, type EvalContextOptions } from '../evolve/train/eval-context.js';
 import { PROTOCOL_VERSION, parseToWorker, type FromWorkerMessage } from './protocol.js';
 
 /** `options`: the EvalContext's (benchmarks turn the phenome cache off to compare). */

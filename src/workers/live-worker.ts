@@ -9,8 +9,8 @@
 import * as Comlink from 'comlink';
 import { instantiateAmmo } from '../sim/ammo.js';
 import type { AmmoModule } from '../sim/ammo-types.js';
-import type { GenomeFile } from '../evolve/genome-file.js';
-import type { EvalResult } from '../evolve/evaluate.js';
+import type { GenomeFile } from '../evolve/files/genome-file.js';
+import type { EvalResult } from '../evolve/train/eval-context.js';
 import { liveArg } from './live-args.js';
 import { LiveSim } from './live/live-sim.js';
 import { Pacer, wakeForever } from './live/pacer.js';

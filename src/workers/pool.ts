@@ -8,8 +8,8 @@
  * replaced, and its genome evaluated again (up to maxAttempts); after that the
  * genome scores 0 with the reason recorded and the run goes on.
  */
-import type { Evaluator } from '../evolve/evaluator.js';
-import { failedResult, type EvalRequest, type EvalResult } from '../evolve/evaluate.js';
+import type { Evaluator } from '../evolve/train/evaluator.js';
+import { failedResult, type EvalRequest, type EvalResult } from '../evolve/train/eval-context.js';
 import { PROTOCOL_VERSION, parseFromWorker, type ToWorkerMessage } from './protocol.js';
 
 export interface PoolWorker {

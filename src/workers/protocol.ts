@@ -10,11 +10,11 @@
  *                   { v: 1, type: 'error', job, message }   (job -1: the worker itself failed)
  */
 import * as v from 'valibot';
-import { TASKS, TASK_RULES_VERSIONS } from '../evolve/tasks.js';
-import type { EvalRequest, EvalResult } from '../evolve/evaluate.js';
+import { TASKS, TASK_RULES_VERSIONS } from '../evolve/episode/task-registry.js';
+import type { EvalRequest, EvalResult } from '../evolve/train/eval-context.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
-import type { CppnGenome } from '../evolve/genome-types.js';
-import { MAX_LEAD_SECONDS } from '../evolve/lead.js';
+import type { CppnGenome } from '../evolve/genome/genome-types.js';
+import { MAX_LEAD_SECONDS } from '../evolve/episode/lead.js';
 import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
 import { MATH_RULES } from '../core/det-math.js';
 

@@ -25,20 +25,20 @@
  * SavedRecipeRun (kind 'recipe'), the RecipeCheckpoint with the stage champions so far.
  */
 import * as v from 'valibot';
-import { CHECKPOINT_FORMAT, CHECKPOINT_VERSION, checkedStallSeconds, type GenerationRecord, type TrainConfig, type TrainerCheckpoint } from '../evolve/trainer.js';
-import { validateGenomeFile, type GenomeFile } from '../evolve/genome-file.js';
-import { CppnGenomeSchema, SubstrateSchema } from '../evolve/genome-schema.js';
-import type { CppnGenome } from '../evolve/genome-types.js';
+import { CHECKPOINT_FORMAT, CHECKPOINT_VERSION, checkedStallSeconds, type GenerationRecord, type TrainConfig, type TrainerCheckpoint } from '../evolve/train/trainer.js';
+import { validateGenomeFile, type GenomeFile } from '../evolve/files/genome-file.js';
+import { CppnGenomeSchema, SubstrateSchema } from '../evolve/files/genome-schema.js';
+import type { CppnGenome } from '../evolve/genome/genome-types.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import { validateNeatParams } from '../evolve/neat/params.js';
 import { POPULATION_FORMAT, parsePopulationJson, type PopulationJson } from '../evolve/neat/population-json.js';
-import { TASKS } from '../evolve/tasks.js';
-import { IO_SCHEMES } from '../evolve/controller.js';
-import { AGGREGATES, robustProblems, type RobustScoring } from '../evolve/robust.js';
-import { leadRangeProblems } from '../evolve/lead.js';
+import { TASKS } from '../evolve/episode/tasks.js';
+import { IO_SCHEMES } from '../evolve/episode/controller-kinds.js';
+import { AGGREGATES, robustProblems, type RobustScoring } from '../evolve/train/robust.js';
+import { leadRangeProblems } from '../evolve/episode/lead.js';
 import { validateSimParams } from '../sim/params.js';
-import { RECIPE_CHECKPOINT_FORMAT, parseRecipe, type Recipe, type RecipeCheckpoint } from '../evolve/recipe.js';
-import type { StageChampion } from '../evolve/recipe-loop.js';
+import { RECIPE_CHECKPOINT_FORMAT, parseRecipe, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
+import type { StageChampion } from '../evolve/train/recipe-loop.js';
 
 export const RUN_STATES = ['idle', 'running', 'pausing', 'paused', 'stopped', 'done', 'failed'] as const;
 export type RunState = (typeof RUN_STATES)[number];

@@ -9,10 +9,10 @@
  * `train --recipe` has, so the same recipe, seed and population give the same stage champions in
  * the page and in Node; each stage's champion file is reported and kept in the saved record.
  */
-import { Trainer } from '../evolve/trainer.js';
-import { championFile } from '../evolve/champion-file.js';
-import { RecipeRun } from '../evolve/recipe.js';
-import { recipeForRun, recipeStep, stageBest, type StageChampion } from '../evolve/recipe-loop.js';
+import { Trainer } from '../evolve/train/trainer.js';
+import { championFile } from '../evolve/train/champion-file.js';
+import { RecipeRun } from '../evolve/train/recipe.js';
+import { recipeForRun, recipeStep, stageBest, type StageChampion } from '../evolve/train/recipe-loop.js';
 import { WorkerPool, type PoolWorker } from './pool.js';
 import { PROTOCOL_VERSION } from './protocol.js';
 import { saveRun, type SavedRecord } from './train-store.js';

@@ -11,7 +11,7 @@ import { captured } from './capture.js';
 import { run as trainRun } from '../../src/cli/train.js';
 import { run as replayRun } from '../../src/cli/replay.js';
 import { run as rankRun } from '../../src/cli/rank.js';
-import { rankSeeds } from '../../src/evolve/rank.js';
+import { rankSeeds } from '../../src/evolve/train/seed-rank.js';
 
 const rankJson = async (args: string[]) => JSON.parse(await captured(() => rankRun([...args, '--json', '--workers', '1'])));
 

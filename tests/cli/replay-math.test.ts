@@ -11,7 +11,7 @@ import { describe, expect, it } from 'vitest';
 import { captured } from './capture.js';
 import { run as trainRun } from '../../src/cli/train.js';
 import { run as replayRun } from '../../src/cli/replay.js';
-import { fileMathRule, parseGenomeFile, GenomeFileError } from '../../src/evolve/genome-file.js';
+import { fileMathRule, parseGenomeFile, GenomeFileError } from '../../src/evolve/files/genome-file.js';
 import { PROTOCOL_VERSION, parseToWorker } from '../../src/workers/protocol.js';
 
 const replayJson = async (args: string[]) => JSON.parse(await captured(() => replayRun([...args, '--json'])));

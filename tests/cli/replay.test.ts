@@ -11,7 +11,7 @@ import { describe, expect, it } from 'vitest';
 import { captured } from './capture.js';
 import { run as trainRun } from '../../src/cli/train.js';
 import { run as replayRun } from '../../src/cli/replay.js';
-import { TASK_RULES } from '../../src/evolve/tasks.js';
+import { TASK_RULES } from '../../src/evolve/episode/tasks.js';
 
 
 const replayJson = async (args: string[]) => JSON.parse(await captured(() => replayRun([...args, '--json'])));

@@ -12,7 +12,7 @@ import { readFileSync, readdirSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import * as dm from '../../src/core/det-math.js';
-import { ACTIVATIONS, activate, activateRange, ACTIVATION_CODE } from '../../src/evolve/activations.js';
+import { ACTIVATIONS, activate, activateRange, ACTIVATION_CODE } from '../../src/evolve/genome/activations.js';
 import { eulerAngles } from '../../src/sim/sensors.js';
 import { ulpDistance } from '../fixtures/multineat-dump.js';
 

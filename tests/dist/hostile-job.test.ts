@@ -9,13 +9,13 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { Queue, QueueEvents } from 'bullmq';
 import { startRedis, type RedisServer } from './redis-server.js';
 import { arachne, type CliProcess } from './cli-process.js';
-import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
-import { EvalContext } from '../../src/evolve/evaluate.js';
+import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
+import { EvalContext } from '../../src/evolve/train/eval-context.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { codeFingerprint } from '../../src/dist/code-fingerprint.js';
 import { JOB_NAME, jobId } from '../../src/dist/jobs.js';
 import { readGenomeFile } from '../../src/cli/genome-io.js';
-import { fileRequest } from '../../src/evolve/file-request.js';
+import { fileRequest } from '../../src/evolve/train/file-request.js';
 
 let redis: RedisServer;
 let queue: Queue;

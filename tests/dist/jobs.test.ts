@@ -4,7 +4,7 @@
  * the worker protocol's; queue names and URLs are checked and passwords redacted.
  */
 import { describe, expect, it } from 'vitest';
-import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
+import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
 import { jobId, parseJob, parseJobResult, JobRejected } from '../../src/dist/jobs.js';
 import { checkQueueName, checkRedisUrl, redactRedisUrl } from '../../src/dist/redis-url.js';
 import { codeFingerprint } from '../../src/dist/code-fingerprint.js';

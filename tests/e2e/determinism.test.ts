@@ -15,14 +15,14 @@
 import { readFileSync } from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RUN_E2E, openApp, startHarness, type Harness } from './harness.js';
-import { parseGenomeFile } from '../../src/evolve/genome-file.js';
-import { fileRequest } from '../../src/evolve/file-request.js';
-import { EvalContext } from '../../src/evolve/evaluate.js';
+import { parseGenomeFile } from '../../src/evolve/files/genome-file.js';
+import { fileRequest } from '../../src/evolve/train/file-request.js';
+import { EvalContext } from '../../src/evolve/train/eval-context.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
-import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
-import { SerialEvaluator } from '../../src/evolve/evaluator.js';
-import { championFile } from '../../src/evolve/champion-file.js';
-import type { GenomeFile } from '../../src/evolve/genome-file.js';
+import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
+import { SerialEvaluator } from '../../src/evolve/train/evaluator.js';
+import { championFile } from '../../src/evolve/train/champion-file.js';
+import type { GenomeFile } from '../../src/evolve/files/genome-file.js';
 
 let h: Harness;
 

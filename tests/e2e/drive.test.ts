@@ -14,9 +14,9 @@ import { RUN_E2E, mean, openApp, simState, startHarness, waitSimTime, type Harne
 import { Rng } from '../../src/core/rng.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { POSE_FLOATS, SpiderWorld } from '../../src/sim/world.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../../src/evolve/drive-session.js';
-import { sessionMetrics } from '../../src/evolve/drive-metrics.js';
-import { KEY_CONTROLLER, randomSchedule, scheduleText } from '../../src/evolve/drive-schedule.js';
+import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../../src/evolve/drive/drive-session.js';
+import { sessionMetrics } from '../../src/evolve/drive/drive-metrics.js';
+import { KEY_CONTROLLER, randomSchedule, scheduleText } from '../../src/evolve/drive/drive-schedule.js';
 import { DEFAULT_SET, readSet } from '../../src/cli/drive.js';
 
 const SEED = 4;

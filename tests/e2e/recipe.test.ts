@@ -14,10 +14,10 @@ import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RUN_E2E, openApp, startHarness, type Harness } from './harness.js';
-import { RecipeRun, parseRecipe } from '../../src/evolve/recipe.js';
-import { recipeForRun, recipeStep } from '../../src/evolve/recipe-loop.js';
-import { SerialEvaluator } from '../../src/evolve/evaluator.js';
-import { parseGenomeFile, type GenomeFile } from '../../src/evolve/genome-file.js';
+import { RecipeRun, parseRecipe } from '../../src/evolve/train/recipe.js';
+import { recipeForRun, recipeStep } from '../../src/evolve/train/recipe-loop.js';
+import { SerialEvaluator } from '../../src/evolve/train/evaluator.js';
+import { parseGenomeFile, type GenomeFile } from '../../src/evolve/files/genome-file.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 
 const TINY = 'tests/fixtures/recipes/tiny.json';

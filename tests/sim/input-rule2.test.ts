@@ -5,7 +5,7 @@
  */
 import { beforeAll, describe, expect, it } from 'vitest';
 import { HEADING_RANGE, JOINT_INPUT_CLAMP, continuousJointAngle, eulerAngles, normalizeJointAngle, relativeHeading, type HeadingFrame } from '../../src/sim/sensors.js';
-import { ControlLoop, type Phenome } from '../../src/evolve/control-loop.js';
+import { ControlLoop, type Phenome } from '../../src/evolve/episode/control-loop.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import type { AmmoModule } from '../../src/sim/ammo-types.js';
 import { SpiderWorld } from '../../src/sim/world.js';

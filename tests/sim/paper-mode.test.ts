@@ -12,10 +12,10 @@ import type { AmmoModule } from '../../src/sim/ammo-types.js';
 import { SpiderWorld, insertionOrderOf } from '../../src/sim/world.js';
 import { createSpiderModel } from '../../src/sim/model.js';
 import { ORIGINAL_SIM_PARAMS, validateSimParams } from '../../src/sim/params.js';
-import { parseGenomeFile, type GenomeFile } from '../../src/evolve/genome-file.js';
-import { fileRequest } from '../../src/evolve/file-request.js';
-import { EvalContext } from '../../src/evolve/evaluate.js';
-import type { TaskName } from '../../src/evolve/tasks.js';
+import { parseGenomeFile, type GenomeFile } from '../../src/evolve/files/genome-file.js';
+import { fileRequest } from '../../src/evolve/train/file-request.js';
+import { EvalContext } from '../../src/evolve/train/eval-context.js';
+import type { TaskName } from '../../src/evolve/episode/tasks.js';
 
 let ammo: AmmoModule;
 let ctx: EvalContext;

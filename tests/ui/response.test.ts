@@ -1,9 +1,9 @@
 /** The drive mode's pure parts: response times at the paper's thresholds, and share-link encoding. */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { ResponseMeter, thresholdsFor } from '../../src/evolve/response.js';
+import { ResponseMeter, thresholdsFor } from '../../src/evolve/episode/response-times.js';
 import { decodeShare, encodeShare, sharePayload, ShareLinkError } from '../../src/ui/library/share.js';
-import { parseGenomeFile, serializeGenomeFile } from '../../src/evolve/genome-file.js';
+import { parseGenomeFile, serializeGenomeFile } from '../../src/evolve/files/genome-file.js';
 
 describe('ResponseMeter', () => {
   it('uses the paper thresholds: to stand < 1 and < 0.1, from stand > 0.5 and > 1.5', () => {

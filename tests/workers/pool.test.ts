@@ -1,8 +1,8 @@
 import { describe, expect, it } from 'vitest';
 import { createNodePool } from '../../src/workers/node-pool.js';
 import { BatchCancelledError } from '../../src/workers/pool.js';
-import { SerialEvaluator } from '../../src/evolve/evaluator.js';
-import { Trainer, defaultTrainConfig } from '../../src/evolve/trainer.js';
+import { SerialEvaluator } from '../../src/evolve/train/evaluator.js';
+import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 
 const config = () => defaultTrainConfig('walk', { populationSize: 8, seconds: 0.25, seed: 11, generations: 2 });

@@ -6,10 +6,10 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { RecipeRun, parseRecipe, type RecipeCheckpoint } from '../../src/evolve/recipe.js';
-import { recipeStep, type StageChampion } from '../../src/evolve/recipe-loop.js';
-import type { Evaluator } from '../../src/evolve/evaluator.js';
-import type { EvalRequest, EvalResult } from '../../src/evolve/evaluate.js';
+import { RecipeRun, parseRecipe, type RecipeCheckpoint } from '../../src/evolve/train/recipe.js';
+import { recipeStep, type StageChampion } from '../../src/evolve/train/recipe-loop.js';
+import type { Evaluator } from '../../src/evolve/train/evaluator.js';
+import type { EvalRequest, EvalResult } from '../../src/evolve/train/eval-context.js';
 import { parseFromTrainWorker, parseSavedRecord, parseToTrainWorker } from '../../src/workers/train-protocol.js';
 
 const wasmModule = new WebAssembly.Module(new Uint8Array([0x00, 0x61, 0x73, 0x6d, 1, 0, 0, 0]));

@@ -5,9 +5,9 @@
  * (train-worker.ts, with `self` stubbed) refuses a bad command without changing anything.
  */
 import { afterAll, describe, expect, it } from 'vitest';
-import { Trainer, defaultTrainConfig, type TrainerCheckpoint } from '../../src/evolve/trainer.js';
-import type { EvalResult } from '../../src/evolve/evaluate.js';
-import { championFile } from '../../src/evolve/champion-file.js';
+import { Trainer, defaultTrainConfig, type TrainerCheckpoint } from '../../src/evolve/train/trainer.js';
+import type { EvalResult } from '../../src/evolve/train/eval-context.js';
+import { championFile } from '../../src/evolve/train/champion-file.js';
 import { parseFromTrainWorker, parseSavedRun, parseToTrainWorker } from '../../src/workers/train-protocol.js';
 
 const wasmModule = new WebAssembly.Module(new Uint8Array([0x00, 0x61, 0x73, 0x6d, 1, 0, 0, 0]));

@@ -16,9 +16,9 @@
  */
 import { cos, sin } from '../../core/det-math.js';
 import { Rng } from '../../core/rng.js';
-import { ACTIVATION_NAMES } from '../activations.js';
-import { CompiledCppn } from '../cppn.js';
-import type { ActivationName, CppnGenome } from '../genome-types.js';
+import { ACTIVATION_NAMES } from '../genome/activations.js';
+import { CompiledCppn } from '../genome/cppn.js';
+import type { ActivationName, CppnGenome } from '../genome/genome-types.js';
 import { type NeatParams, makeNeatParams } from './params.js';
 import { Population } from './population.js';
 

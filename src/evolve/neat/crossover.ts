@@ -16,7 +16,7 @@
  * have it, the first time an inherited link needs it. A link whose from->to pair the baby already
  * has is skipped.
  */
-import type { ConnectionGene, CppnGenome, NodeGene } from '../genome-types.js';
+import type { ConnectionGene, CppnGenome, NodeGene } from '../genome/genome-types.js';
 import type { Rng } from '../../core/rng.js';
 import { isInputKind, sortGenes } from './genome-ops.js';
 

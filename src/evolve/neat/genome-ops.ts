@@ -6,7 +6,7 @@
  * operator here returns genomes in that order, because the distance and crossover walk the
  * connection lists in step, and CompiledCppn takes its input order (bias last) from node order.
  */
-import type { ConnectionGene, CppnGenome, NodeGene } from '../genome-types.js';
+import type { ConnectionGene, CppnGenome, NodeGene } from '../genome/genome-types.js';
 import type { Rng } from '../../core/rng.js';
 import type { NeatParams } from './params.js';
 

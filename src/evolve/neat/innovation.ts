@@ -9,7 +9,7 @@
  * generation, but the counters are not, so innovation numbers and node ids are never reused; a link
  * re-invented ten generations later gets a fresh number.
  */
-import type { CppnGenome } from '../genome-types.js';
+import type { CppnGenome } from '../genome/genome-types.js';
 
 /** One recorded innovation: a new link from->to, or a new neuron made by splitting from->to. */
 export interface InnovationRecord {

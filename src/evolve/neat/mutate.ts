@@ -8,8 +8,8 @@
  * Structural operators ask the InnovationDb for markings, so identical mutations within a
  * generation line up in crossover. All genomes stay in canonical order (genome-ops.ts).
  */
-import { MULTINEAT_ACTIVATION_ORDER } from '../activations.js';
-import type { ActivationName, ConnectionGene, CppnGenome, NodeGene } from '../genome-types.js';
+import { MULTINEAT_ACTIVATION_ORDER } from '../genome/activations.js';
+import type { ActivationName, ConnectionGene, CppnGenome, NodeGene } from '../genome/genome-types.js';
 import type { Rng } from '../../core/rng.js';
 import { hasDeadEnds, isInputKind, roulette, sortGenes } from './genome-ops.js';
 import type { InnovationDb } from './innovation.js';

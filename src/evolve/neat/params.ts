@@ -19,8 +19,8 @@
  * populationStagnationGenerations, populationStagnationSpecies, championMinSpeciesSize. A version-1
  * checkpoint lacks them and loads with their defaults (NEW_PARAM_KEYS).
  */
-import { ACTIVATION_NAMES, isActivationName } from '../activations.js';
-import type { ActivationName } from '../genome-types.js';
+import { ACTIVATION_NAMES, isActivationName } from '../genome/activations.js';
+import type { ActivationName } from '../genome/genome-types.js';
 
 type Spec =
   | { kind: 'int' | 'real'; def: number; min: number; max: number }

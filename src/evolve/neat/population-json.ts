@@ -11,7 +11,7 @@
  * defaults, and its current generation has no repeats (every genome is evaluated once more). It
  * continues under today's NEAT, so not as the build that wrote it would have.
  */
-import type { CppnGenome } from '../genome-types.js';
+import type { CppnGenome } from '../genome/genome-types.js';
 import type { InnovationDbJson } from './innovation.js';
 import { freezeGenome, genomeProblems } from './genome-ops.js';
 import { type NeatParams, validateNeatParams, withNewParamDefaults } from './params.js';

@@ -28,7 +28,7 @@
  * toJSON() captures the whole state (rng words included): a run resumed from a checkpoint continues
  * exactly as if it had never stopped.
  */
-import type { CppnGenome } from '../genome-types.js';
+import type { CppnGenome } from '../genome/genome-types.js';
 import { Rng } from '../../core/rng.js';
 import { cloneGenome, freezeGenome, networkKey, genomeProblems, randomizeWeights, seedGenome } from './genome-ops.js';
 import { InnovationDb } from './innovation.js';

@@ -10,7 +10,7 @@
  * network as a parent (NEAT forces a mutation when mom == dad or their compatibility is 0).
  * Parents come from the best survivalRate of the species, by tournament (or roulette).
  */
-import type { CppnGenome } from '../genome-types.js';
+import type { CppnGenome } from '../genome/genome-types.js';
 import type { Rng } from '../../core/rng.js';
 import { crossover } from './crossover.js';
 import { cloneGenome, hasDeadEnds, networkKey, roulette } from './genome-ops.js';

@@ -5,7 +5,7 @@
  * first member of its previous generation, as in MultiNEAT), the indices of its current members
  * in the population's genome list, and the bookkeeping that ageing and stagnation need.
  */
-import type { CppnGenome } from '../genome-types.js';
+import type { CppnGenome } from '../genome/genome-types.js';
 import { compatibilityDistance } from './genome-ops.js';
 import type { NeatParams } from './params.js';
 

@@ -6,7 +6,7 @@
 import type { LiveClient, LiveFrame } from '../live-client.js';
 import { errorText, toast } from '../toast.js';
 import { VelocityPlot } from './plot.js';
-import { ResponseMeter, type SwitchRecord } from '../../evolve/response.js';
+import { ResponseMeter, type SwitchRecord } from '../../evolve/episode/response-times.js';
 
 export class DrivePanel {
   readonly meter = new ResponseMeter();

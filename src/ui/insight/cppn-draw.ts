@@ -5,7 +5,7 @@
  * links do not count). Each node shows its activation; links are orange
  * (positive) or blue (negative), width by |weight|, disabled ones dashed.
  */
-import type { CppnGenome } from '../../evolve/genome-types.js';
+import type { CppnGenome } from '../../evolve/genome/genome-types.js';
 
 const INPUT_NAMES = ['x1', 'y1', 'z1', 'x2', 'y2', 'z2', 'bias'];
 const OUTPUT_NAMES = ['link', 'weight'];

@@ -5,8 +5,8 @@
  * by |weight| / maxWeight), self loops as small rings. Neuron numbering is
  * MultiNEAT's: [56 inputs][56 outputs][56 hidden].
  */
-import { HIDDEN_OFFSET, OUTPUT_OFFSET, ROWS, SLOT_COUNT, slotXY } from '../../evolve/substrate.js';
-import type { LinkArrays } from '../../evolve/substrate-network.js';
+import { HIDDEN_OFFSET, OUTPUT_OFFSET, ROWS, SLOT_COUNT, slotXY } from '../../evolve/hyperneat/substrate.js';
+import type { LinkArrays } from '../../evolve/hyperneat/substrate-network.js';
 
 const LAYER_Z = (neuron: number): number => (neuron < OUTPUT_OFFSET ? -1 : neuron < HIDDEN_OFFSET ? 1 : 0);
 

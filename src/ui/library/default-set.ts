@@ -4,7 +4,7 @@
  * own champions. Their paths must be files the shipped index lists; one that is not is reported
  * and left out, the others still load.
  */
-import { parseControllerSet, setEntries } from '../../evolve/controller-set.js';
+import { parseControllerSet, setEntries } from '../../evolve/drive/controller-set.js';
 import type { Slot } from '../controllers.js';
 import type { GenomeLibrary } from './store.js';
 

@@ -3,8 +3,8 @@
  * one anywhere on the page. Incoming text is parsed and validated before the
  * library sees it; a bad file raises a readable error and changes nothing.
  */
-import { parseGenomeFile, serializeGenomeFile, type GenomeFile } from '../../evolve/genome-file.js';
-import { GENOME_LIMITS } from '../../evolve/genome-schema.js';
+import { parseGenomeFile, serializeGenomeFile, type GenomeFile } from '../../evolve/files/genome-file.js';
+import { GENOME_LIMITS } from '../../evolve/files/genome-schema.js';
 
 export function downloadGenome(file: GenomeFile, name: string): void {
   const blob = new Blob([serializeGenomeFile(file)], { type: 'application/json' });

@@ -4,8 +4,8 @@
  * a static host needs nothing; decoding validates like any other file.
  */
 import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
-import { GENOME_LIMITS } from '../../evolve/genome-schema.js';
-import { parseGenomeFile, serializeGenomeFile, type GenomeFile } from '../../evolve/genome-file.js';
+import { GENOME_LIMITS } from '../../evolve/files/genome-schema.js';
+import { parseGenomeFile, serializeGenomeFile, type GenomeFile } from '../../evolve/files/genome-file.js';
 
 export const SHARE_KEY = 'genome';
 

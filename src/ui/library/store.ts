@@ -6,7 +6,7 @@
  * (storage can be edited by hand or written by an older version).
  */
 import { createStore, del, entries as idbEntries, set } from 'idb-keyval';
-import { parseGenomeFile, validateGenomeFile, type GenomeFile } from '../../evolve/genome-file.js';
+import { parseGenomeFile, validateGenomeFile, type GenomeFile } from '../../evolve/files/genome-file.js';
 
 export type EntrySource = 'shipped' | 'saved' | 'shared' | 'trained';
 

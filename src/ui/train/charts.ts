@@ -1,7 +1,7 @@
 /** Live training charts (uPlot): best, mean and best-ever fitness per generation, and species over time. */
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { GenerationRecord } from '../../evolve/trainer.js';
+import type { GenerationRecord } from '../../evolve/train/trainer.js';
 
 const AXIS = { stroke: '#8b949e', grid: { stroke: '#2b323b' } };
 

@@ -11,13 +11,13 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { TASKS, type TaskName } from '../../evolve/tasks.js';
+import { TASKS, type TaskName } from '../../evolve/episode/tasks.js';
 import { TrainingCharts } from './charts.js';
 import { TrainingSession, type GenerationReport, type Progress, type RecipeProgress, type RunState, type StageChampion, type TrainSettings } from './session.js';
 import { defaultWorkerCount } from './pool.js';
 import { clearRun, loadRun, type SavedRecord } from '../../workers/train-store.js';
 import { RecipeForm } from './recipe-form.js';
-import type { GenomeFile } from '../../evolve/genome-file.js';
+import type { GenomeFile } from '../../evolve/files/genome-file.js';
 import { ProgressBar, formatDuration } from './progress.js';
 import { errorText, toast } from '../toast.js';
 

@@ -4,7 +4,7 @@
  * optional population override for quick tries. Every recipe is checked by parseRecipe when it is
  * read, so a bad file is refused at once with the field named, and nothing changes.
  */
-import { parseRecipe, type Recipe } from '../../evolve/recipe.js';
+import { parseRecipe, type Recipe } from '../../evolve/train/recipe.js';
 import { MAX_TRAIN_WORKERS } from '../../workers/train-protocol.js';
 import type { RecipeSettings } from './session.js';
 import { defaultWorkerCount } from './pool.js';

@@ -9,18 +9,18 @@
  * generation cannot be checkpointed); stop is immediate: the worker is
  * terminated and the run can later resume from the last checkpoint.
  */
-import { defaultTrainConfig, type GenerationRecord, type TrainConfig } from '../../evolve/trainer.js';
-import type { TaskName } from '../../evolve/tasks.js';
-import type { IoScheme } from '../../evolve/controller-kinds.js';
-import type { GenomeFile } from '../../evolve/genome-file.js';
+import { defaultTrainConfig, type GenerationRecord, type TrainConfig } from '../../evolve/train/trainer.js';
+import type { TaskName } from '../../evolve/episode/tasks.js';
+import type { IoScheme } from '../../evolve/episode/controller-kinds.js';
+import type { GenomeFile } from '../../evolve/files/genome-file.js';
 import { clearRun, type SavedRecipeRun, type SavedRun } from '../../workers/train-store.js';
 import { parseFromTrainWorker, type Progress, type RecipeProgress, type RunState, type ToTrainWorker } from '../../workers/train-protocol.js';
-import { parseRecipe, type Recipe } from '../../evolve/recipe.js';
-import type { StageChampion } from '../../evolve/recipe-loop.js';
+import { parseRecipe, type Recipe } from '../../evolve/train/recipe.js';
+import type { StageChampion } from '../../evolve/train/recipe-loop.js';
 import { ammoModule } from '../wasm.js';
 
 export type { Progress, RecipeProgress, RunState } from '../../workers/train-protocol.js';
-export type { StageChampion } from '../../evolve/recipe-loop.js';
+export type { StageChampion } from '../../evolve/train/recipe-loop.js';
 
 /** A recipe run's settings: the recipe (shipped or a file), the seed, workers and an optional population override. */
 export interface RecipeSettings {

@@ -5,11 +5,11 @@
 import * as Comlink from 'comlink';
 import type { AmmoModule } from '../../sim/ammo-types.js';
 import { JSON_ORDER_TRAINING_SIM_PARAMS } from '../../sim/params.js';
-import { validateGenomeFile, type GenomeFile } from '../../evolve/genome-file.js';
-import { fileRequest } from '../../evolve/file-request.js';
-import { decode } from '../../evolve/decoder.js';
-import { EvalContext, type EvalResult } from '../../evolve/evaluate.js';
-import { TASK_RULES } from '../../evolve/tasks.js';
+import { validateGenomeFile, type GenomeFile } from '../../evolve/files/genome-file.js';
+import { fileRequest } from '../../evolve/train/file-request.js';
+import { decode } from '../../evolve/hyperneat/decoder.js';
+import { EvalContext, type EvalResult } from '../../evolve/train/eval-context.js';
+import { TASK_RULES } from '../../evolve/episode/tasks.js';
 import { MATH_RULE } from '../../core/det-math.js';
 
 export interface SubstrateLinks {

@@ -5,10 +5,10 @@
  */
 import type { AmmoModule } from '../../sim/ammo-types.js';
 import { SpiderWorld, VELOCITY_FLOATS } from '../../sim/world.js';
-import type { DriverController } from '../../evolve/driver.js';
-import { DriveSession, REST, driveControllers, drivePhysics } from '../../evolve/drive-session.js';
-import { validateGenomeFile } from '../../evolve/genome-file.js';
-import { FALL_CLEAR_SECONDS } from '../../evolve/drive-metrics.js';
+import type { DriverController } from '../../evolve/episode/driver.js';
+import { DriveSession, REST, driveControllers, drivePhysics } from '../../evolve/drive/drive-session.js';
+import { validateGenomeFile } from '../../evolve/files/genome-file.js';
+import { FALL_CLEAR_SECONDS } from '../../evolve/drive/drive-metrics.js';
 import type { LiveController } from './types.js';
 
 export class LiveSim {

@@ -2,7 +2,7 @@
  * What the live simulation worker (../live-worker.ts) and the page exchange: frames out, status
  * back from every command, controllers in. Plain data (structured-cloned or transferred).
  */
-import type { GenomeFile } from '../../evolve/genome-file.js';
+import type { GenomeFile } from '../../evolve/files/genome-file.js';
 
 export interface LiveFrame {
   poses: Float32Array;

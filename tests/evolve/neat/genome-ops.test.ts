@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Rng } from '../../../src/core/rng.js';
-import { CompiledCppn } from '../../../src/evolve/cppn.js';
-import type { CppnGenome } from '../../../src/evolve/genome-types.js';
+import { CompiledCppn } from '../../../src/evolve/genome/cppn.js';
+import type { CppnGenome } from '../../../src/evolve/genome/genome-types.js';
 import {
   DEFAULT_NEAT_PARAMS, InnovationDb, WALKING_PRESET, cloneGenome, compatibilityDistance, crossover, genomeProblems,
   hasDeadEnds, makeNeatParams, mutateAddLink, mutateAddNeuron, mutateGenome, mutateRemoveSimpleNeuron, randomizeWeights,

@@ -1,7 +1,7 @@
 /** Shared fixtures for the NEAT tests: hand-built genomes and the XOR task. */
-import { ACTIVATION_NAMES } from '../../../src/evolve/activations.js';
-import { CompiledCppn } from '../../../src/evolve/cppn.js';
-import type { ActivationName, ConnectionGene, CppnGenome, NodeGene } from '../../../src/evolve/genome-types.js';
+import { ACTIVATION_NAMES } from '../../../src/evolve/genome/activations.js';
+import { CompiledCppn } from '../../../src/evolve/genome/cppn.js';
+import type { ActivationName, ConnectionGene, CppnGenome, NodeGene } from '../../../src/evolve/genome/genome-types.js';
 import { makeNeatParams, type NeatParams } from '../../../src/evolve/neat/index.js';
 
 export function node(id: number, kind: NodeGene['kind'], activation: ActivationName = 'signed_sigmoid', slope = 1): NodeGene {

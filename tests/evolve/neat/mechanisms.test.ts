@@ -5,8 +5,8 @@
  */
 import { describe, expect, it } from 'vitest';
 import { Rng } from '../../../src/core/rng.js';
-import { CompiledCppn } from '../../../src/evolve/cppn.js';
-import type { CppnGenome } from '../../../src/evolve/genome-types.js';
+import { CompiledCppn } from '../../../src/evolve/genome/cppn.js';
+import type { CppnGenome } from '../../../src/evolve/genome/genome-types.js';
 import {
   DEFAULT_NEAT_PARAMS, InnovationDb, NEW_PARAM_KEYS, Population, type PopulationJson, compatibilityDistance, crossover, networkKey,
   genomeProblems, makeNeatParams, mutateAddLink, mutateAddNeuron, mutateRemoveSimpleNeuron, seedGenome, validateNeatParams,

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Rng } from '../../../src/core/rng.js';
-import { CompiledCppn } from '../../../src/evolve/cppn.js';
-import type { CppnGenome } from '../../../src/evolve/genome-types.js';
+import { CompiledCppn } from '../../../src/evolve/genome/cppn.js';
+import type { CppnGenome } from '../../../src/evolve/genome/genome-types.js';
 import { type GenerationStats, Population, WALKING_PRESET, genomeProblems, makeNeatParams } from '../../../src/evolve/neat/index.js';
 import { XOR_PARAMS, evaluateXor } from './helpers.js';
 

@@ -1,0 +1,169 @@
+/**
+ * Driving the spider as the page does, shared by the page's live worker
+ * (src/workers/live-worker.ts) and `arachne drive`, so both run the same
+ * controllers in the same physics with the same switching:
+ *
+ * - the controllers are the genome files by name plus the built-in "rest" (every joint held at
+ *   its rest angle), through one SpiderDriver: a switch resets nothing (driver.ts);
+ * - the physics is the first file's recorded parameters, or the training physics (the defaults
+ *   plus JSON_ORDER_TRAINING_SIM_PARAMS, the page's default);
+ * - a key selects its controller; one already running, or not loaded, changes nothing; releasing
+ *   a key changes nothing (a switch holds until the next key); a fall never stops the world.
+ */
+import { Rng, deriveSeed } from '../../core/rng.js';
+import { restPoseActions } from '../../sim/rest-pose.js';
+import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../../sim/params.js';
+import { JOINT_SLOT, eulerAngles } from '../../sim/sensors.js';
+import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../../sim/world.js';
+import { buildPhenome } from '../hyperneat/controller.js';
+import { SpiderDriver, type DriverController } from '../episode/driver.js';
+import type { Phenome } from '../episode/control-loop.js';
+import type { GenomeFile } from '../files/genome-file.js';
+import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
+import type { DriveTrace } from './drive-metrics.js';
+
+export const REST = 'rest';
+
+export interface NamedGenome {
+  name: string;
+  file: GenomeFile;
+}
+
+/** 'training': the defaults plus JSON_ORDER_TRAINING_SIM_PARAMS; 'file': the first genome file's recorded parameters. */
+export type DrivePhysics = 'training' | 'file';
+
+/**
+ * The one physics for all the controllers (one spider runs them all). Every file's parameters are
+ * checked, so a bad file is refused whichever physics is chosen. No controllers: the defaults.
+ */
+export function drivePhysics(list: readonly NamedGenome[], physics: DrivePhysics): SimParams {
+  let sim: Partial<SimParams> | null = null;
+  for (const c of list) {
+    const checked = validateSimParams(c.file.params.sim);
+    if (!checked.ok) throw new Error(`${c.name}: ${checked.errors.join('; ')}`);
+    sim ??= physics === 'training' ? { ...JSON_ORDER_TRAINING_SIM_PARAMS } : checked.params;
+  }
+  const wanted = validateSimParams(sim ?? {});
+  if (!wanted.ok) throw new Error(wanted.errors.join('; '));
+  return wanted.params;
+}
+
+/** Decodes every file into a controller, by name ("rest" is reserved for the built-in one). */
+export function driveControllers(list: readonly NamedGenome[]): Map<string, DriverController> {
+  const out = new Map<string, DriverController>();
+  for (const c of list) {
+    if (c.name === REST) throw new Error('"rest" is the built-in rest pose; name the controller otherwise');
+    const f = c.file;
+    out.set(c.name, { phenome: buildPhenome({ genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator }), oscillator: f.controller.oscillator });
+  }
+  return out;
+}
+
+/**
+ * The built-in "rest" controller: it holds every joint at its rest angle and leaves the other
+ * outputs alone, so the walker's feedback memory survives a visit to it.
+ */
+function restPhenome(targets: Float64Array): Phenome {
+  return { tick: (_inputs, outputs) => outputs.set(targets, JOINT_SLOT) };
+}
+
+export class DriveSession {
+  private readonly driver: SpiderDriver;
+  private readonly euler = [0, 0, 0];
+
+  constructor(readonly world: SpiderWorld, controllers: ReadonlyMap<string, DriverController>) {
+    const all = new Map(controllers);
+    all.set(REST, { phenome: restPhenome(restPoseActions(world.model)), oscillator: 'constant' });
+    this.driver = new SpiderDriver(world, all);
+  }
+
+  get active(): string { return this.driver.current ?? REST; }
+  /** The loaded controllers, "rest" left out. */
+  get names(): string[] { return this.driver.names.filter((n) => n !== REST); }
+
+  /** A fresh world (its preparation runs through tick()), with `active` selected. */
+  reset(seed: number, active = this.active): void {
+    this.driver.reset(seed);
+    this.driver.use(active);
+  }
+
+  /** The page's key press: false (nothing happens) if `name` runs already or is not loaded. */
+  use(name: string): boolean {
+    if (name === this.active || !this.driver.names.includes(name)) return false;
+    this.driver.use(name);
+    return true;
+  }
+
+  tick(): void { this.driver.tick(); }
+
+  /** Horizontal sternum speed over the driver's window (what the page plots and times). */
+  speed(): number { return this.driver.speed(); }
+
+  /** Sternum heading (yaw, rad; grows turning left). */
+  heading(): number {
+    const p = this.world.poses;
+    const s = this.world.model.sternum * POSE_FLOATS;
+    eulerAngles(p[s + 3], p[s + 4], p[s + 5], p[s + 6], this.euler);
+    return this.euler[2];
+  }
+
+  /** The world's fall condition at this tick (vital contact, or tipped past fallUpright); unlike world.fell it does not latch. */
+  downNow(): boolean {
+    const w = this.world;
+    const p = w.poses;
+    const s = w.model.sternum * POSE_FLOATS;
+    return w.inControl && (w.vitalContact || upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]) < w.params.fallUpright);
+  }
+}
+
+export interface PlayResult {
+  trace: DriveTrace;
+  /** Whether SpiderWorld reported a fall (world.fell) at any time in the session. */
+  fell: boolean;
+  /** Seconds into the schedule of the first fall, or null. */
+  fellAt: number | null;
+  /** Non-finite physics restarted the world (as the page does: same seed, same controller). */
+  nanRestarts: number;
+}
+
+/**
+ * Plays a key schedule from a fresh world: reset(seed) holding the rest pose (the page starts so),
+ * the preparation, then each hold's key at its first tick. Hold boundaries are rounded to whole
+ * control ticks on the running total, so the schedule's length is kept exactly.
+ */
+export function playSchedule(session: DriveSession, holds: readonly Hold[], seed: number): PlayResult {
+  const w = session.world;
+  session.reset(seed, REST);
+  while (!w.inControl) session.tick();
+  const hz = w.params.controlHz;
+  const trace: DriveTrace = { hz, initial: session.active, heading0: session.heading(), active: [], speed: [], heading: [], down: [] };
+  let fellAt: number | null = null;
+  let nanRestarts = 0;
+  let elapsed = 0;
+  let tick = 0;
+  for (const h of holds) {
+    if (h.key !== 'none') session.use(KEY_CONTROLLER[h.key]);
+    elapsed += h.seconds;
+    for (const end = Math.round(elapsed * hz); tick < end; tick++) {
+      const wasFell = w.fell;
+      session.tick();
+      if (w.nan) {
+        session.reset(seed);
+        nanRestarts++;
+      }
+      // A fall as SpiderWorld reports it; once fallen, every later return of its condition.
+      const newFall = w.fell && !wasFell;
+      if (newFall && fellAt === null) fellAt = (tick + 1) / hz;
+      trace.active.push(session.active);
+      trace.speed.push(session.speed());
+      trace.heading.push(session.heading());
+      trace.down.push(newFall || (w.fell && session.downNow()));
+    }
+  }
+  return { trace, fell: fellAt !== null, fellAt, nanRestarts };
+}
+
+/** The seeds of session `index` of a run with seed `seed`: the world's reset and the random schedule's. */
+export function sessionSeeds(seed: number, index: number): { reset: number; schedule: Rng } {
+  return { reset: deriveSeed(seed, index, 1), schedule: new Rng(deriveSeed(seed, index, 2)) };
+}

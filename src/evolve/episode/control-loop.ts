@@ -1,0 +1,62 @@
+/**
+ * The one control tick every runner shares (EpisodeRunner, SpiderDriver): the
+ * 56 inputs are built from the world (sensors.observe) with the previous
+ * tick's outputs, the phenome maps them to 56 outputs, outputs 16..55 drive
+ * the 40 (ACTUATED_JOINTS) joints, physics steps.
+ *
+ * The outputs persist between ticks and across a change of phenome: that is
+ * the paper's switch (Controller.cpp), where nothing is reset, so the walker's
+ * feedback slots and the oscillator clock (the world's control ticks) carry on.
+ * The one thing a new controller gets afresh is input rule 2's heading frame
+ * (sensors.ts): its heading input starts at 0 when it takes over, so "forward"
+ * is wherever the spider faces when a person presses W.
+ */
+import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../../sim/sensors.js';
+import type { SpiderWorld } from '../../sim/world.js';
+import type { Phenome } from '../hyperneat/phenome.js';
+import { ACTUATED_JOINTS } from '../../sim/model.js';
+import { restPoseActions } from '../../sim/rest-pose.js';
+
+export type { Phenome } from '../hyperneat/phenome.js';
+
+export class ControlLoop {
+  // Re-usable buffers: a tick allocates nothing.
+  private readonly inputs = new Float64Array(GRID_SIZE);
+  /** The last tick's 56 outputs (zeros after reset). */
+  readonly outputs = new Float64Array(GRID_SIZE);
+  private readonly actions = new Float64Array(ACTUATED_JOINTS);
+  /** The rest pose's commands, per model (restPoseActions, computed once). */
+  private rest: { model: SpiderWorld['model']; actions: Float64Array } | null = null;
+  private readonly headingFrame: HeadingFrame = { ref: 0, set: false };
+  private lastPhenome: Phenome | null = null;
+
+  /** A fresh episode: no previous outputs. */
+  reset(): void {
+    this.outputs.fill(0);
+    this.headingFrame.set = false;
+    this.lastPhenome = null;
+  }
+
+  /** One control tick of `phenome` on `world` (which must be past its preparation). */
+  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null): void {
+    if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; }
+    observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame });
+    phenome.tick(this.inputs, this.outputs);
+    for (let j = 0; j < ACTUATED_JOINTS; j++) {
+      const o = this.outputs[JOINT_SLOT + j];
+      // A phenome that emits NaN gets a neutral command instead of poisoning Bullet.
+      this.actions[j] = Number.isFinite(o) ? o : 0;
+    }
+    // A disturbance (episode.ts): offsets on the joint targets for a few ticks, as a shove would jolt them.
+    if (kick) for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] += kick[j];
+    world.step(this.actions);
+  }
+
+  /** One tick with every actuated joint commanded to its rest angle (no controller selected). */
+  holdStill(world: SpiderWorld): void {
+    this.lastPhenome = null;
+    if (this.rest?.model !== world.model) this.rest = { model: world.model, actions: restPoseActions(world.model) };
+    this.actions.set(this.rest.actions);
+    world.step(this.actions);
+  }
+}

@@ -1,0 +1,24 @@
+/**
+ * A controller: what a genome file describes, made runnable. The genome's CPPN
+ * is decoded on the substrate into a flat network (the phenome); the IO
+ * settings say how the 56 inputs are filled (oscillator or constants).
+ */
+import { decode } from './decoder.js';
+import { CompiledCppn } from '../genome/cppn.js';
+import { RhythmPhenome, decodeRhythm } from './rhythm.js';
+import type { CppnGenome } from '../genome/genome-types.js';
+import type { SubstrateSettings } from './substrate.js';
+import type { Phenome } from './phenome.js';
+import type { Oscillator } from '../../sim/sensors.js';
+
+export interface ControllerSpec {
+  genome: CppnGenome;
+  substrate: SubstrateSettings;
+  oscillator: Oscillator;
+}
+
+export function buildPhenome(spec: ControllerSpec): Phenome {
+  if (spec.oscillator !== 'rhythm') return decode(spec.genome, spec.substrate);
+  const cppn = new CompiledCppn(spec.genome);
+  return new RhythmPhenome(decode(cppn, spec.substrate), decodeRhythm(cppn));
+}

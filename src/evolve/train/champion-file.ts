@@ -1,0 +1,55 @@
+/**
+ * A trained champion as a genome file, for the CLI and the page alike. The
+ * creation time is passed in: src/evolve reads no clock. Trained with a lead,
+ * the file embeds the lead (and its lead-in seconds) so a replay can rerun it.
+ */
+import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
+import { leadAt, leadIndexFor, type Champion, type TrainConfig } from './trainer.js';
+import { TASK_RULES } from '../episode/tasks.js';
+import { feedbackSlotsFor, oscillatorForTask } from '../episode/controller-kinds.js';
+import { drawLeadSeconds } from '../episode/lead.js';
+import { WASM_BUILD_ID } from '../../sim/wasm-build-id.js';
+import { ARACHNE_VERSION } from '../../core/version.js';
+import { MATH_RULE } from '../../core/det-math.js';
+
+export function championFile(config: TrainConfig, champion: Champion, createdAt: string): GenomeFile {
+  const oscillator = oscillatorForTask(config.task, config.io);
+  // The lead that drove the evaluation the file's fitness records (one of a handover pool).
+  const pool = config.lead;
+  const lead = pool ? leadAt(pool, champion.leadIndex ?? leadIndexFor(pool, champion.seed)) : undefined;
+  return createGenomeFile({
+    task: config.task,
+    genome: champion.genome,
+    substrate: config.substrate,
+    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator },
+    params: { sim: { ...config.sim } as Record<string, number | string>, neat: config.neat as unknown as Record<string, number> },
+    fitness: { value: champion.drawFitness ?? champion.fitness, rules: TASK_RULES, math: MATH_RULE, terms: champion.terms },
+    provenance: {
+      seed: config.seed,
+      generation: champion.generation,
+      arachneVersion: ARACHNE_VERSION,
+      wasmBuild: WASM_BUILD_ID,
+      createdAt,
+      source: 'arachne',
+      evalSeed: champion.seed,
+      episodeSeconds: config.seconds,
+      ...(config.stallSeconds ? { stallSeconds: config.stallSeconds } : {}),
+      ...(config.kicks ? { kicks: { ...config.kicks } } : {}),
+      ...(config.robust ? { robust: { ...config.robust } } : {}),
+      ...(config.robust ? { notes: `Scored over ${config.robust.draws} draws (${config.robust.aggregate}${config.robust.racing ? ', raced' : ''}): ${champion.fitness.toFixed(4)}; the recorded fitness is the median draw's (evalSeed), which replay reproduces.` } : {}),
+    },
+    ...(lead ? {
+      lead: {
+        task: lead.file.task,
+        genome: lead.file.cppn.genome,
+        substrate: lead.file.substrate,
+        controller: lead.file.controller,
+        fitness: lead.file.fitness.value,
+        provenance: lead.file.provenance,
+        ...(lead.path !== undefined ? { path: lead.path.slice(-200) } : {}),
+        seconds: champion.leadSeconds ?? drawLeadSeconds(champion.seed, pool!.seconds),
+        secondsRange: pool!.seconds,
+      },
+    } : {}),
+  });
+}

@@ -1,0 +1,85 @@
+/**
+ * The evaluation request of a genome file: the one place a file becomes an EvalRequest, for
+ * `arachne replay`, `arachne rank`, the page's Insight score and the tests. With no overrides
+ * everything is as the file records it (recordedEvaluation: physics, task, episode length, seed,
+ * task rules, math rule, stall stop, kicks; and its lead-in), so evaluating the request reproduces
+ * the recorded fitness. Each override changes that one thing.
+ */
+import { validateSimParams } from '../../sim/params.js';
+import type { EvalRequest } from './eval-context.js';
+import type { Kicks } from '../episode/episode.js';
+import { DEFAULT_LEAD_SECONDS, drawLeadSeconds, type LeadRequest } from '../episode/lead.js';
+import { isTaskName, type TaskName, type TaskRules } from '../episode/tasks.js';
+import { recordedEvaluation, type GenomeFile } from '../files/genome-file.js';
+import type { MathRule } from '../../core/det-math.js';
+
+export interface FileRequestOverrides {
+  /** Request index (results are matched by it). @default 0 */
+  index?: number;
+  task?: TaskName;
+  /** Control-phase seconds. */
+  seconds?: number;
+  seed?: number;
+  rules?: TaskRules;
+  math?: MathRule;
+  /** Stall stop in whole seconds; 0: none. */
+  stallSeconds?: number;
+  /** null: no disturbances; absent: the recorded ones. */
+  kicks?: Kicks | null;
+  /** Physics in place of the file's `params.sim` (e.g. training's), under `sim`. */
+  physics?: Readonly<Record<string, unknown>>;
+  /** Physics overrides on top of the file's (or `physics`), e.g. `{ restNoise: 0.05 }`. */
+  sim?: Readonly<Record<string, unknown>>;
+  /** Another controller to drive first (its genome file); null: none; absent: the recorded lead, if any. */
+  lead?: GenomeFile | null;
+  /**
+   * Lead-in seconds. Absent: the recorded ones while the seed is the recorded one; with another
+   * seed, drawn from that seed in the recorded range (DEFAULT_LEAD_SECONDS without one), as
+   * training draws them, so a lead-in still depends on nothing but the request.
+   */
+  leadSeconds?: number;
+}
+
+/**
+ * `file`'s evaluation request with `overrides`. Throws on physics that do not validate (the
+ * message lists them), on a task that is not an evaluation task, and on lead-in seconds given
+ * for an evaluation without a lead.
+ */
+export function fileRequest(file: GenomeFile, overrides: FileRequestOverrides = {}): EvalRequest {
+  const o = overrides;
+  const recorded = recordedEvaluation(file);
+  const task = o.task ?? file.task;
+  if (!isTaskName(task)) throw new Error(`cannot evaluate task ${task}`);
+  const sim = validateSimParams({ ...(o.physics ?? file.params.sim), ...o.sim });
+  if (!sim.ok) throw new Error(sim.errors.join('; '));
+  const seed = o.seed ?? recorded.seed;
+  const stallSeconds = o.stallSeconds ?? recorded.stallSeconds;
+  const kicks = o.kicks === null ? undefined : o.kicks ?? recorded.kicks;
+  const lead = leadOf(file, o, seed);
+  return {
+    index: o.index ?? 0,
+    genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
+    task, sim: sim.params,
+    seconds: o.seconds ?? recorded.seconds,
+    seed,
+    rules: o.rules ?? recorded.rules,
+    math: o.math ?? recorded.math,
+    ...(stallSeconds ? { stallSeconds } : {}),
+    ...(kicks ? { kicks } : {}),
+    ...(lead ? { lead } : {}),
+  };
+}
+
+function leadOf(file: GenomeFile, o: FileRequestOverrides, seed: number): LeadRequest | undefined {
+  const spec = o.lead === null ? undefined
+    : o.lead ? { genome: o.lead.cppn.genome, substrate: o.lead.substrate, oscillator: o.lead.controller.oscillator }
+      : file.lead ? { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator }
+        : undefined;
+  if (!spec) {
+    if (o.leadSeconds !== undefined) throw new Error('lead-in seconds given, but the evaluation has no lead');
+    return undefined;
+  }
+  const seconds = o.leadSeconds
+    ?? (o.seed === undefined && file.lead ? file.lead.seconds : drawLeadSeconds(seed, file.lead?.secondsRange ?? DEFAULT_LEAD_SECONDS));
+  return { ...spec, seconds };
+}

@@ -1,0 +1,78 @@
+/**
+ * Training recipes (src/evolve/recipe.ts): a tiny recipe made for the test walks through every
+ * stage; a run resumed from its checkpoint mid-stage (through JSON, as from disk) ends exactly as a
+ * straight run; malformed recipes are refused with the field named.
+ */
+import { readFileSync } from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { RecipeRun, parseRecipe, stageConfig, type Recipe, type StageEvent } from '../../../src/evolve/train/recipe.js';
+import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
+import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
+
+const tiny = parseRecipe(JSON.parse(readFileSync('tests/fixtures/recipes/tiny.json', 'utf8')));
+let evaluator: SerialEvaluator;
+beforeAll(async () => { evaluator = new SerialEvaluator(await loadAmmoNode()); });
+afterAll(async () => { await evaluator.close(); });
+
+async function runAll(run: RecipeRun, events: StageEvent[] = []): Promise<StageEvent[]> {
+  while (!run.done) events.push(...await run.step(evaluator));
+  return events;
+}
+
+describe('training recipes', () => {
+  it('walks a tiny recipe through every stage, each with its own scoring and champion', async () => {
+    const run = RecipeRun.create(tiny, 5);
+    const events = await runAll(run);
+    const ends = events.filter((e) => e.kind === 'stage-end');
+    expect(ends.map((e) => e.stage)).toEqual([0, 1, 2]);
+    // Stage 1 advances on fitness after its minimum of 2 generations; the others run their budget.
+    expect(ends.map((e) => (e.kind === 'stage-end' ? e.generations : 0))).toEqual([2, 2, 2]);
+    const configs = ends.map((e) => (e.kind === 'stage-end' ? e.config : null)!);
+    expect(configs[0].seconds).toBe(1);
+    expect(configs[1]).toMatchObject({ seconds: 2, stallSeconds: 1, kicks: { count: 1, strength: 0.3 }, robust: { draws: 2, aggregate: 'lowerHalfMean', racing: true } });
+    expect(configs[1].sim).toMatchObject({ restNoise: 0.02, insertionOrder: 'original' });
+    expect(configs[2].robust).toMatchObject({ draws: 2, aggregate: 'mean', racing: false });
+    expect(configs.every((c) => c.io === 'rhythm')).toBe(true);
+    for (const e of ends) if (e.kind === 'stage-end') expect(e.champion).not.toBeNull();
+    expect(run.generation).toBe(6);
+    // The population carries across stages: generation numbers run on, species persist.
+    const gens = events.flatMap((e) => (e.kind === 'generation' ? [e.record.generation] : []));
+    expect(gens).toEqual([0, 1, 2, 3, 4, 5]);
+  }, 180_000);
+
+  it('resumed mid-stage from a JSON checkpoint, it ends exactly as a straight run', async () => {
+    const straight = RecipeRun.create(tiny, 9);
+    await runAll(straight);
+    const first = RecipeRun.create(tiny, 9);
+    while (first.generation < 3) await first.step(evaluator); // gen 3 is the middle of stage 2
+    expect(first.stage).toBe(1);
+    expect(first.stageGenerations).toBe(1);
+    const resumed = RecipeRun.fromCheckpoint(JSON.parse(JSON.stringify(first.toCheckpoint())));
+    await runAll(resumed);
+    expect(resumed.toCheckpoint()).toEqual(straight.toCheckpoint());
+  }, 180_000);
+
+  it('refuses malformed recipes, naming the field', () => {
+    const bad = (patch: (r: Recipe) => void): (() => void) => () => { const r = structuredClone(tiny); patch(r); parseRecipe(r); };
+    expect(bad((r) => { r.stages = []; })).toThrow(/stages/);
+    expect(bad((r) => { (r as { version: number }).version = 2; })).toThrow(/version/);
+    expect(bad((r) => { r.stages[0].advance.maxGenerations = 0; })).toThrow(/maxGenerations/);
+    expect(bad((r) => { r.stages[1].sim = { restNoise: 5 }; })).toThrow(/stages\.1\.sim.*restNoise/);
+    expect(bad((r) => { r.task = 'stand'; })).toThrow(/stall stop is for walking/);
+    expect(bad((r) => { (r.stages[0] as Record<string, unknown>).extra = 1; })).toThrow(/extra|Invalid key/);
+    expect(bad((r) => { r.stages[2].task = 'stand'; })).toThrow(/stages\.2\.task: stand trains a stander, the recipe a mover/);
+    expect(bad((r) => { r.stages[1].task = 'turn_left'; })).toThrow(/stages\.1\.stallSeconds: a stall stop is for walking stages/);
+  });
+
+  it('a stage may change the task within the controller kind: the shipped turner recipes walk first, then turn', () => {
+    for (const side of ['left', 'right'] as const) {
+      const r = parseRecipe(JSON.parse(readFileSync(`public/recipes/turn_${side}.json`, 'utf8')));
+      expect(r.task).toBe(`turn_${side}`);
+      const tasks = r.stages.map((_, k) => stageConfig(r, k, 1, 0).task);
+      expect(tasks).toEqual(['walk', 'walk', `turn_${side}`]);
+      expect(stageConfig(r, 2, 1, 0).io).toBe('rhythm');
+    }
+    const index = JSON.parse(readFileSync('public/recipes/index.json', 'utf8')) as { recipes: { file: string }[] };
+    for (const { file } of index.recipes) expect(() => parseRecipe(JSON.parse(readFileSync(`public/recipes/${file}`, 'utf8')))).not.toThrow();
+  });
+});
