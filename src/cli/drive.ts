@@ -1,7 +1,7 @@
 /**
  * `arachne drive`: plays what a person does at the page's Drive tab, headless, with the page's
- * controllers, physics and switching (src/evolve/drive-session.ts), and reports falls, stalls,
- * stop / start times and turn rates (src/evolve/drive-metrics.ts).
+ * controllers, physics and switching (src/evolve/drive/drive-session.ts), and reports falls, stalls,
+ * stop / start times and turn rates (src/evolve/drive/drive-metrics.ts).
  */
 import { parseArgs } from 'node:util';
 import { readFileSync } from 'node:fs';

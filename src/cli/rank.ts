@@ -2,7 +2,7 @@
  * `arachne rank (CHECKPOINT.json | FILE.json...) [--seeds 8] [--seed 1] [--seconds T] [--sim k=v,...]
  *   [--stall-stop S] [--workers N] [--top 10] [--out BEST.json] [--json]`
  *
- * Re-evaluates controllers on the same N seeds and ranks them by mean fitness (src/evolve/rank.ts).
+ * Re-evaluates controllers on the same N seeds and ranks them by mean fitness (src/evolve/train/seed-rank.ts).
  * A training checkpoint ranks its run's champion and every genome of its next generation, evaluated
  * as the run evaluates (task, physics, episode, stall stop, lead); `--out` writes the first as a
  * genome file whose recorded fitness is its evaluation on the median seed (so `replay` reproduces it)

@@ -1,6 +1,6 @@
 /**
  * `arachne train --recipe NAME|FILE --out DIR [--seed S] [--workers N | --redis URL [--queue NAME]] [--resume]`: runs a training
- * recipe (src/evolve/recipe.ts) from NEAT's minimal seed through all its stages. NAME is a shipped
+ * recipe (src/evolve/train/recipe.ts) from NEAT's minimal seed through all its stages. NAME is a shipped
  * recipe (public/recipes/NAME.json). After every generation DIR holds checkpoint.json (the whole
  * run, recipe included: --resume continues exactly, mid-stage too), stats.csv / stats.json (with
  * the stage of each generation) and champion.json (the current stage's champion); at the end of each

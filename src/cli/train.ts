@@ -4,7 +4,7 @@
  *   [--lead FILE [--lead-seconds 2,5]] [--init FILE] [--sim key=value,...] [--stall-stop S]`
  *
  * --stall-stop S: an evaluation ends once the sternum moved less than 0.1 units over the last S
- * whole seconds (src/evolve/episode.ts), so long walking episodes (--seconds 60) cost little for
+ * whole seconds (src/evolve/episode/episode.ts), so long walking episodes (--seconds 60) cost little for
  * the many spiders that stop early. Recorded in the champion's provenance; replay applies it.
  *
  * Physics: the defaults plus TRAINING_SIM_PARAMS (joint velocity clamp 4.8 rad/s, tipping
@@ -23,7 +23,7 @@
  * every controller input rule 2 (src/sim/sensors.ts; --io paper, the default, is the original's
  * scheme); --draws K scores each genome over K draws with derived seeds (perturbed starts with
  * --sim restNoise=..., disturbances with --kicks N[,STRENGTH]), aggregated by --aggregate
- * lowerHalfMean|mean and raced by successive halving unless --no-racing (src/evolve/robust.ts).
+ * lowerHalfMean|mean and raced by successive halving unless --no-racing (src/evolve/train/robust.ts).
  *
  * After every generation: DIR/stats.csv and DIR/stats.json (per-generation
  * statistics), DIR/champion.json (the best genome so far, a genome file) and

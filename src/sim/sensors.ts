@@ -28,7 +28,7 @@
  *   'constant' Standing0304, as above.
  *   'rhythm'   Arachne's walkers and turners (input rule 2): slots 3 / 7 are sin / cos of
  *              RHYTHM_OMEGA t, slots 4-6 feed back; the controller adds an evolved per-joint
- *              rhythm to its outputs (evolve/rhythm.ts), which reads its clock from slots 3 / 7.
+ *              rhythm to its outputs (evolve/hyperneat/rhythm.ts), which reads its clock from slots 3 / 7.
  *   'steady'   Arachne's standers (input rule 2): slots 3-7 are 1, as 'constant'.
  * Input rule 2 (rhythm, steady) changes two inputs that trapped the original's gaits:
  *   slot 2     heading relative to a frame the control loop keeps (HeadingFrame): 0 when the

@@ -20,7 +20,7 @@
  *                   { v: 1, type: 'recipe-progress', progress (RecipeProgress) }
  *                   { v: 1, type: 'stage-end', result (StageChampion), stages, final }
  *
- * A recipe run (src/evolve/recipe.ts) sends 'generation' reports too (records, the stage's live
+ * A recipe run (src/evolve/train/recipe.ts) sends 'generation' reports too (records, the stage's live
  * champion), plus its stage progress and each stage's champion file; its IndexedDB record is a
  * SavedRecipeRun (kind 'recipe'), the RecipeCheckpoint with the stage champions so far.
  */

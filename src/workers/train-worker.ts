@@ -5,7 +5,7 @@
  * Stop is the page terminating this worker (its evaluation workers go with
  * it); the last generation's checkpoint stays in IndexedDB for a resume.
  *
- * A recipe run (RecipeRun) goes through recipeStep (src/evolve/recipe-loop.ts), the loop the CLI's
+ * A recipe run (RecipeRun) goes through recipeStep (src/evolve/train/recipe-loop.ts), the loop the CLI's
  * `train --recipe` has, so the same recipe, seed and population give the same stage champions in
  * the page and in Node; each stage's champion file is reported and kept in the saved record.
  */
