@@ -16,7 +16,8 @@
  *      tick's yaw): forward is the way the spider faces when it takes over, as a person's W
  *      means on the page (input rule 2 gives the controller that frame too). Before, forward
  *      was the world's +z, which after a turner's lead-in can be sideways or backward. From the
- *      prepared pose the two differ only by the start noise's yaw.
+ *      prepared pose the two differ only by the start noise's yaw. walk_after_stand too: its
+ *      walk and its start response (forward speed above 0.5 and 1.5) in that frame.
  */
 
 export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand'] as const;

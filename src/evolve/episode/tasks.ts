@@ -87,8 +87,8 @@ export function createTracker(task: TaskName, hz: number, rules: TaskRules = TAS
     case 'stand': return new StandTracker(hz);
     case 'turn_left': return new TurnTracker(hz, +1, leapRule, leapFloor);
     case 'turn_right': return new TurnTracker(hz, -1, leapRule, leapFloor);
-    case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand');
-    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor, false), hz, 'stand->walk');
+    case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand', false);
+    case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor, ownFrame), hz, 'stand->walk', ownFrame);
   }
 }
 
@@ -105,15 +105,20 @@ class ResponseTracker implements TaskTracker {
   private readonly labels: string[];
   private readonly times: (number | null)[];
   private ticks = 0;
-  constructor(private readonly inner: TaskTracker, private readonly hz: number, private readonly key: 'walk->stand' | 'stand->walk') {
+  // The walking frame (rules 4): forward is the heading at the first tick, as for WalkTracker.
+  private fx = 0; private fz = 1;
+  constructor(private readonly inner: TaskTracker, private readonly hz: number, private readonly key: 'walk->stand' | 'stand->walk', private readonly ownFrame: boolean) {
     this.thresholds = RESPONSE_THRESHOLDS[key];
     this.labels = this.thresholds.map(thresholdLabel);
     this.times = this.thresholds.map(() => null);
   }
   tick(v: TickView): void {
     this.inner.tick(v);
+    if (this.ticks === 0 && this.ownFrame) { this.fx = sin(v.heading); this.fz = cos(v.heading); }
     this.ticks++;
-    this.meter.push(v.x, v.z);
+    // Forward speed is measured along the walking frame's forward (+z unless ownFrame).
+    if (this.ownFrame) this.meter.push(v.x * this.fz - v.z * this.fx, v.x * this.fx + v.z * this.fz);
+    else this.meter.push(v.x, v.z);
     if (!this.meter.full) return;
     const speed = this.key === 'stand->walk' ? this.meter.forwardSpeed(this.hz) : this.meter.speed(this.hz);
     for (let i = 0; i < this.thresholds.length; i++) {

@@ -97,6 +97,27 @@ describe('walk fitness', () => {
     expect(old.value).toBeLessThan(own.value - 3);
   });
 
+  it('rules 4: walk_after_stand times its start along the heading it took over with', () => {
+    const hz = 60;
+    const h0 = Math.PI / 2; // facing +x: a walk that way has no +z speed at all
+    const run = (rules: TaskRules) => {
+      const t = createTracker('walk_after_stand', hz, rules);
+      for (let k = 0; k < 3 * hz; k++) {
+        const d = (2 * k) / hz; // 2 units/s, above both start thresholds from the first window
+        t.tick({ ...view(0), x: d * Math.sin(h0), z: d * Math.cos(h0), heading: h0 });
+      }
+      return t.finish(3, 3);
+    };
+    const own = run(4);
+    const old = run(3);
+    expect(own.terms.toAbove0_5).toBeGreaterThanOrEqual(0);
+    expect(own.terms.toAbove1_5).toBeGreaterThanOrEqual(0);
+    expect(own.terms.toAbove1_5).toBeLessThan(0.5);
+    expect(own.terms.response).toBeGreaterThan(1);
+    expect(old.terms.toAbove0_5).toBe(-1); // +z never moves: never reached
+    expect(old.terms.response).toBe(0);
+  });
+
   it('subtracts the largest lateral drift and never goes below 0', () => {
     const t = createTracker('walk', 60);
     for (let k = 0; k < 120; k++) t.tick(view(-k / 60, k / 30));
