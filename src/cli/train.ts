@@ -32,37 +32,25 @@
  * the checkpoint and exits; a second Ctrl-C exits at once (the last
  * generation's checkpoint is already on disk).
  */
-import { parseArgs } from 'node:util';
-import { existsSync, mkdirSync, readFileSync } from 'node:fs';
+import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { availableParallelism } from 'node:os';
 import cliProgress from 'cli-progress';
-import { Trainer, defaultTrainConfig, type GenerationRecord, type TrainerCheckpoint } from '../evolve/train/trainer.js';
-import { TASKS, baseTask, isTaskName } from '../evolve/episode/tasks.js';
-import { DEFAULT_LEAD_SECONDS, MAX_LEADS, leadRangeProblems } from '../evolve/episode/lead.js';
-import { validateSimParams } from '../sim/params.js';
+import type { Trainer } from '../evolve/train/trainer.js';
+import { TASKS } from '../evolve/episode/tasks.js';
+import { DEFAULT_LEAD_SECONDS } from '../evolve/episode/lead.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/train/evaluator.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
-import { readGenomeFile, writeFileAtomic, writeGenomeFile } from './genome-io.js';
-import { championFile } from '../evolve/train/champion-file.js';
-import { intArg, numArg, printHelp, simOverridesArg } from './args.js';
-import { IO_SCHEMES, type IoScheme } from '../evolve/episode/controller-kinds.js';
-import { AGGREGATES, type Aggregate } from '../evolve/train/robust.js';
-import type { Kicks } from '../evolve/episode/episode.js';
+import { printHelp, simOverridesArg } from './args.js';
+import { IO_SCHEMES } from '../evolve/episode/controller-kinds.js';
+import { AGGREGATES } from '../evolve/train/robust.js';
 import { isRecipeCheckpoint, runRecipe } from './train-recipe.js';
 import { openQueueEvaluator } from './queue-evaluator-arg.js';
+import { parseTrainArgs, type TrainArgs } from './train-args.js';
+import { newTrainer, resumeTrainer } from './train-setup.js';
+import { writeOutputs, type TimedRecord } from './train-output.js';
 
 export { simOverridesArg };
-
-interface TimedRecord extends GenerationRecord {
-  seconds: number;
-  evalsPerSecond: number;
-  /** Control ticks simulated per second (EvalResult.ticks; preparation and lead-ins included). */
-  ticksPerSecond: number;
-}
-
-const CSV_COLUMNS: (keyof TimedRecord)[] = ['generation', 'best', 'mean', 'species', 'compatThreshold', 'bestEver', 'failures', 'meanNodes', 'meanConnections', 'seconds', 'evalsPerSecond', 'ticksPerSecond'];
 
 const HELP = `usage: arachne train --out DIR [--task TASK] [--population N] [--generations G] [--workers N]
                      [--seed S] [--seconds T] [options]
@@ -116,110 +104,33 @@ example:
 
 export async function run(argv: string[]): Promise<number> {
   if (printHelp(argv, HELP)) return 0;
-  const outAt = argv.indexOf('--out');
-  if (argv.includes('--recipe') || (argv.includes('--resume') && outAt >= 0 && isRecipeCheckpoint(join(argv[outAt + 1] ?? '', 'checkpoint.json')))) return runRecipe(argv);
-  const { values } = parseArgs({
-    args: argv,
-    options: {
-      task: { type: 'string', default: 'walk' },
-      population: { type: 'string', default: '150' },
-      generations: { type: 'string', default: '300' },
-      workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
-      seed: { type: 'string', default: '1' },
-      seconds: { type: 'string', default: '10' },
-      out: { type: 'string' },
-      resume: { type: 'boolean', default: false },
-      lead: { type: 'string', multiple: true },
-      /** Start from this genome file's CPPN (it, plus mutated copies) instead of NEAT's minimal seed. */
-      init: { type: 'string' },
-      'lead-seconds': { type: 'string' },
-      /** End an evaluation once the spider has stalled (moved < 0.1 units) for S whole seconds: cheap long episodes. */
-      'stall-stop': { type: 'string' },
-      /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
-      sim: { type: 'string' },
-      io: { type: 'string' },
-      draws: { type: 'string' },
-      aggregate: { type: 'string' },
-      'no-racing': { type: 'boolean', default: false },
-      kicks: { type: 'string' },
-      /** No progress bar (for logs); the per-generation lines still print. */
-      quiet: { type: 'boolean', default: false },
-      /** Evaluate through a BullMQ queue on this Redis (src/dist/queue-evaluator.ts) instead of local threads. */
-      redis: { type: 'string' },
-      queue: { type: 'string', default: 'arachne-eval' },
-    },
-  });
-  if (!values.out) throw new Error('--out DIR is required');
-  const out = values.out;
-  const checkpointPath = join(out, 'checkpoint.json');
-  const statsPath = join(out, 'stats.json');
-  const workers = intArg('workers', values.workers, 1, 256);
-  let trainer: Trainer;
-  let timed: TimedRecord[] = [];
-  if (values.resume) {
-    if (!existsSync(checkpointPath)) throw new Error(`--resume: no checkpoint at ${checkpointPath}`);
-    trainer = Trainer.fromCheckpoint(JSON.parse(readFileSync(checkpointPath, 'utf8')) as TrainerCheckpoint);
-    if (existsSync(statsPath)) timed = (JSON.parse(readFileSync(statsPath, 'utf8')) as TimedRecord[]).slice(0, trainer.records.length);
-    const generations = argv.includes('--generations') ? intArg('generations', values.generations, 1, 1e6) : trainer.config.generations;
-    if (generations !== trainer.config.generations) trainer.config.generations = generations;
-    if (values.lead !== undefined || values['lead-seconds'] !== undefined) log('--resume: ignoring --lead / --lead-seconds; the checkpoint records its lead');
-    if (values['stall-stop'] !== undefined) log('--resume: ignoring --stall-stop; the checkpoint records its own');
-    log(`resuming ${trainer.config.task} from generation ${trainer.generation} of ${trainer.config.generations}`);
-  } else {
-    if (!isTaskName(values.task)) throw new Error(`--task must be one of ${TASKS.join(', ')} (got ${values.task})`);
-    const task = values.task;
-    if (values['lead-seconds'] !== undefined && values.lead === undefined) throw new Error('--lead-seconds needs --lead FILE');
-    const leadPaths = values.lead ?? [];
-    if (leadPaths.length > MAX_LEADS) throw new Error(`--lead: at most ${MAX_LEADS} files`);
-    const leadFiles = leadPaths.map((p) => readGenomeFile(p));
-    const leadFile = leadFiles[0];
-    const config = defaultTrainConfig(task, {
-      seed: intArg('seed', values.seed, 0, 0xffffffff),
-      generations: intArg('generations', values.generations, 1, 1e6),
-      seconds: numArg('seconds', values.seconds, 0.1, 600),
-      populationSize: intArg('population', values.population, 4, 10000),
-      ...(values['stall-stop'] !== undefined ? { stallSeconds: intArg('stall-stop', values['stall-stop'], 1, 3600) } : {}),
-      ...(leadFile ? {
-        lead: {
-          file: leadFile, seconds: leadSecondsArg(values['lead-seconds']), path: leadPaths[0],
-          ...(leadFiles.length > 1 ? { others: leadFiles.slice(1).map((file, k) => ({ file, path: leadPaths[k + 1] })) } : {}),
-        },
-      } : {}),
-      ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
-      ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
-      ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
-    });
-    if (values.draws === undefined && (values.aggregate !== undefined || values['no-racing'])) throw new Error('--aggregate / --no-racing need --draws K');
-    if (values.sim !== undefined) config.sim = { ...config.sim, ...simOverridesArg(values.sim) };
-    const simCheck = validateSimParams(config.sim);
-    if (!simCheck.ok) throw new Error(`--sim: ${simCheck.errors.join('; ')}`);
-    if (leadFile) {
-      const own = simCheck;
-      leadFiles.forEach((f, k) => {
-        const theirs = validateSimParams(f.params.sim);
-        if (own.ok && theirs.ok && JSON.stringify(own.params) !== JSON.stringify(theirs.params)) {
-          log(`warning: ${leadPaths[k]} records different sim params; the lead runs in this run's physics`);
-        }
-      });
-      const want = baseTask(task) === 'stand' ? 'walk' : baseTask(task) === 'walk' ? 'stand' : null;
-      if (leadFiles.length === 1 && want && isTaskName(leadFile.task) && baseTask(leadFile.task) !== want) log(`warning: --lead is a ${leadFile.task} controller; ${task} usually follows a ${want} controller`);
-    } else if (task === 'stand_after_walk' || task === 'walk_after_stand') {
-      log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
-    }
-    if (values.init !== undefined) {
-      const initFile = readGenomeFile(values.init);
-      if (JSON.stringify(initFile.substrate) !== JSON.stringify(config.substrate)) {
-        log(`warning: ${values.init} was decoded on another substrate; its CPPN will be decoded on this task's`);
-      }
-      config.initialGenome = initFile.cppn.genome;
-    }
-    if (existsSync(checkpointPath)) throw new Error(`${checkpointPath} exists: pass --resume to continue that run, or choose another --out`);
-    trainer = Trainer.create(config);
-  }
-  mkdirSync(out, { recursive: true });
+  if (isRecipeRun(argv)) return runRecipe(argv);
+  const args = parseTrainArgs(argv);
+  const { trainer, timed } = args.start.kind === 'resume' ? resumeTrainer(args.out, args.start, log) : newTrainer(args.out, args.start, log);
+  mkdirSync(args.out, { recursive: true });
+  const evaluator = await openEvaluator(args);
+  await train(trainer, evaluator, timed, args);
+  log(trainer.done ? `done: ${trainer.records.length} generations, champion fitness ${trainer.champion?.fitness.toFixed(4)}` : `stopped at generation ${trainer.generation}; resume with --resume`);
+  return 0;
+}
 
-  const evaluator: Evaluator = values.redis !== undefined ? await openQueueEvaluator(values.redis, values.queue, log)
-    : workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
+/** `--recipe`, or `--resume` of a directory whose checkpoint is a recipe run's: train-recipe.ts runs it. */
+function isRecipeRun(argv: string[]): boolean {
+  const outAt = argv.indexOf('--out');
+  return argv.includes('--recipe') || (argv.includes('--resume') && outAt >= 0 && isRecipeCheckpoint(join(argv[outAt + 1] ?? '', 'checkpoint.json')));
+}
+
+/** Where generations are evaluated: a Redis queue, this thread (--workers 1) or a worker pool. */
+async function openEvaluator(args: TrainArgs): Promise<Evaluator> {
+  if (args.redis !== undefined) return openQueueEvaluator(args.redis, args.queue, log);
+  return args.workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(args.workers);
+}
+
+/**
+ * The work: generations until the run is done or Ctrl-C asks it to stop, the outputs written after
+ * each. The evaluator is closed at the end, however it ends.
+ */
+async function train(trainer: Trainer, evaluator: Evaluator, timed: TimedRecord[], args: TrainArgs): Promise<void> {
   let stopRequested = false;
   const onSigint = (): void => {
     if (stopRequested) process.exit(130);
@@ -228,7 +139,7 @@ export async function run(argv: string[]): Promise<number> {
   };
   process.on('SIGINT', onSigint);
   const size = trainer.config.neat.populationSize;
-  const bar = values.quiet ? null : new cliProgress.SingleBar({
+  const bar = args.quiet ? null : new cliProgress.SingleBar({
     format: 'gen {gen} |{bar}| {value}/{total} genomes | ETA {eta_formatted} | best {best} | species {species}',
     hideCursor: true,
   }, cliProgress.Presets.shades_classic);
@@ -244,54 +155,21 @@ export async function run(argv: string[]): Promise<number> {
       bar?.stop();
       // Episodes per second (with robust scoring a genome takes several).
       timed.push({ ...record, seconds, evalsPerSecond: episodes / seconds, ticksPerSecond: ticks / seconds });
-      writeOutputs(out, trainer, timed);
-      log(`gen ${record.generation}: best ${record.best.toFixed(4)} mean ${record.mean.toFixed(4)} species ${record.species} ` +
-        `(${episodes} episodes, ${(episodes / seconds).toFixed(1)} evals/s, ${seconds.toFixed(1)} s)${record.failures ? `, ${record.failures} failed` : ''}`);
+      writeOutputs(args.out, trainer, timed);
+      log(generationLine(timed[timed.length - 1], episodes));
     }
   } finally {
     bar?.stop();
     process.off('SIGINT', onSigint);
     await evaluator.close();
   }
-  log(trainer.done ? `done: ${trainer.records.length} generations, champion fitness ${trainer.champion?.fitness.toFixed(4)}` : `stopped at generation ${trainer.generation}; resume with --resume`);
-  return 0;
 }
 
-function writeOutputs(out: string, trainer: Trainer, timed: TimedRecord[]): void {
-  writeFileAtomic(join(out, 'checkpoint.json'), JSON.stringify(trainer.toCheckpoint()));
-  writeFileAtomic(join(out, 'stats.json'), JSON.stringify(timed, null, 1));
-  const rows = timed.map((r) => CSV_COLUMNS.map((c) => String(r[c] ?? '')).join(',')); // rows from before a column: empty
-  writeFileAtomic(join(out, 'stats.csv'), [CSV_COLUMNS.join(','), ...rows].join('\n') + '\n');
-  if (trainer.champion) writeGenomeFile(join(out, 'champion.json'), championFile(trainer.config, trainer.champion, new Date().toISOString()));
+function generationLine(r: TimedRecord, episodes: number): string {
+  return `gen ${r.generation}: best ${r.best.toFixed(4)} mean ${r.mean.toFixed(4)} species ${r.species} ` +
+    `(${episodes} episodes, ${r.evalsPerSecond.toFixed(1)} evals/s, ${r.seconds.toFixed(1)} s)${r.failures ? `, ${r.failures} failed` : ''}`;
 }
 
 function log(msg: string): void {
   process.stdout.write(msg + '\n');
-}
-
-function ioArg(s: string): IoScheme {
-  if (!(IO_SCHEMES as readonly string[]).includes(s)) throw new Error(`--io must be one of ${IO_SCHEMES.join(', ')} (got ${s})`);
-  return s as IoScheme;
-}
-
-function aggregateArg(s: string | undefined): Aggregate {
-  if (s === undefined) return 'lowerHalfMean';
-  if (!(AGGREGATES as readonly string[]).includes(s)) throw new Error(`--aggregate must be one of ${AGGREGATES.join(', ')} (got ${s})`);
-  return s as Aggregate;
-}
-
-/** "N" or "N,STRENGTH" (strength in joint half ranges; default 0.5). */
-function kicksArg(s: string): Kicks {
-  const [n, strength] = s.split(',');
-  return { count: intArg('kicks', n, 0, 1000), strength: strength === undefined ? 0.5 : numArg('kicks strength', strength, 0, 2) };
-}
-
-/** "lo,hi" or one number (a fixed lead-in). */
-function leadSecondsArg(s: string | undefined): [number, number] {
-  if (s === undefined) return [DEFAULT_LEAD_SECONDS[0], DEFAULT_LEAD_SECONDS[1]];
-  const parts = s.split(',').map((p) => Number(p.trim()));
-  const range: [number, number] = parts.length === 1 ? [parts[0], parts[0]] : [parts[0], parts[1]];
-  const problems = parts.length > 2 ? ['expected lo,hi'] : leadRangeProblems(range);
-  if (problems.length) throw new Error(`--lead-seconds ${s}: ${problems.join('; ')}`);
-  return range;
 }

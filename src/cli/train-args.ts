@@ -1,0 +1,163 @@
+/**
+ * `arachne train`'s flags, parsed and checked into a typed options object (src/cli/train.ts has the
+ * help text). Only the flags are read here: the genome files they name are read when the run is
+ * set up (train-setup.ts).
+ */
+import { parseArgs } from 'node:util';
+import { availableParallelism } from 'node:os';
+import { TASKS, isTaskName, type TaskName } from '../evolve/episode/tasks.js';
+import { DEFAULT_LEAD_SECONDS, MAX_LEADS, leadRangeProblems } from '../evolve/episode/lead.js';
+import { IO_SCHEMES, type IoScheme } from '../evolve/episode/controller-kinds.js';
+import { AGGREGATES, type Aggregate, type RobustScoring } from '../evolve/train/robust.js';
+import type { Kicks } from '../evolve/episode/episode.js';
+import { intArg, numArg, simOverridesArg } from './args.js';
+
+export interface TrainArgs {
+  out: string;
+  workers: number;
+  /** No progress bar (for logs); the per-generation lines still print. */
+  quiet: boolean;
+  /** Evaluate through a BullMQ queue on this Redis (src/dist/queue-evaluator.ts) instead of local threads. */
+  redis?: string;
+  queue: string;
+  /** --resume continues DIR's checkpoint; otherwise a new run starts. */
+  start: ResumeArgs | NewRunArgs;
+}
+
+/** A resumed run takes its config from the checkpoint; only the total of generations may change. */
+export interface ResumeArgs {
+  kind: 'resume';
+  /** --generations given: the new total. */
+  generations?: number;
+  /** --lead / --lead-seconds or --stall-stop were given: they are ignored (and it says so). */
+  ignoredLead: boolean;
+  ignoredStallStop: boolean;
+}
+
+export interface NewRunArgs {
+  kind: 'new';
+  task: TaskName;
+  seed: number;
+  generations: number;
+  seconds: number;
+  populationSize: number;
+  stallSeconds?: number;
+  /** --lead FILE (repeated: a handover pool) with its lead-in range. */
+  lead?: { paths: string[]; seconds: [number, number] };
+  io?: IoScheme;
+  robust?: RobustScoring;
+  kicks?: Kicks;
+  /** --sim overrides on top of the training physics (checked against SimParams at set-up). */
+  sim?: Record<string, number | string>;
+  /** --init FILE: start from this genome file's CPPN (it, plus mutated copies) instead of NEAT's minimal seed. */
+  init?: string;
+}
+
+type FlagValues = ReturnType<typeof parseFlags>['values'];
+
+function parseFlags(argv: string[]) {
+  return parseArgs({
+    args: argv,
+    options: {
+      task: { type: 'string', default: 'walk' },
+      population: { type: 'string', default: '150' },
+      generations: { type: 'string', default: '300' },
+      workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
+      seed: { type: 'string', default: '1' },
+      seconds: { type: 'string', default: '10' },
+      out: { type: 'string' },
+      resume: { type: 'boolean', default: false },
+      lead: { type: 'string', multiple: true },
+      init: { type: 'string' },
+      'lead-seconds': { type: 'string' },
+      /** End an evaluation once the spider has stalled (moved < 0.1 units) for S whole seconds: cheap long episodes. */
+      'stall-stop': { type: 'string' },
+      /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
+      sim: { type: 'string' },
+      io: { type: 'string' },
+      draws: { type: 'string' },
+      aggregate: { type: 'string' },
+      'no-racing': { type: 'boolean', default: false },
+      kicks: { type: 'string' },
+      quiet: { type: 'boolean', default: false },
+      redis: { type: 'string' },
+      queue: { type: 'string', default: 'arachne-eval' },
+    },
+  });
+}
+
+/** The flags of a non-recipe `train`, checked in the order the messages have always come in. */
+export function parseTrainArgs(argv: string[]): TrainArgs {
+  const { values } = parseFlags(argv);
+  if (!values.out) throw new Error('--out DIR is required');
+  const workers = intArg('workers', values.workers, 1, 256);
+  return {
+    out: values.out,
+    workers,
+    quiet: values.quiet,
+    ...(values.redis !== undefined ? { redis: values.redis } : {}),
+    queue: values.queue,
+    // `--generations` among the words, not its default, decides whether a resumed run's total changes.
+    start: values.resume ? resumeArgs(values, argv.includes('--generations')) : newRunArgs(values),
+  };
+}
+
+function resumeArgs(values: FlagValues, generationsGiven: boolean): ResumeArgs {
+  return {
+    kind: 'resume',
+    ...(generationsGiven ? { generations: intArg('generations', values.generations, 1, 1e6) } : {}),
+    ignoredLead: values.lead !== undefined || values['lead-seconds'] !== undefined,
+    ignoredStallStop: values['stall-stop'] !== undefined,
+  };
+}
+
+function newRunArgs(values: FlagValues): NewRunArgs {
+  if (!isTaskName(values.task)) throw new Error(`--task must be one of ${TASKS.join(', ')} (got ${values.task})`);
+  if (values['lead-seconds'] !== undefined && values.lead === undefined) throw new Error('--lead-seconds needs --lead FILE');
+  const leadPaths = values.lead ?? [];
+  if (leadPaths.length > MAX_LEADS) throw new Error(`--lead: at most ${MAX_LEADS} files`);
+  const args: NewRunArgs = {
+    kind: 'new',
+    task: values.task,
+    seed: intArg('seed', values.seed, 0, 0xffffffff),
+    generations: intArg('generations', values.generations, 1, 1e6),
+    seconds: numArg('seconds', values.seconds, 0.1, 600),
+    populationSize: intArg('population', values.population, 4, 10000),
+    ...(values['stall-stop'] !== undefined ? { stallSeconds: intArg('stall-stop', values['stall-stop'], 1, 3600) } : {}),
+    ...(leadPaths.length > 0 ? { lead: { paths: leadPaths, seconds: leadSecondsArg(values['lead-seconds']) } } : {}),
+    ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
+    ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
+    ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
+  };
+  if (values.draws === undefined && (values.aggregate !== undefined || values['no-racing'])) throw new Error('--aggregate / --no-racing need --draws K');
+  if (values.sim !== undefined) args.sim = simOverridesArg(values.sim);
+  if (values.init !== undefined) args.init = values.init;
+  return args;
+}
+
+function ioArg(s: string): IoScheme {
+  if (!(IO_SCHEMES as readonly string[]).includes(s)) throw new Error(`--io must be one of ${IO_SCHEMES.join(', ')} (got ${s})`);
+  return s as IoScheme;
+}
+
+function aggregateArg(s: string | undefined): Aggregate {
+  if (s === undefined) return 'lowerHalfMean';
+  if (!(AGGREGATES as readonly string[]).includes(s)) throw new Error(`--aggregate must be one of ${AGGREGATES.join(', ')} (got ${s})`);
+  return s as Aggregate;
+}
+
+/** "N" or "N,STRENGTH" (strength in joint half ranges; default 0.5). */
+function kicksArg(s: string): Kicks {
+  const [n, strength] = s.split(',');
+  return { count: intArg('kicks', n, 0, 1000), strength: strength === undefined ? 0.5 : numArg('kicks strength', strength, 0, 2) };
+}
+
+/** "lo,hi" or one number (a fixed lead-in). */
+function leadSecondsArg(s: string | undefined): [number, number] {
+  if (s === undefined) return [DEFAULT_LEAD_SECONDS[0], DEFAULT_LEAD_SECONDS[1]];
+  const parts = s.split(',').map((p) => Number(p.trim()));
+  const range: [number, number] = parts.length === 1 ? [parts[0], parts[0]] : [parts[0], parts[1]];
+  const problems = parts.length > 2 ? ['expected lo,hi'] : leadRangeProblems(range);
+  if (problems.length) throw new Error(`--lead-seconds ${s}: ${problems.join('; ')}`);
+  return range;
+}
