@@ -1,6 +1,6 @@
 /**
- * Simulation parameters: one typed object, every field with its unit and default.
- * `defaultSimParams()` is the paper's arachnoid; `ORIGINAL_SIM_PARAMS` is what the
+ * Simulation parameters: one typed object, every field with its meaning, unit, default and range
+ * written once, in SIM_PARAM_SPECS. `defaultSimParams()` is the paper's arachnoid; `ORIGINAL_SIM_PARAMS` is what the
  * original code ran (needed to replay its champions).
  */
 export type MassPreset = 'paper' | 'original';
@@ -19,94 +19,103 @@ export const INSERTION_ORDERS: readonly InsertionOrder[] = ['json', 'original'];
  */
 export type FallRule = 'vital' | 'never';
 export const FALL_RULES: readonly FallRule[] = ['vital', 'never'];
+export const MASS_PRESETS: readonly MassPreset[] = ['paper', 'original'];
 
-export interface SimParams {
-  /** Body masses: 'paper' (sternum 10, abdomen 8, head 5, others 1 kg; paper 2.1) or 'original' (5, 10, 2.5, 1). @default 'paper' */
-  massPreset: MassPreset;
+/** A parameter that takes one of a few names. */
+interface ChoiceSpec<T extends string> { kind: 'choice'; def: T; values: readonly T[] }
+/** A number in [min, max] (whole if `integer`), in `unit` ('' for a plain ratio or coefficient). */
+interface NumberSpec { kind: 'number'; def: number; unit: string; min: number; max: number; integer: boolean }
+type SimParamSpec = ChoiceSpec<string> | NumberSpec;
+
+function choice<T extends string>(def: T, values: readonly T[]): ChoiceSpec<T> {
+  return { kind: 'choice', def, values };
+}
+function real(def: number, unit: string, min: number, max: number): NumberSpec {
+  return { kind: 'number', def, unit, min, max, integer: false };
+}
+function int(def: number, unit: string, min: number, max: number): NumberSpec {
+  return { kind: 'number', def, unit, min, max, integer: true };
+}
+
+/**
+ * Every parameter, once: its meaning (the comment), default, unit and range or names. The
+ * SimParams type, defaultSimParams(), the validator and STRING_SIM_KEYS all come from this table,
+ * so a parameter cannot be added in one place and forgotten in another. The order is the order of
+ * the fields in every params object, and so in the genome files written (keep it).
+ */
+export const SIM_PARAM_SPECS = {
+  /** Body masses: 'paper' (sternum 10, abdomen 8, head 5, others 1 kg; paper 2.1) or 'original' (5, 10, 2.5, 1). */
+  massPreset: choice<MassPreset>('paper', MASS_PRESETS),
   /**
    * Insertion order of bodies and hinges (see InsertionOrder). Measured: in the original's order
    * the paper's walker walks 17.6 units in 10 s and its stander stays up 25.8 s; in JSON order they
-   * go backwards and fall at 0.5 s. A file that records no order was run in 'json'. @default 'json'
+   * go backwards and fall at 0.5 s. A file that records no order was run in 'json'.
    */
-  insertionOrder: InsertionOrder;
-  /** What counts as a fall (see FallRule). @default 'vital' */
-  fallRule: FallRule;
+  insertionOrder: choice<InsertionOrder>('json', INSERTION_ORDERS),
+  /** What counts as a fall (see FallRule). */
+  fallRule: choice<FallRule>('vital', FALL_RULES),
   /**
-   * Proportional gain of the joint motors (1/s): velocity = gain x (target - angle).
+   * Proportional gain of the joint motors: velocity = gain x (target - angle).
    * The paper's rule is 1. Measured here (25 iterations, JSON order): at gain 1
    * the rest pose sags and collapses ~0.45 s after preparation with either mass
    * preset; at 16 (the preparation's own gain) it stands for 60 s. A controller
-   * cannot hold the body up at gain 1, so the default is 16. @default 16
+   * cannot hold the body up at gain 1, so the default is 16.
    */
-  motorGain: number;
+  motorGain: real(16, '1/s', 0, 1000),
   /**
-   * Clamp on the commanded joint velocity (rad/s); 0 means no clamp (the original).
+   * Clamp on the commanded joint velocity; 0 means no clamp (the original).
    * At gain 16 an unclamped joint is commanded up to ~50 rad/s, and with an
    * impulse cap of 16 per substep (~1900 N m) evolution learns to kick the body
    * 9 units into the air and cartwheel forward. New training runs therefore use
-   * TRAINING_SIM_PARAMS (4.8 rad/s). @default 0
+   * TRAINING_SIM_PARAMS (4.8 rad/s).
    */
-  maxMotorVelocity: number;
+  maxMotorVelocity: real(0, 'rad/s', 0, 1000),
   /**
    * The spider also counts as fallen when the world y of the sternum's up axis
    * drops below this (0: tipped past 90 degrees, e.g. on its back or
    * cartwheeling in the air with no vital part on the ground). -1 disables it:
-   * the paper's rule, a vital part touching the ground, only. @default -1
+   * the paper's rule, a vital part touching the ground, only.
    */
-  fallUpright: number;
-  /** Max motor impulse per substep for controlled and held joints (N m s). @default 16 */
-  maxMotorImpulse: number;
-  /** Gravity along y (m/s^2). @default -9.81 */
-  gravity: number;
-  /** Control ticks per second (Hz). @default 60 */
-  controlHz: number;
-  /** Fixed physics substeps per control tick. @default 2 (1/120 s each) */
-  substeps: number;
-  /** Sequential-impulse solver iterations. @default 25 */
-  solverIterations: number;
-  /** Joint error reduction (solver m_erp). @default 0.8 */
-  jointErp: number;
-  /** Global constraint force mixing. @default 1e-5 */
-  globalCfm: number;
-  /** Friction of every spider part and of the ground. @default 0.84 */
-  friction: number;
-  /** Preparation ticks before the controller is asked (the original's 1 s loop runs 61). @default 61 */
-  prepTicks: number;
-  /** Preparation motors: velocity = clamp(rest - angle, +-prepClamp) x prepGain, impulse prepImpulse. @default 16, 1, 5 */
-  prepGain: number;
-  prepClamp: number;
-  prepImpulse: number;
-  /** Held (passive) joints: velocity = clamp(rest - angle, +-heldClamp) x heldGain, impulse maxMotorImpulse. @default 16, 0.3 */
-  heldGain: number;
-  heldClamp: number;
-  /** Seeded uniform noise on the preparation's rest targets (rad); 0 gives identical starts. @default 0 */
-  restNoise: number;
-}
+  fallUpright: real(-1, 'world y of the up axis', -1, 1),
+  /** Max motor impulse per substep for controlled and held joints. */
+  maxMotorImpulse: real(16, 'N m s', 0, 1000),
+  /** Gravity along y. */
+  gravity: real(-9.81, 'm/s^2', -100, 100),
+  /** Control ticks per second. */
+  controlHz: int(60, 'Hz', 1, 1000),
+  /** Fixed physics substeps per control tick (the default: 1/120 s each). */
+  substeps: int(2, 'substeps', 1, 64),
+  /** Sequential-impulse solver iterations. */
+  solverIterations: int(25, 'iterations', 1, 1000),
+  /** Joint error reduction (solver m_erp). */
+  jointErp: real(0.8, '', 0, 1),
+  /** Global constraint force mixing. */
+  globalCfm: real(1e-5, '', 0, 1),
+  /** Friction of every spider part and of the ground. */
+  friction: real(0.84, '', 0, 10),
+  /** Preparation ticks before the controller is asked (the original's 1 s loop runs 61). */
+  prepTicks: int(61, 'control ticks', 0, 6000),
+  /** Preparation motors: velocity = clamp(rest - angle, +-prepClamp) x prepGain, impulse prepImpulse. */
+  prepGain: real(16, '1/s', 0, 1000),
+  prepClamp: real(1, 'rad', 0, 100),
+  prepImpulse: real(5, 'N m s', 0, 1000),
+  /** Held (passive) joints: velocity = clamp(rest - angle, +-heldClamp) x heldGain, impulse maxMotorImpulse. */
+  heldGain: real(16, '1/s', 0, 1000),
+  heldClamp: real(0.3, 'rad', 0, 100),
+  /** Seeded uniform noise on the preparation's rest targets; 0 gives identical starts. */
+  restNoise: real(0, 'rad', 0, 1),
+} satisfies Record<string, SimParamSpec>;
+
+type SimParamName = keyof typeof SIM_PARAM_SPECS;
+type SpecValue<S> = S extends ChoiceSpec<infer T> ? T : number;
+
+/** Every simulation parameter; see SIM_PARAM_SPECS for each one's meaning, unit, default and range. */
+export type SimParams = { -readonly [K in SimParamName]: SpecValue<(typeof SIM_PARAM_SPECS)[K]> };
+
+const SPEC_ENTRIES = Object.entries(SIM_PARAM_SPECS) as [SimParamName, SimParamSpec][];
 
 export function defaultSimParams(): SimParams {
-  return {
-    massPreset: 'paper',
-    insertionOrder: 'json',
-    fallRule: 'vital',
-    motorGain: 16,
-    maxMotorVelocity: 0,
-    fallUpright: -1,
-    maxMotorImpulse: 16,
-    gravity: -9.81,
-    controlHz: 60,
-    substeps: 2,
-    solverIterations: 25,
-    jointErp: 0.8,
-    globalCfm: 1e-5,
-    friction: 0.84,
-    prepTicks: 61,
-    prepGain: 16,
-    prepClamp: 1,
-    prepImpulse: 5,
-    heldGain: 16,
-    heldClamp: 0.3,
-    restNoise: 0,
-  };
+  return Object.fromEntries(SPEC_ENTRIES.map(([key, spec]) => [key, spec.def])) as SimParams;
 }
 
 /** The original code's settings: its masses, its insertion order and the paper's gain of 1. */
@@ -142,37 +151,31 @@ export const TRAINING_SIM_PARAMS: Readonly<Partial<SimParams>> = Object.freeze({
   insertionOrder: 'original',
 });
 
-/** The parameters that take one of a few names, and those names; every other parameter is a number in RANGES. */
-const CHOICES = { massPreset: ['paper', 'original'], insertionOrder: INSERTION_ORDERS, fallRule: FALL_RULES } as const satisfies Record<string, readonly string[]>;
 /** Names of the parameters whose values are strings (for parsers such as `--sim key=value`). */
-export const STRING_SIM_KEYS: ReadonlySet<string> = new Set(Object.keys(CHOICES));
-
-const RANGES: Record<Exclude<keyof SimParams, keyof typeof CHOICES>, [number, number]> = {
-  motorGain: [0, 1000], maxMotorVelocity: [0, 1000], fallUpright: [-1, 1], maxMotorImpulse: [0, 1000], gravity: [-100, 100],
-  controlHz: [1, 1000], substeps: [1, 64], solverIterations: [1, 1000], jointErp: [0, 1],
-  globalCfm: [0, 1], friction: [0, 10], prepTicks: [0, 6000], prepGain: [0, 1000], prepClamp: [0, 100],
-  prepImpulse: [0, 1000], heldGain: [0, 1000], heldClamp: [0, 100], restNoise: [0, 1],
-};
-const INTEGER_KEYS = new Set(['controlHz', 'substeps', 'solverIterations', 'prepTicks']);
+export const STRING_SIM_KEYS: ReadonlySet<string> = new Set(SPEC_ENTRIES.filter(([, spec]) => spec.kind === 'choice').map(([key]) => key));
 
 /** Checks a partial or full parameter record; returns every error found, not just the first. */
 export function validateSimParams(input: unknown): { ok: true; params: SimParams } | { ok: false; errors: string[] } {
   const errors: string[] = [];
   if (typeof input !== 'object' || input === null || Array.isArray(input)) return { ok: false, errors: ['sim params: expected an object'] };
-  const params = defaultSimParams();
+  const params = defaultSimParams() as unknown as Record<string, number | string>;
   for (const [key, value] of Object.entries(input)) {
-    const choices = (CHOICES as Record<string, readonly string[]>)[key];
-    if (choices) {
-      if (choices.includes(value as string)) (params as unknown as Record<string, string>)[key] = value as string;
-      else errors.push(`sim.${key}: expected ${choices.map((c) => JSON.stringify(c)).join(' or ')}, got ${JSON.stringify(value)}`);
-      continue;
-    }
-    const range = (RANGES as Record<string, [number, number]>)[key];
-    if (!range) { errors.push(`sim.${key}: unknown parameter`); continue; }
-    if (typeof value !== 'number' || !Number.isFinite(value)) { errors.push(`sim.${key}: expected a finite number`); continue; }
-    if (value < range[0] || value > range[1]) { errors.push(`sim.${key}: ${value} outside [${range[0]}, ${range[1]}]`); continue; }
-    if (INTEGER_KEYS.has(key) && !Number.isInteger(value)) { errors.push(`sim.${key}: expected an integer`); continue; }
-    (params as unknown as Record<string, number>)[key] = value;
+    // Own keys only: a key such as "constructor" or "__proto__" is unknown, not Object.prototype's.
+    const spec: SimParamSpec | undefined = Object.hasOwn(SIM_PARAM_SPECS, key) ? SIM_PARAM_SPECS[key as SimParamName] : undefined;
+    const problem = spec ? valueProblem(spec, value) : 'unknown parameter';
+    if (problem) errors.push(`sim.${key}: ${problem}`);
+    else params[key] = value as number | string;
   }
-  return errors.length ? { ok: false, errors } : { ok: true, params };
+  return errors.length ? { ok: false, errors } : { ok: true, params: params as unknown as SimParams };
+}
+
+/** What is wrong with `value` for a parameter of this spec (null: nothing). */
+function valueProblem(spec: SimParamSpec, value: unknown): string | null {
+  if (spec.kind === 'choice') {
+    return spec.values.includes(value as string) ? null : `expected ${spec.values.map((c) => JSON.stringify(c)).join(' or ')}, got ${JSON.stringify(value)}`;
+  }
+  if (typeof value !== 'number' || !Number.isFinite(value)) return 'expected a finite number';
+  if (value < spec.min || value > spec.max) return `${value} outside [${spec.min}, ${spec.max}]`;
+  if (spec.integer && !Number.isInteger(value)) return 'expected an integer';
+  return null;
 }
