@@ -6,8 +6,8 @@
  * stops it, and the HUD's fall state is the world's at every key: "fallen" only while it is down,
  * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
- * Measured with the default set of this commit: the spider falls at 22.1 s (during the D hold
- * after its second stand), so "never falls" is not asserted yet; the HUD must say so when it does.
+ * With the session-5 default set (the handover walker and turners) the spider never falls on this
+ * schedule, so that is asserted; the session-4 set fell at 3.0 s and the session-3 set at 22.1 s.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RUN_E2E, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
@@ -28,7 +28,7 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
   beforeAll(async () => { h = await startHarness(); }, 180_000);
   afterAll(async () => { await h?.close(); });
 
-  it('mirrors arachne drive tick for tick: W walks, S stops, the HUD shows falls', async () => {
+  it('mirrors arachne drive tick for tick: no fall, W walks, S stops, the HUD shows the fall state', async () => {
     const holds = randomSchedule(new Rng(SEED), 36, [0.5, 6]);
     // Node: the CLI's code path on the default set.
     const { list, physics } = readSet(DEFAULT_SET);
@@ -73,15 +73,17 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     expect(at[at.length - 1].x).toBe(nodeEnd.x);
     expect(at[at.length - 1].z).toBe(nodeEnd.z);
 
-    // W from rest moves the spider; the stand that follows slows it to under half its walking speed within
-    // its 5 s. (Issue 9's target, below 0.1 within 1 s at the 95th percentile, is not met yet: the session-4
-    // default set, a faster walker, is still at 0.37 units/s after these 5 s; the session-3 set stood still.)
+    // No fall, in Node or on the page, at any key.
+    expect(node.fellAt).toBeNull();
+    for (const a of at) expect(a.fell).toBe(false);
+    // W from rest moves the spider; the stand that follows stops it (under 0.1, the paper's threshold) within
+    // its 5 s. (Issue 9's target, below 0.1 within 1 s at the 95th percentile, is not met yet.)
     expect(holds.slice(0, 3).map((x) => x.key)).toEqual(['W', 'S', 'S']); // seed 4's schedule begins so
     expect(Math.hypot(at[0].x - start.x, at[0].z - start.z)).toBeGreaterThan(1);
     const lastSecond = (endTick: number) => mean(pageSpeeds.slice(endTick - HZ, endTick));
     expect(lastSecond(at[0].end)).toBeGreaterThan(0.5);
     console.log(`drive e2e: last second of W ${lastSecond(at[0].end).toFixed(2)} units/s, of the stand ${lastSecond(at[2].end).toFixed(2)}`);
-    expect(lastSecond(at[2].end)).toBeLessThan(0.5 * lastSecond(at[0].end));
+    expect(lastSecond(at[2].end)).toBeLessThan(0.1);
 
     // The HUD's fall state is the world's at every key, and matches Node's: down now, and the falls so far.
     for (const a of at) {
