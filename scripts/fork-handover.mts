@@ -4,6 +4,7 @@
 // innovations carry on, so evolution resumes from a diverse population instead of one init genome.
 //   npx tsx scripts/fork-handover.mts SRC/checkpoint.json DST/checkpoint.json --lead A.json [--lead B.json ...]
 //     [--lead-seconds LO,HI (1,15)] [--draws K] [--seconds S] [--kicks N,S] [--task T (same controller kind)]
+//     [--sim K=V,... (physics overrides, e.g. insertionOrder=original,restNoise=0.01)]
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -11,10 +12,11 @@ import { parseGenomeFile } from '../src/evolve/files/genome-file.js';
 import { checkedLead } from '../src/evolve/train/trainer.js';
 import { controllerKind } from '../src/evolve/episode/controller-kinds.js';
 import { isTaskName } from '../src/evolve/episode/task-registry.js';
+import { validateSimParams } from '../src/sim/params.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' } },
+  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' } },
 });
 const [src, dst] = positionals;
 if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.mts SRC DST --lead FILE [--lead FILE ...]');
@@ -25,6 +27,14 @@ const [lo, hi] = values['lead-seconds'].split(',').map(Number);
 t.config.generations = Math.max(300, t.population.generation + 1);
 if (values.draws) t.config.robust = { draws: Number(values.draws), aggregate: 'lowerHalfMean', racing: true, keep: 0.5 };
 if (values.seconds) t.config.seconds = Number(values.seconds);
+if (values.sim) {
+  for (const kv of values.sim.split(',')) {
+    const [k, raw] = kv.split('=');
+    t.config.sim[k] = Number.isFinite(Number(raw)) ? Number(raw) : raw;
+  }
+  const checked = validateSimParams(t.config.sim);
+  if (!checked.ok) throw new Error(`--sim: ${checked.errors.join('; ')}`);
+}
 if (values.task) {
   if (!isTaskName(values.task) || controllerKind(values.task) !== controllerKind(t.config.task)) throw new Error(`--task ${values.task}: not a task of the run's controller kind (${t.config.task})`);
   t.config.task = values.task;
