@@ -28,6 +28,7 @@ import { availableParallelism, cpus, loadavg } from 'node:os';
 import { PerformanceObserver } from 'node:perf_hooks';
 import { Session } from 'node:inspector/promises';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
+import { formatTable } from '../src/cli/bench-report.js';
 import { SpiderWorld } from '../src/sim/world.js';
 import type { AmmoModule } from '../src/sim/ammo-types.js';
 import { parseGenomeFile } from '../src/evolve/files/genome-file.js';
@@ -426,10 +427,3 @@ function checkpointGenomes(path: string, n: number): CppnGenome[] {
   return Trainer.fromCheckpoint(raw.trainer ?? raw).nextGenomes.slice(0, n);
 }
 
-function formatTable(rows: string[][]): string {
-  const widths = rows[0].map((_, c) => Math.max(...rows.map((r) => r[c].length)));
-  return rows.map((r, i) => {
-    const line = r.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]) : cell.padStart(widths[c]))).join('  ');
-    return i === 0 ? `${line}\n${widths.map((w) => '-'.repeat(w)).join('  ')}` : line;
-  }).join('\n');
-}

@@ -92,7 +92,8 @@ function ratio(a: number, b: number | undefined): string {
   return b ? (a / b).toFixed(3) : '-';
 }
 
-function formatTable(rows: string[][]): string {
+/** Columns padded to their widest cell (the first left-aligned, the rest right), a rule under the header. */
+export function formatTable(rows: string[][]): string {
   const widths = rows[0].map((_, c) => Math.max(...rows.map((r) => r[c].length)));
   return rows.map((r, i) => {
     const line = r.map((cell, c) => (c === 0 ? cell.padEnd(widths[c]) : cell.padStart(widths[c]))).join('  ');

@@ -10,18 +10,10 @@ import { describe, expect, it } from 'vitest';
 import { run as trainRun, simOverridesArg } from '../../src/cli/train.js';
 import { run as replayRun } from '../../src/cli/replay.js';
 import { TRAINING_SIM_PARAMS, defaultSimParams } from '../../src/sim/params.js';
-import { captured } from './capture.js';
+import { captured, silently } from './capture.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'arachne-sim-'));
 const base = ['--task', 'walk', '--population', '4', '--generations', '1', '--seconds', '0.25', '--workers', '1', '--quiet'];
-
-async function silently(fn: () => Promise<number>): Promise<number> {
-  const o = process.stdout.write.bind(process.stdout);
-  const e = process.stderr.write.bind(process.stderr);
-  process.stdout.write = (() => true) as typeof process.stdout.write;
-  process.stderr.write = (() => true) as typeof process.stderr.write;
-  try { return await fn(); } finally { process.stdout.write = o; process.stderr.write = e; }
-}
 
 describe('arachne train --sim', () => {
   it('parses key=value lists and rejects anything else', () => {

@@ -7,17 +7,10 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { silently } from './capture.js';
 import { run as trainRun } from '../../src/cli/train.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'arachne-stats-'));
-
-async function silently(fn: () => Promise<number>): Promise<number> {
-  const o = process.stdout.write.bind(process.stdout);
-  const e = process.stderr.write.bind(process.stderr);
-  process.stdout.write = (() => true) as typeof process.stdout.write;
-  process.stderr.write = (() => true) as typeof process.stderr.write;
-  try { return await fn(); } finally { process.stdout.write = o; process.stderr.write = e; }
-}
 
 const csv = (out: string): string[][] => readFileSync(join(out, 'stats.csv'), 'utf8').trim().split('\n').map((l) => l.split(','));
 

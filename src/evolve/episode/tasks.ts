@@ -98,6 +98,24 @@ export function responseTerm(label: string): string {
   return `to${kind[0].toUpperCase()}${kind.slice(1)}${value.replace('.', '_')}`;
 }
 
+/**
+ * The frame a walk is measured in: forward is the world's +z, or with `own` (rules 4) the heading
+ * of the first tick it sees. forward() and side() are a position's coordinates in it (with +z
+ * forward they are v.z and v.x, to the bit).
+ */
+class WalkingFrame {
+  private fx = 0; private fz = 1;
+  private seen = false;
+  constructor(private readonly own: boolean) {}
+  /** Call once per tick before reading coordinates; the first call fixes the frame. */
+  see(v: TickView): void {
+    if (!this.seen && this.own) { this.fx = sin(v.heading); this.fz = cos(v.heading); }
+    this.seen = true;
+  }
+  forward(v: TickView): number { return this.own ? v.x * this.fx + v.z * this.fz : v.z; }
+  side(v: TickView): number { return this.own ? v.x * this.fz - v.z * this.fx : v.x; }
+}
+
 /** Wraps a task's tracker with the response credit (see the header). */
 class ResponseTracker implements TaskTracker {
   private readonly meter = new SpeedMeter();
@@ -105,20 +123,19 @@ class ResponseTracker implements TaskTracker {
   private readonly labels: string[];
   private readonly times: (number | null)[];
   private ticks = 0;
-  // The walking frame (rules 4): forward is the heading at the first tick, as for WalkTracker.
-  private fx = 0; private fz = 1;
-  constructor(private readonly inner: TaskTracker, private readonly hz: number, private readonly key: 'walk->stand' | 'stand->walk', private readonly ownFrame: boolean) {
+  private readonly frame: WalkingFrame;
+  constructor(private readonly inner: TaskTracker, private readonly hz: number, private readonly key: 'walk->stand' | 'stand->walk', ownFrame: boolean) {
+    this.frame = new WalkingFrame(ownFrame);
     this.thresholds = RESPONSE_THRESHOLDS[key];
     this.labels = this.thresholds.map(thresholdLabel);
     this.times = this.thresholds.map(() => null);
   }
   tick(v: TickView): void {
     this.inner.tick(v);
-    if (this.ticks === 0 && this.ownFrame) { this.fx = sin(v.heading); this.fz = cos(v.heading); }
+    this.frame.see(v);
     this.ticks++;
-    // Forward speed is measured along the walking frame's forward (+z unless ownFrame).
-    if (this.ownFrame) this.meter.push(v.x * this.fz - v.z * this.fx, v.x * this.fx + v.z * this.fz);
-    else this.meter.push(v.x, v.z);
+    // Forward speed is measured along the walking frame's forward.
+    this.meter.push(this.frame.side(v), this.frame.forward(v));
     if (!this.meter.full) return;
     const speed = this.key === 'stand->walk' ? this.meter.forwardSpeed(this.hz) : this.meter.speed(this.hz);
     for (let i = 0; i < this.thresholds.length; i++) {
@@ -149,15 +166,16 @@ class WalkTracker implements TaskTracker {
   private lastZ = 0; private lastX = 0;
   private maxLateral = 0;
   private readonly leap: LeapWatch;
-  // The walking frame: forward (fx, fz) and left (fz, -fx) in the world's (x, z); +z unless ownFrame.
-  private fx = 0; private fz = 1;
+  private readonly frame: WalkingFrame;
   /** `ownFrame` (rules 4): forward is the sternum's heading at the first tick, not the world's +z. */
-  constructor(private readonly hz: number, leapRule: boolean, leapFloor: number, private readonly ownFrame: boolean) { this.leap = new LeapWatch(leapRule, leapFloor); }
+  constructor(private readonly hz: number, leapRule: boolean, leapFloor: number, ownFrame: boolean) {
+    this.leap = new LeapWatch(leapRule, leapFloor);
+    this.frame = new WalkingFrame(ownFrame);
+  }
   tick(v: TickView): void {
-    if (this.ticks === 0 && this.ownFrame) { this.fx = sin(v.heading); this.fz = cos(v.heading); }
-    // Coordinates in the walking frame (with +z forward they are v.z and v.x to the bit).
-    const z = this.ownFrame ? v.x * this.fx + v.z * this.fz : v.z;
-    const x = this.ownFrame ? v.x * this.fz - v.z * this.fx : v.x;
+    this.frame.see(v);
+    const z = this.frame.forward(v);
+    const x = this.frame.side(v);
     if (this.ticks === 0) { this.x0 = x; this.z0 = z; this.windowStart = z; }
     this.leap.tick(v.y);
     this.ticks++;

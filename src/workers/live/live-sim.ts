@@ -20,6 +20,8 @@ export class LiveSim {
   private fallCount = 0;
   private clearTicks = 0;
   private downNow = false;
+  /** FALL_CLEAR_SECONDS in ticks of the current world (set with it, not per tick). */
+  private clearNeeded = 0;
 
   constructor(private readonly ammo: AmmoModule, public seed: number) {
     this.world = new SpiderWorld(ammo, {});
@@ -69,7 +71,7 @@ export class LiveSim {
     this.session.tick();
     this.downNow = (this.world.fell && !wasFell) || (this.world.fell && this.session.downNow());
     if (this.downNow) {
-      if (this.clearTicks >= Math.round(FALL_CLEAR_SECONDS * this.controlHz)) this.fallCount++;
+      if (this.clearTicks >= this.clearNeeded) this.fallCount++;
       this.clearTicks = 0;
     } else this.clearTicks++;
   }
@@ -83,6 +85,7 @@ export class LiveSim {
   }
 
   private resetFalls(): void {
+    this.clearNeeded = Math.round(FALL_CLEAR_SECONDS * this.controlHz);
     this.fallCount = 0;
     this.clearTicks = Number.MAX_SAFE_INTEGER;
     this.downNow = false;
