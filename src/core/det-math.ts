@@ -222,3 +222,13 @@ export function hypot3(x: number, y: number, z: number): number {
   sum = p;
   return Math.sqrt(sum) * max;
 }
+
+/**
+ * True when a and b differ as doubles would show it: by value, or +0 against -0 (1/0 = +-Infinity).
+ * The settling loops (cppn.ts, substrate-network.ts) stop at the pass that changes no activation
+ * this way, so a run that stops early equals a run of all the passes, to the bit. NaN differs from
+ * everything, itself included, so a NaN never counts as settled.
+ */
+export function bitsDiffer(a: number, b: number): boolean {
+  return a !== b || (a === 0 && 1 / a !== 1 / b);
+}

@@ -209,3 +209,18 @@ describe('the pure cores call no transcendental Math function but through det-ma
     expect(offenders).toEqual([]);
   });
 });
+
+describe('bitsDiffer (the settling loops\' "changed" test)', () => {
+  it('tells doubles apart by value and by the sign of zero, and never calls NaN settled', () => {
+    const { bitsDiffer } = dm;
+    // Independent expectation: two doubles are the same bits iff their 8 bytes are equal (NaN
+    // payloads aside, which the loops never produce from one another).
+    const same = (a: number, b: number): boolean => {
+      const x = new Float64Array([a, b]);
+      const u = new BigUint64Array(x.buffer);
+      return u[0] === u[1] && !Number.isNaN(a);
+    };
+    const values = [0, -0, 1, -1, 1e-300, 5e-324, -5e-324, 0.1 + 0.2, 0.3, Infinity, -Infinity, NaN];
+    for (const a of values) for (const b of values) expect(bitsDiffer(a, b), `${a} vs ${b}`).toBe(!same(a, b));
+  });
+});

@@ -10,6 +10,7 @@
  */
 import { ACTIVATION_CODE, activate, activateRange } from './activations.js';
 import type { CppnGenome } from './genome-types.js';
+import { bitsDiffer } from '../../core/det-math.js';
 
 /** MultiNEAT's `dp = 8` in Genome::BuildHyperNEATPhenotype. */
 export const CPPN_PASSES = 8;
@@ -107,7 +108,7 @@ export class CompiledCppn {
         const i = live[m];
         const y = activate(actCode[i], sum[i], slope[i], shift[i]);
         const old = act[i];
-        if (y !== old || (y === 0 && 1 / y !== 1 / old)) changed = true;
+        if (bitsDiffer(y, old)) changed = true;
         act[i] = y;
       }
       if (!changed) break;
@@ -154,7 +155,7 @@ export class CompiledCppn {
         for (let q = o, r = 0; q < o + B; q++, r++) {
           const y = tmp[r];
           const old = act[q];
-          if (y !== old || (y === 0 && 1 / y !== 1 / old)) changed = true;
+          if (bitsDiffer(y, old)) changed = true;
           act[q] = y;
         }
       }

@@ -29,7 +29,7 @@
 import { ACTIVATION_CODE, activate } from '../genome/activations.js';
 import type { ActivationName } from '../genome/genome-types.js';
 import { NEURON_COUNT, SLOT_COUNT, SUBSTRATE_PASSES } from './substrate.js';
-import { exp, tanh } from '../../core/det-math.js';
+import { bitsDiffer, exp, tanh } from '../../core/det-math.js';
 import { SLOT_PARTS, kernelArena, type DenseKernel, type KernelArena } from './dense-kernel.js';
 
 export type Link = [source: number, target: number, weight: number];
@@ -275,7 +275,7 @@ export class SubstrateNetwork {
     for (let t = 0; t < n; t++) {
       const y = next[t];
       const old = act[t];
-      if (y !== old || (y === 0 && 1 / y !== 1 / old)) changed = true;
+      if (bitsDiffer(y, old)) changed = true;
       act[t] = y;
     }
     return changed;
