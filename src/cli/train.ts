@@ -89,8 +89,9 @@ options:
   --aggregate A         with --draws: ${AGGREGATES.join(' or ')} (default lowerHalfMean)
   --no-racing           with --draws: run every draw (no successive-halving racing)
   --kicks N[,S]         N joint-target jolts per episode, of strength S joint half ranges (default 0.5)
-  --recipe NAME|FILE    run a training recipe (public/recipes/NAME.json, e.g. walker) from NEAT's minimal
-                        seed through its stages; DIR/stage-K-NAME.json is each stage's champion
+  --recipe NAME|FILE    run a training recipe (public/recipes/NAME.json, e.g. walker or tandem) from NEAT's
+                        minimal seed through its stages; DIR/stage-K-NAME.json is each stage's champion,
+                        DIR/set.json the result as a controller set
   --quiet               no progress bar (the per-generation lines still print)
   --redis URL           evaluate through a BullMQ queue on Redis, by \`arachne worker --redis URL\`
                         processes on any machines (--workers is then unused); same results as a

@@ -11,7 +11,7 @@
  *
  *   page -> worker  { v: 1, type: 'start', config, workers, wasmModule }
  *                   { v: 1, type: 'resume', checkpoint, workers, wasmModule }
- *                   { v: 1, type: 'start-recipe', recipe, seed, population?, workers, wasmModule }
+ *                   { v: 1, type: 'start-recipe', recipe, seed, population?, leads? (the recipe's lead files by path), workers, wasmModule }
  *                   { v: 1, type: 'resume-recipe', checkpoint (RecipeCheckpoint), stageChampions, populationOverride?, workers, wasmModule }
  *                   { v: 1, type: 'pause' } | { v: 1, type: 'continue' }
  *   worker -> page  { v: 1, type: 'state', state, message? }
@@ -35,9 +35,9 @@ import { POPULATION_FORMAT, parsePopulationJson, type PopulationJson } from '../
 import { TASKS } from '../evolve/episode/tasks.js';
 import { IO_SCHEMES } from '../evolve/episode/controller-kinds.js';
 import { AGGREGATES, robustProblems, type RobustScoring } from '../evolve/train/robust.js';
-import { leadRangeProblems } from '../evolve/episode/lead.js';
+import { MAX_LEADS, leadRangeProblems } from '../evolve/episode/lead.js';
 import { validateSimParams } from '../sim/params.js';
-import { RECIPE_CHECKPOINT_FORMAT, parseRecipe, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
+import { RECIPE_CHECKPOINT_FORMAT, RECIPE_CHECKPOINT_VERSION, parseRecipe, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
 import type { StageChampion } from '../evolve/train/recipe-loop.js';
 
 export const RUN_STATES = ['idle', 'running', 'pausing', 'paused', 'stopped', 'done', 'failed'] as const;
@@ -85,7 +85,7 @@ export interface PopulationOverride { from: number; to: number }
 export type ToTrainWorker =
   | { v: 1; type: 'start'; config: TrainConfig; workers: number; wasmModule: WebAssembly.Module }
   | { v: 1; type: 'resume'; checkpoint: TrainerCheckpoint; workers: number; wasmModule: WebAssembly.Module }
-  | { v: 1; type: 'start-recipe'; recipe: Recipe; seed: number; population?: number; workers: number; wasmModule: WebAssembly.Module }
+  | { v: 1; type: 'start-recipe'; recipe: Recipe; seed: number; population?: number; leads?: Record<string, unknown>; workers: number; wasmModule: WebAssembly.Module }
   | { v: 1; type: 'resume-recipe'; checkpoint: RecipeCheckpoint; stageChampions: StageChampion[]; populationOverride?: PopulationOverride; workers: number; wasmModule: WebAssembly.Module }
   | { v: 1; type: 'pause' }
   | { v: 1; type: 'continue' };
@@ -184,6 +184,8 @@ export const TrainConfigSchema = v.pipe(
       file: GenomeFileValue,
       seconds: v.pipe(v.tuple([finite, finite]), problems((r) => leadRangeProblems(r))),
       path: v.optional(shortText),
+      // A handover pool (trainer.ts LeadConfig.others): kept, or a resumed run would lose its leads.
+      others: v.optional(v.pipe(v.array(v.object({ file: GenomeFileValue, path: v.optional(shortText) })), v.maxLength(MAX_LEADS - 1))),
     })),
     robust: v.optional(v.pipe(
       v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number() }),
@@ -255,7 +257,7 @@ const RecipeValue = v.pipe(
 export const RecipeCheckpointSchema = v.pipe(
   v.looseObject({
     format: v.literal(RECIPE_CHECKPOINT_FORMAT, 'not an Arachne recipe checkpoint'),
-    version: v.literal(1, 'recipe checkpoint version must be 1'),
+    version: v.picklist([1, RECIPE_CHECKPOINT_VERSION], `recipe checkpoint version must be 1 or ${RECIPE_CHECKPOINT_VERSION}`),
     recipe: RecipeValue,
     seed: whole(0, 0xffffffff, 'seed'),
     stage: whole(0, 19, 'stage'),
@@ -263,6 +265,10 @@ export const RecipeCheckpointSchema = v.pipe(
     stageBest: nonNegative,
     done: v.boolean(),
     trainer: CheckpointSchema,
+    // Version 2: the lead files, the stage champions used as leads, the populations waiting for their next stage.
+    leads: v.optional(v.pipe(v.record(v.pipe(v.string(), v.maxLength(200)), GenomeFileValue), v.maxEntries(20 * MAX_LEADS))),
+    champions: v.optional(v.pipe(v.record(v.pipe(v.string(), v.maxLength(40)), GenomeFileValue), v.maxEntries(20))),
+    parked: v.optional(v.pipe(v.record(v.pipe(v.string(), v.maxLength(40)), CheckpointSchema), v.maxEntries(4))),
   }),
   v.check((c) => c.stage < c.recipe.stages.length, 'stage: not a stage of the recipe'),
   v.check((c) => c.stageStart <= c.trainer.population.generation, 'stageStart: after the generation the run has reached'),
@@ -286,7 +292,12 @@ const Workers = whole(1, MAX_TRAIN_WORKERS, 'workers');
 const ToWorkerSchema = v.variant('type', [
   v.object({ v: V, type: v.literal('start'), config: TrainConfigSchema, workers: Workers, wasmModule: WasmModule }),
   v.object({ v: V, type: v.literal('resume'), checkpoint: CheckpointSchema, workers: Workers, wasmModule: WasmModule }),
-  v.object({ v: V, type: v.literal('start-recipe'), recipe: RecipeValue, seed: whole(0, 0xffffffff, 'seed'), population: v.optional(whole(4, 10000, 'population')), workers: Workers, wasmModule: WasmModule }),
+  v.object({
+    v: V, type: v.literal('start-recipe'), recipe: RecipeValue, seed: whole(0, 0xffffffff, 'seed'), population: v.optional(whole(4, 10000, 'population')),
+    // The lead files the recipe names (recipe-leads.ts), by path, as the page fetched them; RecipeRun.create checks them.
+    leads: v.optional(v.pipe(v.record(v.pipe(v.string(), v.maxLength(200)), GenomeFileValue), v.maxEntries(20 * MAX_LEADS))),
+    workers: Workers, wasmModule: WasmModule,
+  }),
   v.object({
     v: V, type: v.literal('resume-recipe'), checkpoint: RecipeCheckpointSchema, stageChampions: StageChampions,
     populationOverride: v.optional(PopulationOverrideSchema), workers: Workers, wasmModule: WasmModule,

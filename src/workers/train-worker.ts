@@ -195,7 +195,7 @@ scope.onmessage = (e) => {
       case 'start-recipe': {
         const recipe = recipeForRun(m.recipe, m.population);
         const populationOverride = m.population !== undefined && m.population !== m.recipe.population ? { from: m.recipe.population, to: m.population } : undefined;
-        void runRecipe(RecipeRun.create(recipe, m.seed), [], populationOverride, m.workers, m.wasmModule);
+        void runRecipe(RecipeRun.create(recipe, m.seed, m.leads ?? {}), [], populationOverride, m.workers, m.wasmModule);
         break;
       }
       case 'resume-recipe': {

@@ -57,7 +57,8 @@ export async function recipeStep(
 
 /** The best generation fitness of the current stage so far (0 before its first generation), from the records. */
 export function stageBest(run: RecipeRun): number {
-  const start = run.generation - run.stageGenerations;
+  // In the current population's generations (a recipe with several counts each one's own).
+  const start = run.current.generation - run.stageGenerations;
   let best = 0;
   for (const r of run.current.records) if (r.generation >= start && r.best > best) best = r.best;
   return best;

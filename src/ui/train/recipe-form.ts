@@ -4,7 +4,8 @@
  * optional population override for quick tries. Every recipe is checked by parseRecipe when it is
  * read, so a bad file is refused at once with the field named, and nothing changes.
  */
-import { parseRecipe, type Recipe } from '../../evolve/train/recipe.js';
+import { parseRecipe, recipePopulations, type Recipe } from '../../evolve/train/recipe.js';
+import { recipeLeadPaths } from '../../evolve/train/recipe-leads.js';
 import { MAX_TRAIN_WORKERS } from '../../workers/train-protocol.js';
 import type { RecipeSettings } from './session.js';
 import { defaultWorkerCount } from './pool.js';
@@ -114,7 +115,8 @@ export class RecipeForm {
     const seed = whole(this.seed, 'seed', 0, 0xffffffff);
     const workers = whole(this.workers, 'workers', 1, MAX_TRAIN_WORKERS);
     const population = this.population.value.trim() === '' ? undefined : whole(this.population, 'population', 4, 10000);
-    return { recipe, seed, workers, ...(population !== undefined ? { population } : {}) };
+    const leads = await fetchLeads(recipe);
+    return { recipe, seed, workers, ...(population !== undefined ? { population } : {}), ...(Object.keys(leads).length ? { leads } : {}) };
   }
 
   /** Reads an uploaded recipe; a good one is listed as "custom: NAME" and selected. */
@@ -140,12 +142,27 @@ export class RecipeForm {
     try {
       const r = await this.recipe();
       this.population.placeholder = `recipe's: ${r.population}`;
-      this.about.textContent = `${r.name}: ${r.task}, population ${r.population}, ${r.stages.length} stages (${r.stages.map((s) => `${s.name} ${s.seconds} s`).join(', ')})`;
+      this.about.textContent = `${r.name}: ${recipePopulations(r).map((p) => p.task).join(' + ')}, population ${r.population}, ${r.stages.length} stages (${r.stages.map((s) => `${s.name} ${s.seconds} s`).join(', ')})`;
       this.about.title = r.description ?? '';
     } catch (err) {
       this.about.textContent = errorText(err);
     }
   }
+}
+
+/** The lead files a recipe names: paths under public/, the page's root (recipe-leads.ts), fetched as JSON. */
+async function fetchLeads(recipe: Recipe): Promise<Record<string, unknown>> {
+  const out: Record<string, unknown> = {};
+  for (const path of recipeLeadPaths(recipe)) {
+    const res = await fetch(`./${path}`);
+    if (!res.ok) throw new Error(`recipe ${recipe.name}: lead file ${path}: HTTP ${res.status}`);
+    try {
+      out[path] = await res.json();
+    } catch (err) {
+      throw new Error(`recipe ${recipe.name}: lead file ${path}: not valid JSON: ${(err as Error).message}`);
+    }
+  }
+  return out;
 }
 
 function numberInput(id: string, min: number, max: number, value: string): HTMLInputElement {

@@ -29,6 +29,8 @@ export interface RecipeSettings {
   workers: number;
   /** Replaces the recipe's population (quick tries); the run records it. */
   population?: number;
+  /** The lead files the recipe names (paths under public/, recipe-leads.ts), as fetched, by path. */
+  leads?: Record<string, unknown>;
 }
 
 export interface TrainSettings {
@@ -119,6 +121,7 @@ export class TrainingSession {
     this.mode = 'recipe';
     await this.launch({
       v: 1, type: 'start-recipe', recipe, seed: settings.seed, ...(settings.population !== undefined ? { population: settings.population } : {}),
+      ...(settings.leads ? { leads: settings.leads } : {}),
       workers: settings.workers, wasmModule: await ammoModule(),
     });
   }
