@@ -19,11 +19,12 @@ import { availableParallelism, cpus, loadavg } from 'node:os';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../src/evolve/train/evaluator.js';
 import { createNodePool } from '../src/workers/node-pool.js';
-import { RecipeRun } from '../src/evolve/train/recipe.js';
+import { RecipeRun, recipePopulations } from '../src/evolve/train/recipe.js';
+import { baseTask } from '../src/evolve/episode/tasks.js';
 import { rankRequests, rankResults, rankSeeds, type RankCandidate } from '../src/evolve/train/seed-rank.js';
 import { oscillatorForTask } from '../src/evolve/episode/controller-kinds.js';
 import type { Champion, TrainConfig } from '../src/evolve/train/trainer.js';
-import { readRecipe } from '../src/cli/train-recipe.js';
+import { readLeadFiles, readRecipe } from '../src/cli/train-recipe.js';
 import { intArg, numArg } from '../src/cli/args.js';
 
 export interface WalkerCriterion {
@@ -89,7 +90,9 @@ export async function run(argv: string[]): Promise<number> {
     falls: intArg('falls', values.falls, 0, 1000),
   };
   const recipe = readRecipe(values.recipe);
-  if (recipe.task !== 'walk') throw new Error(`--time-to-walker needs a walking recipe (${recipe.name} trains ${recipe.task})`);
+  const kinds = recipePopulations(recipe).map((p) => p.task);
+  if (!kinds.includes('walk')) throw new Error(`--time-to-walker needs a recipe that trains a walker (${recipe.name} trains ${kinds.join(', ')})`);
+  const leads = readLeadFiles(recipe);
   const log = (s: string): void => void process.stderr.write(s + '\n');
   const load0 = loadavg()[0];
   const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
@@ -98,7 +101,7 @@ export async function run(argv: string[]): Promise<number> {
     for (let seed = 1; seed <= seeds; seed++) {
       const t0 = performance.now(); // benchmarks may read the clock; src/evolve may not
       const elapsed = (): number => (performance.now() - t0) / 1000;
-      const run = RecipeRun.create(recipe, seed);
+      const run = RecipeRun.create(recipe, seed, leads);
       let episodes = 0;
       let checked = '';
       let best: WalkerCheck | null = null;
@@ -111,7 +114,9 @@ export async function run(argv: string[]): Promise<number> {
         const champ = ended?.kind === 'stage-end' ? { champion: ended.champion, config: ended.config } : { champion: run.current.champion, config: run.current.config };
         let note = '';
         const key = champ.champion ? JSON.stringify(champ.champion.genome) : '';
-        if (champ.champion && key !== checked) {
+        // A recipe of several populations (tandem) checks its walker's champions only.
+        const walker = champ.champion !== null && baseTask(champ.config.task) === 'walk';
+        if (walker && champ.champion && key !== checked) {
           checked = key;
           const check = await checkWalker(evaluator, champ.champion, champ.config, c);
           if (!best || check.per10s > best.per10s) best = check;

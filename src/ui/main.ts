@@ -66,11 +66,17 @@ async function main(): Promise<void> {
   const train = new TrainPanel(trainPanel, gui, {
     champion: (file, task) => void showChampion(library, slots, file, task),
     keep: (file, name) => library.addSession(name, 'trained', file).id,
-    // "Drive it": the result in its task's slot, active, and the Drive tab in front.
-    drive: async (id, task) => {
-      const slot = slotForTask(task);
-      if (!slot) throw new Error(`a ${task} controller has no slot in the live world`);
-      await slots.assign({ [slot]: id }, slot);
+    // "Drive it": each result in its task's slot, `active` running, and the Drive tab in front.
+    drive: async (entries, active) => {
+      const assign: Partial<Record<Slot, string>> = {};
+      for (const e of entries) {
+        const slot = slotForTask(e.task);
+        if (!slot) throw new Error(`a ${e.task} controller has no slot in the live world`);
+        assign[slot] = e.id;
+      }
+      const first = slotForTask(active);
+      if (!first || !assign[first]) throw new Error(`the ${active} controller is not among the results`);
+      await slots.assign(assign, first);
       dock.show('drive');
     },
   });

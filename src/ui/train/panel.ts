@@ -11,7 +11,7 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { TASKS, type TaskName } from '../../evolve/episode/tasks.js';
+import { TASKS, baseTask, isTaskName, type TaskName } from '../../evolve/episode/tasks.js';
 import { TrainingCharts } from './charts.js';
 import { TrainingSession, type GenerationReport, type Progress, type RecipeProgress, type RunState, type StageChampion, type TrainSettings } from './session.js';
 import { defaultWorkerCount } from './pool.js';
@@ -27,7 +27,11 @@ export interface ChampionSink {
   /** Keeps a genome in the library for this session (a recipe stage's champion); returns its entry id. */
   keep(file: GenomeFile, name: string): string;
   /** Drives a library entry in its task's slot and makes it the active controller. */
-  drive(id: string, task: string): Promise<void>;
+  /**
+   * Drive a recipe's result: each entry's genome in its task's slot (a tandem recipe trains
+   * several), `active` the one running first.
+   */
+  drive(entries: readonly { id: string; task: string }[], active: string): Promise<void>;
 }
 
 export type TrainMode = 'recipe' | 'task';
@@ -211,12 +215,29 @@ export class TrainPanel {
     this.stageBar.set(0, 'stage: not started', NaN);
   }
 
+  /**
+   * The recipe's result for the drive controllers: the final stage's champion and, for a recipe of
+   * several populations (tandem), each other population's last stage champion, one per slot.
+   */
+  resultSet(): StageEntry[] {
+    const r = this.result;
+    if (!r) return [];
+    const slot = (task: string): string => (isTaskName(task) ? baseTask(task) : task);
+    const bySlot = new Map<string, StageEntry>();
+    for (const e of this.stages) bySlot.set(slot(e.task), e);
+    bySlot.set(slot(r.task), r);
+    return [...bySlot.values()];
+  }
+
   private async driveResult(): Promise<void> {
     const r = this.result;
     if (!r) return;
+    const set = this.resultSet();
     try {
-      await this.sink.drive(r.id, r.task);
-      toast(`Driving the ${r.task} controller the recipe trained (stage ${r.stage + 1}: ${r.name})`);
+      await this.sink.drive(set, r.task);
+      toast(set.length > 1
+        ? `Driving the recipe's ${set.map((e) => e.task).join(' and ')} controllers (running: ${r.task})`
+        : `Driving the ${r.task} controller the recipe trained (stage ${r.stage + 1}: ${r.name})`);
     } catch (err) {
       toast(`The result could not be driven: ${errorText(err)}`, 'error');
     }
@@ -332,7 +353,10 @@ export class TrainPanel {
     if (final) {
       this.result = entry;
       this.driveButton.hidden = false;
-      this.driveButton.textContent = `Drive it (the recipe's ${entry.task} controller)`;
+      const set = this.resultSet();
+      this.driveButton.textContent = set.length > 1
+        ? `Drive it (the recipe's ${set.map((e) => e.task).join(' and ')} controllers)`
+        : `Drive it (the recipe's ${entry.task} controller)`;
     }
   }
 
