@@ -70,9 +70,14 @@ export function fileRequest(file: GenomeFile, overrides: FileRequestOverrides = 
   };
 }
 
+/** A lead genome file's part of a request (all but its seconds): the one place a lead file becomes one (training's pool too). */
+export function leadSpec(lead: GenomeFile): Omit<LeadRequest, 'seconds'> {
+  return { genome: lead.cppn.genome, substrate: lead.substrate, oscillator: lead.controller.oscillator };
+}
+
 function leadOf(file: GenomeFile, o: FileRequestOverrides, seed: number): LeadRequest | undefined {
   const spec = o.lead === null ? undefined
-    : o.lead ? { genome: o.lead.cppn.genome, substrate: o.lead.substrate, oscillator: o.lead.controller.oscillator }
+    : o.lead ? leadSpec(o.lead)
       : file.lead ? { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator }
         : undefined;
   if (!spec) {

@@ -23,6 +23,7 @@ import { controllerKind, oscillatorForTask, type IoScheme } from '../episode/con
 import { baseTask, type TaskName } from '../episode/tasks.js';
 import { MAX_LEADS, drawLeadSeconds, leadRangeProblems, pickLead, type LeadRequest } from '../episode/lead.js';
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
+import { leadSpec } from './file-request.js';
 import { medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
 import type { Kicks } from '../episode/episode.js';
 
@@ -186,8 +187,7 @@ export function leadIndexFor(lead: LeadConfig, seed: number): number {
 
 /** The lead part of the request with seed `seed`. */
 export function leadRequest(lead: LeadConfig, seed: number): LeadRequest {
-  const f = leadAt(lead, leadIndexFor(lead, seed)).file;
-  return { genome: f.cppn.genome as CppnGenome, substrate: f.substrate, oscillator: f.controller.oscillator, seconds: drawLeadSeconds(seed, lead.seconds) };
+  return { ...leadSpec(leadAt(lead, leadIndexFor(lead, seed)).file), seconds: drawLeadSeconds(seed, lead.seconds) };
 }
 
 export class Trainer {
