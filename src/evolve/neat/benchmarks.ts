@@ -32,7 +32,9 @@ const only = (name: ActivationName): Record<ActivationName, number> =>
  * The paper's parameters (section 4.1, and NEAT 1.2's p2nv.ne where the paper is silent), mapped
  * onto NeatParams. What does not map: mutations here are one per baby by roulette (NEAT: add-node,
  * else add-link, else weights with p 0.9; the roulette weights 0.03 / 0.05 / 0.9 give nearly the same
- * mix); initial weights are uniform in +-maxWeight (NEAT: +-1).
+ * mix). Initial weights are uniform in +-maxWeight and new links in +-2.5 (NEAT's code: +-1; variant
+ * `code` below has that and NEAT's code's other details, variant `text` the paper's text read literally;
+ * neither changes the figures beyond run-to-run noise).
  */
 export const NEAT_PAPER_OVERRIDES: Partial<NeatParams> = {
   populationSize: 150,
@@ -60,6 +62,34 @@ export const NEAT_PAPER_OVERRIDES: Partial<NeatParams> = {
   // NEAT starts from the minimal genome with random weights, unmutated.
   mutateInitialPopulation: false, innovationsForever: false,
 };
+
+/**
+ * Variant `code`: NEAT 1.2.1's C++ (the authors' release) where it is more specific than the
+ * paper or differs from the MultiNEAT-derived defaults: seed weights U(-1, 1) (Population::spawn)
+ * and new links U(-1, 1) (mutate_add_link); on population stagnation the two chosen species' offspring
+ * are copies of their champions, mostly weight-mutated (super_champ_offspring); babies are speciated
+ * against each species' champion just evaluated, oldest species first (Species::first()); the best
+ * species is not exempt from the 15-generation stagnation rule.
+ */
+export const NEAT_CODE_OVERRIDES: Partial<NeatParams> = {
+  initialWeightRange: 1, newLinkWeightRange: 1, stagnationChampionClones: true, speciateByChampion: true, stagnationSparesBest: false,
+};
+
+/**
+ * Variant `text`: the paper's text read literally where the default follows MultiNEAT: each
+ * weight of a weight mutation is perturbed with p 0.9 and replaced with p 0.1 (instead of the
+ * severe/non-severe scheme, which replaces 10% of the weights on average too), and a stagnant
+ * species does not reproduce even when it holds the best fitness.
+ */
+export const NEAT_TEXT_OVERRIDES: Partial<NeatParams> = { weightReplacementRate: 0.1, stagnationSparesBest: false };
+
+export type BenchVariant = 'default' | 'code' | 'text';
+export const BENCH_VARIANTS: Record<BenchVariant, Partial<NeatParams>> = { default: {}, code: NEAT_CODE_OVERRIDES, text: NEAT_TEXT_OVERRIDES };
+
+/** The benchmark parameters of `task` under `variant` (default: the table below, NEAT_PAPER_OVERRIDES). */
+export function benchParams(task: BenchTask, variant: BenchVariant = 'default'): NeatParams {
+  return makeNeatParams(BENCH_VARIANTS[variant], BENCH_TASKS[task].params);
+}
 
 /** XOR: inputs x, y and the bias; one output. */
 export const XOR_BENCH_PARAMS: Readonly<NeatParams> = makeNeatParams({ ...NEAT_PAPER_OVERRIDES, cppnInputs: 3, cppnOutputs: 1 });
@@ -284,6 +314,19 @@ export function summarize(results: readonly RunResult[]): BenchSummary {
     enabledLinksMean: solved.length ? mean(solved.map((r) => r.enabledLinks!)) : null,
   };
 }
+
+/**
+ * NEAT 1.2.1 (the authors' C++ release, github.com/andnovar/NEAT = Kenneth Stanley's code), run
+ * here with its own parameter file test.ne (the paper's parameters) and start genomes, srand seeds
+ * 1-6 (XOR, 100 runs each) and 1-3 (double pole with velocities, `pole2_test(100, 1)`), compiled
+ * with -O2 and NNode::depth's loop cut-off lowered from 100 to 30 (looped networks otherwise took
+ * hours). A failure counts as 15,000 evaluations (100 generations of 150) here, as in `summarize`;
+ * its evaluations count every genome, repeats included (compare `genomes bred`).
+ */
+export const NEAT_121_FIGURES: Record<BenchTask, { evaluations: number; median: number; worst: number; failures: number; hidden: number | null; runs: number }> = {
+  xor: { evaluations: 6083, median: 5130, worst: 15000, failures: 24, hidden: 2.77, runs: 600 },
+  pole: { evaluations: 3809, median: 3190, worst: 13838, failures: 0, hidden: null, runs: 300 },
+};
 
 /** The paper's figures (Stanley & Miikkulainen 2002): XOR over 100 runs, double pole with velocities. */
 export const PAPER_FIGURES: Record<BenchTask, { evaluations: number; worst: number | null; failures: number; hidden: number | null; runs: number }> = {

@@ -83,7 +83,8 @@ export function mutateAddNeuron(g: CppnGenome, p: P, db: InnovationDb, rng: Rng)
 /**
  * A new link between unconnected neurons: forward (source splitY <= target splitY, never out of an
  * output, never closing a cycle), recurrent (backward), or a self-loop, by recurrentProb /
- * recurrentLoopProb; up to linkTries attempts. The weight is U(-1,1) * weightReplacementMaxPower.
+ * recurrentLoopProb; up to linkTries attempts. The weight is U(-1,1) * newLinkWeightRange, or
+ * weightReplacementMaxPower when that is 0.
  */
 export function mutateAddLink(g: CppnGenome, p: P, db: InnovationDb, rng: Rng): boolean {
   const nodes = g.nodes;
@@ -116,7 +117,7 @@ export function mutateAddLink(g: CppnGenome, p: P, db: InnovationDb, rng: Rng): 
   }
   if (!pair) return false;
   const [a, b] = pair;
-  const weight = clamp(rng.uniform(-1, 1) * p.weightReplacementMaxPower, -p.maxWeight, p.maxWeight);
+  const weight = clamp(rng.uniform(-1, 1) * (p.newLinkWeightRange || p.weightReplacementMaxPower), -p.maxWeight, p.maxWeight);
   g.connections.push({ innovation: db.linkInnovation(a.id, b.id), from: a.id, to: b.id, weight, enabled: true, recurrent });
   sortGenes(g);
   return true;
@@ -188,9 +189,19 @@ export function mutateActivationType(g: CppnGenome, p: P, rng: Rng): boolean {
  * otherwise the newest 5% (the genome tail) are perturbed with probability 0.2, and the rest are
  * perturbed with probability weightMutationRate (half the time 10% of them are replaced instead).
  * Perturb: w += U(-1,1)*weightMutationMaxPower; replace: w = U(-1,1)*weightReplacementMaxPower;
- * clamp to +-maxWeight.
+ * clamp to +-maxWeight. With weightReplacementRate > 0, the NEAT paper's scheme instead: every link is
+ * replaced with that probability and perturbed otherwise (no severe or tail cases).
  */
 export function mutateWeights(g: CppnGenome, p: P, rng: Rng): void {
+  if (p.weightReplacementRate > 0) {
+    // The NEAT paper's scheme: every link, replaced with probability weightReplacementRate, else perturbed.
+    for (const c of g.connections) {
+      const w = rng.next() < p.weightReplacementRate ? rng.uniform(-1, 1) * p.weightReplacementMaxPower
+        : c.weight + rng.uniform(-1, 1) * p.weightMutationMaxPower;
+      c.weight = clamp(w, -p.maxWeight, p.maxWeight);
+    }
+    return;
+  }
   const tail = Math.floor(g.connections.length * 0.95);
   const severe = rng.chance(p.mutateWeightsSevereProb);
   g.connections.forEach((c, i) => {

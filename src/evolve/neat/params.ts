@@ -16,8 +16,11 @@
  * NEAT's population-stagnation rule here (populationStagnationGenerations).
  *
  * Added since checkpoint version 1 (NEAT's mechanisms, not MultiNEAT's): disableInheritanceProb,
- * populationStagnationGenerations, populationStagnationSpecies, championMinSpeciesSize. A version-1
- * checkpoint lacks them and loads with their defaults (NEW_PARAM_KEYS).
+ * populationStagnationGenerations, populationStagnationSpecies, championMinSpeciesSize; then, off by
+ * default (NEAT 1.2.1's code and the paper's literal text, for the benchmarks' variants):
+ * initialWeightRange, newLinkWeightRange, stagnationChampionClones, speciateByChampion,
+ * weightReplacementRate, stagnationSparesBest. A checkpoint or parameter record written before a key
+ * existed lacks it and loads with its default (NEW_PARAM_KEYS), which is the behaviour it was written under.
  */
 import { ACTIVATION_NAMES, isActivationName } from '../genome/activations.js';
 import type { ActivationName } from '../genome/genome-types.js';
@@ -58,6 +61,12 @@ export const PARAM_SPECS = {
   minCompatThreshold: real(0.2, 0, BIG),
   /** Adjust the threshold every this many generations. Default 1. */
   compatThreshChangeIntervalGenerations: int(1, 1),
+  /**
+   * Speciate each new genome against every species' champion of the generation just evaluated, oldest
+   * species first (NEAT: Species::first() of the ranked old members, species in creation order).
+   * Default false: against the species' first member of that generation, fittest species first.
+   */
+  speciateByChampion: bool(false),
   /** Keep innovation numbers across generations (false: the database is flushed after every generation). Default false. */
   innovationsForever: bool(false),
   /** Give every genome of the initial population one mutation, as MultiNEAT's Population constructor does. Default true. */
@@ -67,8 +76,14 @@ export const PARAM_SPECS = {
   youngAgeThreshold: int(5, 0),
   /** Fitness multiplier for young species. Default 1.1. Range (0, 100]: the best species must keep a positive share. */
   youngAgeFitnessBoost: real(1.1, 1e-6, 100),
-  /** Generations without improvement after which a species gets no offspring (unless it is the best). Default 15. */
+  /** Generations without improvement after which a species gets no offspring (unless it is the best and stagnationSparesBest). Default 15. */
   speciesMaxStagnation: int(15, 0),
+  /**
+   * The best species is exempt from speciesMaxStagnation (MultiNEAT). Default true. False: it stops
+   * reproducing like any other (the NEAT paper's rule has no exemption; NEAT's code cuts its fitness
+   * to 1%); if every species is stagnant, all keep their shares.
+   */
+  stagnationSparesBest: bool(true),
   /** Minimum jump of the best-ever fitness that counts as population progress (for populationStagnationGenerations). Default 0. */
   stagnationDelta: real(0, 0, BIG),
   /**
@@ -81,6 +96,12 @@ export const PARAM_SPECS = {
   populationStagnationGenerations: int(20, 0),
   /** How many species reproduce when the population stagnates. Default 2 (the paper's). */
   populationStagnationSpecies: int(2, 1),
+  /**
+   * When the population stagnates, the chosen species' offspring are all copies of their champion
+   * (one unchanged, the others mutated: weights with p 0.8, else a new link), as in NEAT's code
+   * (super_champ_offspring). Default false: they breed as usual.
+   */
+  stagnationChampionClones: bool(false),
   /** Species older than this (generations) get oldAgePenalty. Default 30. */
   oldAgeThreshold: int(30, 0),
   /**
@@ -150,12 +171,29 @@ export const PARAM_SPECS = {
   mutateWeightsSevereProb: prob(0.5),
   /** Per-link probability of being touched by a non-severe weight mutation. Default 0.96. */
   weightMutationRate: prob(0.96),
+  /**
+   * The NEAT paper's weight mutation when > 0: every link is replaced with this probability, else
+   * perturbed (the paper: 0.1, "90% ... uniformly perturbed and a 10% chance of being assigned a new
+   * random value"). 0 = MultiNEAT's scheme (mutateWeightsSevereProb, weightMutationRate, the genome's
+   * tail). Default 0.
+   */
+  weightReplacementRate: prob(0),
   /** Perturbation amplitude: w += U(-1,1) * this. Default 0.5. */
   weightMutationMaxPower: real(0.5, 0, BIG),
   /** Replacement amplitude: w = U(-1,1) * this (also new links' weights). Default 1.0. */
   weightReplacementMaxPower: real(1.0, 0, BIG),
-  /** CPPN weights are clamped to [-maxWeight, maxWeight]; seed weights are uniform in it. Default 3.0. */
+  /** CPPN weights are clamped to [-maxWeight, maxWeight]; seed weights are uniform in it (unless initialWeightRange is set). Default 3.0. */
   maxWeight: real(3.0, 0, BIG),
+  /**
+   * Seed weights are uniform in +-this; 0 = +-maxWeight (MultiNEAT Randomize_LinkWeights). Default 0.
+   * NEAT: 1.0 (Population::spawn replaces every weight by U(-1, 1)).
+   */
+  initialWeightRange: real(0, 0, BIG),
+  /**
+   * A new link's weight is U(-1,1) * this; 0 = weightReplacementMaxPower (MultiNEAT). Default 0.
+   * NEAT: 1.0 (Genome::mutate_add_link).
+   */
+  newLinkWeightRange: real(0, 0, BIG),
   // --- neuron parameters ---
   /** Roulette weight of the slope (A) mutation. Default 0.1. */
   mutateActivationAProb: prob(0.1),
@@ -218,6 +256,7 @@ export const DEFAULT_NEAT_PARAMS: Readonly<NeatParams> = freeze(
 /** Parameters added after checkpoint version 1, in the order they were added. */
 export const NEW_PARAM_KEYS = [
   'disableInheritanceProb', 'populationStagnationGenerations', 'populationStagnationSpecies', 'championMinSpeciesSize',
+  'initialWeightRange', 'newLinkWeightRange', 'stagnationChampionClones', 'speciateByChampion', 'weightReplacementRate', 'stagnationSparesBest',
 ] as const satisfies readonly (keyof NeatParams)[];
 export type NewParamKey = (typeof NEW_PARAM_KEYS)[number];
 

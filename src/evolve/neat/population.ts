@@ -34,7 +34,7 @@ import { cloneGenome, freezeGenome, networkKey, genomeProblems, randomizeWeights
 import { InnovationDb } from './innovation.js';
 import { mutateGenome } from './mutate.js';
 import { type NeatParams, validateNeatParams, withNewParamDefaults } from './params.js';
-import { breedSpecies } from './reproduce.js';
+import { breedSpecies, championClones } from './reproduce.js';
 import { type Species, type SpeciesReport, adjustedFitness, allocateOffspring, assignSpecies, isStagnant, nextThreshold } from './species.js';
 import { POPULATION_FORMAT, POPULATION_VERSION, type PopulationJson, type PopulationState, type Repeat, parsePopulationJson } from './population-json.js';
 
@@ -68,7 +68,8 @@ export class Population {
   private constructor(private readonly s: PopulationState, private readonly rng: Rng, private readonly db: InnovationDb) {}
 
   /**
-   * The initial population: seed clones with weights uniform in +-maxWeight, each mutated once.
+   * The initial population: seed clones with weights uniform in +-initialWeightRange (0: +-maxWeight),
+   * each mutated once (if mutateInitialPopulation).
    * Given `from` (a trained genome, e.g. to start a lead-in task from a champion), the population is
    * that genome once unchanged plus mutated copies of it, keeping its weights.
    */
@@ -85,7 +86,7 @@ export class Population {
     const genomes: CppnGenome[] = [];
     for (let i = 0; i < p.populationSize; i++) {
       const g = cloneGenome(seed);
-      if (!from) randomizeWeights(g, p.maxWeight, rng);
+      if (!from) randomizeWeights(g, p.initialWeightRange || p.maxWeight, rng);
       if ((from && i > 0) || (!from && p.mutateInitialPopulation)) mutateGenome(g, p, db, rng);
       genomes.push(g);
     }
@@ -184,7 +185,11 @@ export class Population {
       offspring = this.stagnationOffspring(f);
       s.gensSinceBestFitnessLastChanged = 0;
     } else {
-      const shares = s.species.map((sp) => (sp.id === killed ? 0 : adjustedFitness(sp, f, p).reduce((a, b) => a + b, 0)));
+      const share = (stagnant: boolean) => s.species.map((sp) => (sp.id === killed ? 0 : adjustedFitness(sp, f, p, stagnant).reduce((a, b) => a + b, 0)));
+      let shares = share(true);
+      // Only when the best species may stagnate too can every species be stagnant: then, as NEAT's
+      // penalty (all fitness x 0.01) would, shares stay in proportion.
+      if (!p.stagnationSparesBest && !shares.some((x) => x > 0)) shares = share(false);
       offspring = allocateOffspring(shares, p.populationSize);
     }
     const reports: SpeciesReport[] = s.species.map((sp, k) => ({
@@ -206,8 +211,12 @@ export class Population {
     // Breed every species, then speciate the babies against the old representatives.
     const evaluated = { genomes: s.genomes, ids: s.ids, fitness: f, species: s.species, keys };
     const babies: CppnGenome[] = [];
-    s.species.forEach((sp, k) => { if (offspring[k] > 0) babies.push(...breedSpecies(sp, offspring[k], evaluated, p, this.db, this.rng)); });
-    const carried = s.species.map((sp) => ({ ...sp, members: [] }));
+    const breed = stagnation && p.stagnationChampionClones ? championClones : breedSpecies;
+    s.species.forEach((sp, k) => { if (offspring[k] > 0) babies.push(...breed(sp, offspring[k], evaluated, p, this.db, this.rng)); });
+    // NEAT compares a baby with each species' champion just evaluated, oldest species first.
+    const carried = p.speciateByChampion
+      ? s.species.map((sp) => ({ ...sp, representative: s.genomes[sp.members[0]], members: [] })).sort((a, b) => a.id - b.id)
+      : s.species.map((sp) => ({ ...sp, members: [] }));
     const stats: GenerationStats = {
       generation: gen, bestFitness: f[bestIndex], meanFitness: f.reduce((a, b) => a + b, 0) / f.length,
       bestIndex, bestGenomeId: s.ids[bestIndex], bestEverFitness: s.bestEver!.fitness,

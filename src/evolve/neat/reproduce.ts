@@ -8,14 +8,16 @@
  * copy of one; copies are always mutated, crossover babies with probability overallMutationRate,
  * and always when the mating changed nothing: a genome mated with itself, or a baby that is the same
  * network as a parent (NEAT forces a mutation when mom == dad or their compatibility is 0).
- * Parents come from the best survivalRate of the species, by tournament (or roulette).
+ * Parents come from the best survivalRate of the species, by tournament (or roulette). With
+ * stagnationChampionClones, a species chosen by the population-stagnation rule breeds copies of its
+ * champion instead (championClones).
  */
 import type { CppnGenome } from '../genome/genome-types.js';
 import type { Rng } from '../../core/rng.js';
 import { crossover } from './crossover.js';
 import { cloneGenome, hasDeadEnds, networkKey, roulette } from './genome-ops.js';
 import type { InnovationDb } from './innovation.js';
-import { mutateGenome } from './mutate.js';
+import { mutateAddLink, mutateGenome, mutateWeights } from './mutate.js';
 import type { NeatParams } from './params.js';
 import type { Species } from './species.js';
 
@@ -65,6 +67,25 @@ export function breedSpecies(
     else baby = makeBaby(s, gen, p, db, rng);
     // Last resort, as in MultiNEAT: a broken baby is replaced by an unchanged parent.
     if (baby.connections.length === 0 || hasDeadEnds(baby)) baby = cloneGenome(gen.genomes[selectParent(s, gen.fitness, p, rng)]);
+    out.push(baby);
+  }
+  return out;
+}
+
+/**
+ * NEAT's delta coding (Population::epoch, super_champ_offspring): when the population stagnates,
+ * a chosen species' `count` offspring are all copies of its champion, the first unchanged, every
+ * other one mutated: its weights with probability 0.8, else a new link (weights again when no link
+ * can be added, or when mutateAddLinkProb is 0).
+ */
+export function championClones(
+  s: Species, count: number, gen: Evaluated, p: Readonly<NeatParams>, db: InnovationDb, rng: Rng,
+): CppnGenome[] {
+  const champion = gen.genomes[s.members[0]];
+  const out: CppnGenome[] = [];
+  for (let k = 0; k < count; k++) {
+    const baby = cloneGenome(champion);
+    if (k > 0 && (rng.chance(0.8) || p.mutateAddLinkProb === 0 || !mutateAddLink(baby, p, db, rng))) mutateWeights(baby, p, rng);
     out.push(baby);
   }
   return out;

@@ -39,9 +39,12 @@ export interface SpeciesReport {
   isBest: boolean;
 }
 
-/** Stagnating species' fitness multiplier in MultiNEAT (1e-7): here they simply get no offspring. */
+/**
+ * Stagnating species' fitness multiplier in MultiNEAT (1e-7): here they simply get no offspring.
+ * The best species is exempt unless stagnationSparesBest is false.
+ */
 export function isStagnant(s: Species, p: Readonly<NeatParams>): boolean {
-  return s.gensNoImprovement > p.speciesMaxStagnation && !s.isBest;
+  return s.gensNoImprovement > p.speciesMaxStagnation && (!s.isBest || !p.stagnationSparesBest);
 }
 
 /**
@@ -64,10 +67,11 @@ export function assignSpecies(
 /**
  * Shared fitness of each member (MultiNEAT Species::AdjustFitness): raw fitness (at least 1e-4, so
  * all-zero species still breed), times youngAgeFitnessBoost while age < youngAgeThreshold, times
- * oldAgePenalty once age > oldAgeThreshold, divided by the species size. Stagnant species get 0.
+ * oldAgePenalty once age > oldAgeThreshold, divided by the species size. Stagnant species get 0
+ * (unless `stagnation` is false).
  */
-export function adjustedFitness(s: Species, fitness: readonly number[], p: Readonly<NeatParams>): number[] {
-  if (isStagnant(s, p)) return s.members.map(() => 0);
+export function adjustedFitness(s: Species, fitness: readonly number[], p: Readonly<NeatParams>, stagnation = true): number[] {
+  if (stagnation && isStagnant(s, p)) return s.members.map(() => 0);
   let factor = 1 / s.members.length;
   if (s.age < p.youngAgeThreshold) factor *= p.youngAgeFitnessBoost;
   if (s.age > p.oldAgeThreshold) factor *= p.oldAgePenalty;
