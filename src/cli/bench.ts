@@ -37,6 +37,7 @@ const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P
                      [--no-native] [--no-stock] [--json]
        arachne bench --evolve [--json]
        arachne bench --neat [--json] [--task xor|pole|both] [--xor-runs N] [--pole-runs N] [--generations G]
+                     [--variant default|code|text]
        arachne bench --redis URL [--json] [--evals N] [--seconds T] [--rounds R] [--max-workers W]
        arachne bench --profile [--json] [--genome FILE] [--recipe NAME|FILE] [--stage K] [--rounds R]
                      [--genomes N] [--checkpoint FILE] [--workers W] [--no-pool]
@@ -61,8 +62,9 @@ options:
   --evolve             instead: HyperNEAT decode and network-tick times, against PyPI MultiNEAT
                        when python3 with multineat and numpy is installed
   --neat               instead: NEAT on XOR (100 seeds) and double-pole balancing with velocities
-                       (120 seeds), evaluations, failures and hidden nodes next to the paper's
-                       (bench/neat-bench.ts)
+                       (120 seeds), evaluations, failures and hidden nodes next to the paper's and
+                       NEAT 1.2.1's (bench/neat-bench.ts); --variant code: NEAT 1.2.1's code details,
+                       text: the paper's wording (both only change the benchmarks' NEAT parameters)
   --redis URL          instead: evaluations/s through the BullMQ queue on that Redis (1..W \`arachne
                        worker\` processes started here) against the local pool (1..W threads), the
                        same walk evaluations (--evals 24 of --seconds 10, --rounds 3) (bench/queue-bench.ts)
