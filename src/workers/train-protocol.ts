@@ -25,20 +25,13 @@
  * SavedRecipeRun (kind 'recipe'), the RecipeCheckpoint with the stage champions so far.
  */
 import * as v from 'valibot';
-import { CHECKPOINT_FORMAT, CHECKPOINT_VERSION, checkedStallSeconds, type GenerationRecord, type TrainConfig, type TrainerCheckpoint } from '../evolve/train/trainer.js';
-import { validateGenomeFile, type GenomeFile } from '../evolve/files/genome-file.js';
-import { CppnGenomeSchema, SubstrateSchema } from '../evolve/files/genome-schema.js';
-import type { CppnGenome } from '../evolve/genome/genome-types.js';
-import { genomeProblems } from '../evolve/neat/genome-ops.js';
-import { validateNeatParams } from '../evolve/neat/params.js';
-import { POPULATION_FORMAT, parsePopulationJson, type PopulationJson } from '../evolve/neat/population-json.js';
+import type { GenerationRecord, TrainConfig, TrainerCheckpoint } from '../evolve/train/trainer.js';
+import type { GenomeFile } from '../evolve/files/genome-file.js';
 import { TASKS } from '../evolve/episode/tasks.js';
-import { IO_SCHEMES } from '../evolve/episode/controller-kinds.js';
-import { AGGREGATES, robustProblems, type RobustScoring } from '../evolve/train/robust.js';
-import { MAX_LEADS, leadRangeProblems } from '../evolve/episode/lead.js';
-import { validateSimParams } from '../sim/params.js';
-import { RECIPE_CHECKPOINT_FORMAT, RECIPE_CHECKPOINT_VERSION, parseRecipe, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
+import { MAX_LEADS } from '../evolve/episode/lead.js';
+import type { Recipe, RecipeCheckpoint } from '../evolve/train/recipe.js';
 import type { StageChampion } from '../evolve/train/recipe-loop.js';
+import { CheckpointSchema, GenerationRecordSchema, GenomeFileValue, PopulationOverrideSchema, RecipeCheckpointSchema, RecipeValue, StageChampionSchema, StageChampions, TrainConfigSchema, WasmModule, nonNegative, shortText, whole } from './train-schemas.js';
 
 export const RUN_STATES = ['idle', 'running', 'pausing', 'paused', 'stopped', 'done', 'failed'] as const;
 export type RunState = (typeof RUN_STATES)[number];
@@ -120,171 +113,6 @@ export type SavedRecord = SavedRun | SavedRecipeRun;
 /** Evaluation workers a page run may start. */
 export const MAX_TRAIN_WORKERS = 64;
 
-const finite = v.pipe(v.number(), v.finite());
-const nonNegative = v.pipe(v.number(), v.finite(), v.minValue(0));
-const whole = (lo: number, hi: number, what: string) =>
-  v.pipe(v.number(`${what} must be a number`), v.integer(`${what} must be a whole number in [${lo}, ${hi}]`),
-    v.minValue(lo, `${what} must be a whole number in [${lo}, ${hi}]`), v.maxValue(hi, `${what} must be a whole number in [${lo}, ${hi}]`));
-const terms = v.pipe(v.record(v.pipe(v.string(), v.maxLength(64)), finite), v.check((r) => Object.keys(r).length <= 500, 'at most 500 terms'));
-const shortText = v.pipe(v.string(), v.maxLength(2000));
-
-/** Adds one issue per problem a module's own validator reports (the first three). */
-function problems<T>(check: (x: T) => readonly string[]) {
-  return v.rawCheck<T>(({ dataset, addIssue }) => {
-    if (!dataset.typed) return;
-    for (const message of check(dataset.value).slice(0, 3)) addIssue({ message });
-  });
-}
-
-/** What a validator that throws says, as problems. */
-const thrown = (fn: () => unknown): string[] => {
-  try {
-    fn();
-    return [];
-  } catch (err) {
-    return [err instanceof Error ? err.message : String(err)];
-  }
-};
-
-const Genome = v.pipe(CppnGenomeSchema, problems((g) => genomeProblems(g as CppnGenome)));
-
-/** A genome file, checked (and normalised) by validateGenomeFile. */
-const GenomeFileValue = v.pipe(
-  v.unknown(),
-  v.rawTransform(({ dataset, addIssue, NEVER }) => {
-    try {
-      return validateGenomeFile(dataset.value);
-    } catch (err) {
-      addIssue({ message: err instanceof Error ? err.message : String(err) });
-      return NEVER;
-    }
-  }),
-);
-
-const WasmModule = v.custom<WebAssembly.Module>(
-  (x) => typeof WebAssembly !== 'undefined' && x instanceof WebAssembly.Module,
-  'expected a compiled WebAssembly.Module',
-);
-
-export const TrainConfigSchema = v.pipe(
-  // Loose: a field this build does not know is the Trainer's business, not the boundary's.
-  v.looseObject({
-    task: v.picklist(TASKS, `task must be one of ${TASKS.join(', ')}`),
-    seed: whole(0, 0xffffffff, 'seed'),
-    generations: whole(1, 1e6, 'generations'),
-    seconds: v.pipe(v.number(), v.finite(), v.gtValue(0, 'seconds must be in (0, 3600]'), v.maxValue(3600, 'seconds must be in (0, 3600]')),
-    stallSeconds: v.optional(whole(1, 3600, 'stallSeconds')),
-    neat: v.pipe(v.unknown(), problems((p) => validateNeatParams(p).errors.map((e) => `neat.${e}`))),
-    sim: v.pipe(
-      v.record(v.pipe(v.string(), v.maxLength(64)), v.union([finite, v.pipe(v.string(), v.maxLength(64))])),
-      problems((s) => { const r = validateSimParams(s); return r.ok ? [] : r.errors; }),
-    ),
-    substrate: SubstrateSchema,
-    lead: v.optional(v.object({
-      file: GenomeFileValue,
-      seconds: v.pipe(v.tuple([finite, finite]), problems((r) => leadRangeProblems(r))),
-      path: v.optional(shortText),
-      // A handover pool (trainer.ts LeadConfig.others): kept, or a resumed run would lose its leads.
-      others: v.optional(v.pipe(v.array(v.object({ file: GenomeFileValue, path: v.optional(shortText) })), v.maxLength(MAX_LEADS - 1))),
-    })),
-    robust: v.optional(v.pipe(
-      v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number() }),
-      problems((r) => robustProblems(r as RobustScoring)),
-    )),
-    kicks: v.optional(v.object({ count: whole(0, 1000, 'kicks.count'), strength: v.pipe(finite, v.minValue(0), v.maxValue(2)) })),
-    io: v.optional(v.picklist(IO_SCHEMES)),
-    initialGenome: v.optional(Genome),
-  }),
-  problems((c) => (c.stallSeconds === undefined ? [] : thrown(() => checkedStallSeconds(c.task, c.stallSeconds!, c.seconds)))),
-);
-
-export const GenerationRecordSchema = v.looseObject({
-  generation: whole(0, 1e6, 'generation'),
-  best: finite,
-  mean: finite,
-  species: whole(0, 1e6, 'species'),
-  compatThreshold: finite,
-  bestIndex: whole(0, 1e6, 'bestIndex'),
-  bestTerms: terms,
-  bestEver: finite,
-  failures: whole(0, 1e9, 'failures'),
-  meanNodes: finite,
-  meanConnections: finite,
-});
-
-const ChampionSchema = v.looseObject({
-  genome: Genome,
-  fitness: nonNegative,
-  terms,
-  generation: whole(0, 1e6, 'generation'),
-  seed: whole(0, 0xffffffff, 'seed'),
-  index: whole(0, 1e6, 'index'),
-  leadSeconds: v.optional(nonNegative),
-  drawFitness: v.optional(finite),
-});
-
-/** The population's shape is checked by parsePopulationJson, the check Population.fromJSON runs. */
-const PopulationValue = v.pipe(
-  v.looseObject({ format: v.literal(POPULATION_FORMAT, `population format must be "${POPULATION_FORMAT}"`), generation: v.number() }),
-  problems((p) => thrown(() => parsePopulationJson(p as unknown as PopulationJson))),
-);
-
-export const CheckpointSchema = v.pipe(
-  v.looseObject({
-    format: v.literal(CHECKPOINT_FORMAT, 'not an Arachne training checkpoint'),
-    version: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(CHECKPOINT_VERSION, `version is newer than this Arachne reads (${CHECKPOINT_VERSION})`)),
-    config: TrainConfigSchema,
-    population: PopulationValue,
-    records: v.pipe(v.array(GenerationRecordSchema), v.maxLength(1e6)),
-    champion: v.nullable(ChampionSchema),
-  }),
-  v.check((c) => c.records.length === c.population.generation, 'records: expected one record per generation the population has bred'),
-);
-
-/** A recipe, checked (and normalised) by parseRecipe. */
-const RecipeValue = v.pipe(
-  v.unknown(),
-  v.rawTransform(({ dataset, addIssue, NEVER }) => {
-    try {
-      return parseRecipe(dataset.value);
-    } catch (err) {
-      addIssue({ message: err instanceof Error ? err.message : String(err) });
-      return NEVER;
-    }
-  }),
-);
-
-export const RecipeCheckpointSchema = v.pipe(
-  v.looseObject({
-    format: v.literal(RECIPE_CHECKPOINT_FORMAT, 'not an Arachne recipe checkpoint'),
-    version: v.picklist([1, RECIPE_CHECKPOINT_VERSION], `recipe checkpoint version must be 1 or ${RECIPE_CHECKPOINT_VERSION}`),
-    recipe: RecipeValue,
-    seed: whole(0, 0xffffffff, 'seed'),
-    stage: whole(0, 19, 'stage'),
-    stageStart: whole(0, 1e6, 'stageStart'),
-    stageBest: nonNegative,
-    done: v.boolean(),
-    trainer: CheckpointSchema,
-    // Version 2: the lead files, the stage champions used as leads, the populations waiting for their next stage.
-    leads: v.optional(v.pipe(v.record(v.pipe(v.string(), v.maxLength(200)), GenomeFileValue), v.maxEntries(20 * MAX_LEADS))),
-    champions: v.optional(v.pipe(v.record(v.pipe(v.string(), v.maxLength(40)), GenomeFileValue), v.maxEntries(20))),
-    parked: v.optional(v.pipe(v.record(v.pipe(v.string(), v.maxLength(40)), CheckpointSchema), v.maxEntries(4))),
-  }),
-  v.check((c) => c.stage < c.recipe.stages.length, 'stage: not a stage of the recipe'),
-  v.check((c) => c.stageStart <= c.trainer.population.generation, 'stageStart: after the generation the run has reached'),
-  v.check((c) => (c.trainer.config.neat as { populationSize?: unknown }).populationSize === c.recipe.population, 'trainer: its population size is not the recipe\'s'),
-);
-
-const StageChampionSchema = v.object({
-  stage: whole(0, 19, 'stage'),
-  name: v.pipe(v.string(), v.maxLength(40)),
-  generations: whole(1, 1e6, 'generations'),
-  best: nonNegative,
-  file: GenomeFileValue,
-});
-
-const PopulationOverrideSchema = v.object({ from: whole(4, 10000, 'populationOverride.from'), to: whole(4, 10000, 'populationOverride.to') });
-const StageChampions = v.pipe(v.array(StageChampionSchema), v.maxLength(20));
 
 const V = v.literal(1, 'protocol version must be 1');
 const Workers = whole(1, MAX_TRAIN_WORKERS, 'workers');
