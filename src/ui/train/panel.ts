@@ -11,7 +11,8 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { TASKS, baseTask, isTaskName, type TaskName } from '../../evolve/episode/tasks.js';
+import { TASKS, type TaskName } from '../../evolve/episode/tasks.js';
+import { slotForTask } from '../controllers.js';
 import { TrainingCharts } from './charts.js';
 import { TrainingSession, type GenerationReport, type Progress, type RecipeProgress, type RunState, type StageChampion, type TrainSettings } from './session.js';
 import { defaultWorkerCount } from './pool.js';
@@ -222,7 +223,7 @@ export class TrainPanel {
   resultSet(): StageEntry[] {
     const r = this.result;
     if (!r) return [];
-    const slot = (task: string): string => (isTaskName(task) ? baseTask(task) : task);
+    const slot = (task: string): string => slotForTask(task) ?? task;
     const bySlot = new Map<string, StageEntry>();
     for (const e of this.stages) bySlot.set(slot(e.task), e);
     bySlot.set(slot(r.task), r);
