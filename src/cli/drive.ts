@@ -14,12 +14,13 @@ import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeed
 import { parseKeySchedule, randomSchedule, type Hold } from '../evolve/drive/drive-schedule.js';
 import { sessionMetrics, summarize, type SessionMetrics } from '../evolve/drive/drive-metrics.js';
 import { baseTask, isTaskName } from '../evolve/episode/tasks.js';
+import { transitionText, type Transition } from '../evolve/drive/transitions.js';
 import { readGenomeFile } from './genome-io.js';
 import { intArg, numArg } from './args.js';
 
 export const DEFAULT_SET = fileURLToPath(new URL('../../public/genomes/default-set.json', import.meta.url));
 
-const HELP = `usage: arachne drive (--keys SCHEDULE | --random N --minutes M) [--seed S] [--set FILE] [--json]
+const HELP = `usage: arachne drive (--keys SCHEDULE | --random N --minutes M) [--seed S] [--set FILE] [--direct] [--json]
 
 Plays keys on the page's controllers, as a person at the Drive tab would, and reports what they
 would notice. The page switches on key-down and a switch holds until the next key, so "none"
@@ -37,6 +38,8 @@ options:
                     same figures
   --set FILE        a controller set (format "arachne-controller-set"); default: the page's,
                     public/genomes/default-set.json
+  --direct          ignore the set's transitions (bridged switches: a key asking for B while A
+                    runs first runs the bridge's controller for its seconds); every switch direct
   --json            after the table, one line of JSON: falls, stalls, stop_time_p50/p95 (after
                     S, until speed < 0.1), start_time_p50/p95 (after W, until speed > 1.5),
                     turn_rate_left/right (rad/s while the turner runs), their event counts,
@@ -48,6 +51,9 @@ options:
                     seconds since it took over, and the one before it
   -h, --help        this text
 
+Times and turn rates follow the keys: a bridged switch is timed from the key press, and a held
+turn counts its bridge. A fall names the controller that was running.
+
 A stall is a walk hold of 3 s or more with a 1 s window, 2 s or more after the switch, of mean
 speed below 0.5. A fall is SpiderWorld's, then every return of its condition after 1 s clear;
 the session goes on after a fall, as the page does.
@@ -57,7 +63,7 @@ example:
 `;
 
 /** A controller set file and the genome files it names (paths relative to it). */
-export function readSet(path: string): { list: NamedGenome[]; physics: 'training' | 'file' } {
+export function readSet(path: string): { list: NamedGenome[]; physics: 'training' | 'file'; transitions: Transition[] } {
   let text: string;
   try {
     text = readFileSync(path, 'utf8');
@@ -75,7 +81,7 @@ export function readSet(path: string): { list: NamedGenome[]; physics: 'training
     if (!isTaskName(file.task) || baseTask(file.task) !== slot) process.stderr.write(`warning: ${rel} was trained for ${file.task}, driven as ${slot}\n`);
     return { name: slot, file };
   });
-  return { list, physics: set.physics };
+  return { list, physics: set.physics, transitions: set.transitions };
 }
 
 const fmt = (x: number | null, digits = 2): string => (x === null ? '-' : x.toFixed(digits));
@@ -102,6 +108,7 @@ export async function run(argv: string[]): Promise<number> {
       set: { type: 'string' },
       json: { type: 'boolean', default: false },
       events: { type: 'boolean', default: false },
+      direct: { type: 'boolean', default: false },
       help: { type: 'boolean', short: 'h', default: false },
     },
   });
@@ -124,12 +131,14 @@ export async function run(argv: string[]): Promise<number> {
     schedules = (i) => randomSchedule(sessionSeeds(seed, i).schedule, seconds);
   }
   const setPath = values.set ?? DEFAULT_SET;
-  const { list, physics } = readSet(setPath);
+  const { list, physics, transitions: setTransitions } = readSet(setPath);
+  const transitions = values.direct ? [] : setTransitions;
+  for (const t of transitions) process.stderr.write(`bridge: ${transitionText(t)}\n`);
   const ammo = await loadAmmoNode();
   const world = new SpiderWorld(ammo, drivePhysics(list, physics));
   try {
     // Decoded once: a substrate network keeps no state between ticks, and the page too keeps them across resets.
-    const session = new DriveSession(world, driveControllers(list));
+    const session = new DriveSession(world, driveControllers(list), transitions);
     const rows: { label: string; m: SessionMetrics; fellAt: number | null }[] = [];
     let nanRestarts = 0;
     let fallen = 0;
@@ -144,7 +153,7 @@ export async function run(argv: string[]): Promise<number> {
     process.stdout.write(table(count > 1 ? [...rows, { label: 'all', m: pooled(ms), fellAt: null }] : rows));
     if (values.events) process.stdout.write(eventList(rows));
     if (values.json) {
-      const out = { ...summarize(ms), sessions_fallen: fallen, nan_restarts: nanRestarts, seed, set: values.set ?? 'public/genomes/default-set.json', physics, schedule: values.keys ?? `random ${count} x ${values.minutes} min` };
+      const out = { ...summarize(ms), sessions_fallen: fallen, nan_restarts: nanRestarts, seed, set: values.set ?? 'public/genomes/default-set.json', physics, transitions: transitions.map(transitionText), schedule: values.keys ?? `random ${count} x ${values.minutes} min` };
       process.stdout.write(JSON.stringify(out) + '\n');
     }
     return 0;

@@ -6,6 +6,7 @@
 import type { GenomeLibrary } from './library/store.js';
 import type { LiveClient } from './live-client.js';
 import { baseTask, isTaskName, type BaseTask } from '../evolve/episode/tasks.js';
+import type { Transition } from '../evolve/drive/transitions.js';
 
 export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const satisfies readonly BaseTask[];
 export type Slot = BaseTask;
@@ -26,6 +27,10 @@ export class ControllerSlots {
    * build anyway; one spider runs all four slots, so it needs one physics.
    */
   defaultPhysics = true;
+  /** The loaded set's bridged switches (transitions.ts), kept when a slot's genome changes. */
+  transitions: Transition[] = [];
+  /** Apply `transitions` (the Playback folder's "bridge switches"); off: every switch is direct. */
+  bridges = true;
 
   constructor(private readonly library: GenomeLibrary, private readonly live: LiveClient) {}
 
@@ -46,7 +51,7 @@ export class ControllerSlots {
       if (id) specs.push({ name: slot, file: await this.library.file(id) });
     }
     const start = first ?? (next.has('stand') ? 'stand' : specs[0]?.name);
-    await this.live.refresh(this.live.api.load(specs, start, this.defaultPhysics));
+    await this.live.refresh(this.live.api.load(specs, start, this.defaultPhysics, this.bridges ? this.transitions : []));
     this.assigned = next;
     for (const fn of this.listeners) fn();
   }

@@ -53,8 +53,10 @@ export class Hud {
   }
 
   frame(f: LiveFrame): void {
-    this.activeEl.textContent = f.active === 'rest' ? 'rest pose' : f.active;
-    for (const k of KEYS) this.keyEls.get(k.controller)!.classList.toggle('on', f.active === k.controller);
+    const shown = (name: string) => (name === 'rest' ? 'rest pose' : name);
+    // A bridged switch (the set's transitions) shows where it is going: "walk → turn_right".
+    this.activeEl.textContent = f.requested === f.active ? shown(f.active) : `${shown(f.active)} → ${shown(f.requested)}`;
+    for (const k of KEYS) this.keyEls.get(k.controller)!.classList.toggle('on', f.requested === k.controller);
     const last = f.speeds.length ? f.speeds[f.speeds.length - 1] : NaN;
     const fwd = f.forward.length ? f.forward[f.forward.length - 1] : NaN;
     this.rows.time.textContent = `${f.time.toFixed(2)} s`;

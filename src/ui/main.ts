@@ -43,7 +43,10 @@ async function main(): Promise<void> {
     return null;
   });
   for (const w of defaultSet?.warnings ?? []) toast(w, 'error');
-  if (defaultSet) slots.defaultPhysics = defaultSet.physics === 'training';
+  if (defaultSet) {
+    slots.defaultPhysics = defaultSet.physics === 'training';
+    slots.transitions = defaultSet.transitions;
+  }
   const libraryPanel = new LibraryPanel(genomesPanel, library, slots);
   const drive = new DrivePanel(drivePanel, live);
   const insight = new InsightPanel(insightPanel, library, live, slots);
@@ -60,6 +63,7 @@ async function main(): Promise<void> {
       const set = await loadDefaultSet(library, './genomes/', SHIPPED_SETS.find((s) => s.label === label)!.file);
       for (const w of set.warnings) toast(w, 'error');
       slots.defaultPhysics = set.physics === 'training';
+      slots.transitions = set.transitions;
       await slots.assign(Object.fromEntries(SLOTS.map((s) => [s, set.slots[s] ?? null])), 'rest');
     },
   });

@@ -18,6 +18,7 @@ import { FrameOutbox } from './live/frame-outbox.js';
 import { AutoSwitch } from './live/auto-switch.js';
 import { evaluateFile, substrateLinks, type SubstrateLinks } from './live/insight.js';
 import type { LiveController, LiveFrame, LiveStatus } from './live/types.js';
+import type { Transition } from '../evolve/drive/transitions.js';
 
 export type { LiveController, LiveFrame, LiveStatus } from './live/types.js';
 
@@ -100,12 +101,13 @@ const api = {
     return status(s);
   },
   /** Replaces the controllers (genome files by name). Throws, changing nothing, if one does not decode. */
-  load(specs: LiveController[], first?: string, defaultPhysics = false): LiveStatus {
+  load(specs: LiveController[], first?: string, defaultPhysics = false, transitions: Transition[] = []): LiveStatus {
     liveArg('load', 'specs', 'specs', specs);
     liveArg('load', 'first', 'optionalName', first);
     liveArg('load', 'defaultPhysics', 'flag', defaultPhysics);
+    const bridges = liveArg('load', 'transitions', 'transitions', transitions);
     const s = requireSim();
-    s.load(specs, first, defaultPhysics);
+    s.load(specs, first, defaultPhysics, bridges);
     restarted(s);
     return status(s);
   },

@@ -55,6 +55,22 @@ describe('arachne drive', () => {
     expect(standing.json).toMatchObject({ falls: 0, sessions_fallen: 0, start_events: 0 }); // no walker: W does nothing
   });
 
+  it("plays a set's bridged switches, and --direct leaves them out", async () => {
+    const bridged = setFile(
+      { walk: 'arachne-walker-handover.json', stand: 'arachne-stander.json', turn_right: 'arachne-turn-right-handover.json' },
+      { version: 2, transitions: [{ from: 'stand', to: 'turn_right', via: 'walk', seconds: 1 }] },
+    );
+    const args = ['--keys', 'S:2,D:4', '--seed', '2', '--set', bridged];
+    const a = await lastJson(args);
+    const d = await lastJson([...args, '--direct']);
+    expect(a.json.transitions).toEqual(['stand > turn_right via walk 1 s']);
+    expect(d.json.transitions).toEqual([]);
+    // The held D counts its bridge second in both; what ran in it differs.
+    expect(a.json.turn_seconds_right).toBe(4);
+    expect(d.json.turn_seconds_right).toBe(4);
+    expect(a.json.turn_rate_right).not.toBe(d.json.turn_rate_right);
+  });
+
   it('--help prints usage, options and an example and exits 0', async () => {
     const out = await captured(() => run(['--help']));
     expect(out).toMatch(/^usage: arachne drive/);
@@ -67,7 +83,8 @@ describe('arachne drive', () => {
     await expect(run(['--keys', 'W:1', '--random', '2'])).rejects.toThrow(/either --keys SCHEDULE or --random N/);
     await expect(run(['--random', '2'])).rejects.toThrow(/--random needs --minutes/);
     await expect(run(['--keys', 'Q:1'])).rejects.toThrow(/KEY one of W, S, A, D, R, none/);
-    await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { version: 2 })])).rejects.toThrow(/version 2 is newer/);
+    await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { version: 3 })])).rejects.toThrow(/version 3 is newer/);
+    await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { transitions: [{ from: 'stand', to: 'walk', via: 'rest', seconds: 1 }] })])).rejects.toThrow(/transitions need version 2/);
     await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { physics: 'fast' })])).rejects.toThrow(/controller set: physics: /);
     await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json', jump: 'x.json' })])).rejects.toThrow(/controller set: controllers/);
     await expect(run(['--keys', 'W:1', '--set', setFile({})])).rejects.toThrow(/names no controller/);

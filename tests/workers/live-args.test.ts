@@ -21,6 +21,8 @@ describe('live worker arguments', () => {
     expect(liveArg('setAuto', 'names', 'names', [])).toEqual([]);
     expect(liveArg('load', 'first', 'optionalName', undefined)).toBeUndefined();
     expect(liveArg('load', 'specs', 'specs', [{ name: 'walk', file: {} }])).toEqual([{ name: 'walk', file: {} }]);
+    const bridge = { from: 'stand', to: 'turn_left', via: 'walk', seconds: 1 };
+    expect(liveArg('load', 'transitions', 'transitions', [bridge])).toEqual([bridge]);
   });
 
   it('refuse bad numbers with the call, argument, range and value in the message', () => {
@@ -51,6 +53,9 @@ describe('live worker arguments', () => {
       ['use', 'name', 'name', '', /a controller name must not be empty/],
       ['use', 'name', 'name', 'x'.repeat(1000), /at most 64 characters/],
       ['load', 'specs', 'specs', [{ file: {} }], /0\.name/],
+      ['load', 'transitions', 'transitions', [{ from: 'stand', to: 'walk', via: 'walk', seconds: 1 }], /three different controllers/],
+      ['load', 'transitions', 'transitions', [{ from: 'stand', to: 'walk', via: 'rest', seconds: 1e9 }], /0\.seconds: must be > 0 and at most 5/],
+      ['load', 'transitions', 'transitions', 'walk', /\(got "walk"\)/],
       ['init', 'wasmModule', 'wasmModule', new Uint8Array(8), /expected a compiled WebAssembly\.Module \(got object\)/],
     ];
     for (const [call, arg, kind, value, want] of cases) expect(() => liveArg(call, arg, kind, value), `${call}(${String(value)})`).toThrow(want);

@@ -1,10 +1,11 @@
 /**
- * The controller set, version 1: which genome file drives each of the page's four controllers,
- * and in which physics. The page reads its defaults from public/genomes/default-set.json and
+ * The controller set, version 2: which genome file drives each of the page's four controllers,
+ * in which physics, and which switches are bridged. The page reads its defaults from public/genomes/default-set.json and
  * `arachne drive --set FILE` reads any set, so both run the same controllers. JSON:
  *
  *   format       "arachne-controller-set"
- *   version      1 (a newer version is refused with a message saying so, never misread)
+ *   version      2, or 1 (the same without transitions); a newer version is refused with a
+ *                message saying so, never misread
  *   description  optional, shown nowhere but kept for people
  *   controllers  { walk?, stand?, turn_left?, turn_right? }: genome file paths relative to the
  *                set file (at least one); a missing one leaves its key doing nothing, as on the page
@@ -15,9 +16,10 @@
  * Parsing only: reading the files the paths name is the caller's (Node or fetch).
  */
 import * as v from 'valibot';
+import { TransitionListSchema } from './transitions.js';
 
 export const CONTROLLER_SET_FORMAT = 'arachne-controller-set';
-export const CONTROLLER_SET_VERSION = 1;
+export const CONTROLLER_SET_VERSION = 2;
 /** The page's controller slots, in the order the page loads them (the first decides "file" physics). */
 export const SET_SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
 export type SetSlot = (typeof SET_SLOTS)[number];
@@ -25,16 +27,17 @@ export type SetSlot = (typeof SET_SLOTS)[number];
 // A path names a file next to (or below) the set: no empty names, no NUL, bounded length.
 const path = v.pipe(v.string(), v.minLength(1), v.maxLength(500), v.check((s) => !s.includes('\0'), 'contains a NUL character'));
 
-const ControllerSetSchema = v.strictObject({
+const ControllerSetSchema = v.pipe(v.strictObject({
   format: v.literal(CONTROLLER_SET_FORMAT),
-  version: v.literal(CONTROLLER_SET_VERSION),
+  version: v.picklist([1, CONTROLLER_SET_VERSION]),
   description: v.optional(v.pipe(v.string(), v.maxLength(2000))),
   controllers: v.pipe(
     v.strictObject({ walk: v.optional(path), stand: v.optional(path), turn_left: v.optional(path), turn_right: v.optional(path) }),
     v.check((c) => Object.keys(c).length > 0, 'names no controller (expected at least one of walk, stand, turn_left, turn_right)'),
   ),
   physics: v.optional(v.picklist(['training', 'file']), 'training'),
-});
+  transitions: v.optional(TransitionListSchema, []),
+}), v.check((s) => s.version >= 2 || s.transitions.length === 0, 'transitions need version 2'));
 
 export type ControllerSet = v.InferOutput<typeof ControllerSetSchema>;
 

@@ -14,6 +14,8 @@
  *   (the first one is SpiderWorld's own fall; a spider lying on the ground is one fall).
  * - turn rate: heading change (unwrapped, per tick) over the ticks a turning controller ran,
  *   divided by their time; positive when turning the way the key asks.
+ * A bridged switch (transitions.ts) is measured from the key: its period begins at the press, and
+ * only a fall names the controller that was really running (trace.running).
  */
 import { STARTS_FROM } from '../episode/response-times.js';
 
@@ -23,8 +25,14 @@ export interface DriveTrace {
   initial: string;
   /** Heading (rad) before the first tick. */
   heading0: number;
-  /** Per control tick: the controller that ran it, then the speed, heading and fall state after it. */
+  /**
+   * Per control tick: the controller the keys asked for (the periods follow it, so a bridged
+   * switch is timed from the key press and a held turn counts its bridge), then the speed,
+   * heading and fall state after it.
+   */
   active: string[];
+  /** Per control tick, the controller that really ran it (during a bridge its `via`, transitions.ts); absent: `active`. */
+  running?: string[];
   speed: number[];
   heading: number[];
   down: boolean[];
@@ -151,7 +159,8 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
       if (upTicks >= clear) {
         m.falls++;
         while (all[pi].end <= i) pi++;
-        m.events.push({ kind: 'fall', at: i / t.hz, sinceSwitch: (i - all[pi].start) / t.hz, ...context(all[pi]) });
+        const ctx = context(all[pi]);
+        m.events.push({ kind: 'fall', at: i / t.hz, sinceSwitch: (i - all[pi].start) / t.hz, ...ctx, controller: t.running?.[i] ?? ctx.controller });
       }
       upTicks = 0;
     } else upTicks++;

@@ -7,8 +7,10 @@
  *   its rest angle), through one SpiderDriver: a switch resets nothing (driver.ts);
  * - the physics is the first file's recorded parameters, or the training physics (the defaults
  *   plus JSON_ORDER_TRAINING_SIM_PARAMS, the page's default);
- * - a key selects its controller; one already running, or not loaded, changes nothing; releasing
- *   a key changes nothing (a switch holds until the next key); a fall never stops the world.
+ * - a key selects its controller; one already running (or already on its way), or not loaded,
+ *   changes nothing; releasing a key changes nothing (a switch holds until the next key); a fall
+ *   never stops the world;
+ * - a bridged switch (transitions.ts) runs its `via` controller first, for whole control ticks.
  */
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { restPoseActions } from '../../sim/rest-pose.js';
@@ -21,6 +23,7 @@ import type { Phenome } from '../episode/control-loop.js';
 import type { GenomeFile } from '../files/genome-file.js';
 import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
 import type { DriveTrace } from './drive-metrics.js';
+import { findTransition, type Transition } from './transitions.js';
 
 export const REST = 'rest';
 
@@ -70,31 +73,54 @@ function restPhenome(targets: Float64Array): Phenome {
 export class DriveSession {
   private readonly driver: SpiderDriver;
   private readonly euler = [0, 0, 0];
+  /** A bridge under way: `to` takes over after `ticksLeft` more control ticks. */
+  private bridge: { to: string; ticksLeft: number } | null = null;
 
-  constructor(readonly world: SpiderWorld, controllers: ReadonlyMap<string, DriverController>) {
+  constructor(readonly world: SpiderWorld, controllers: ReadonlyMap<string, DriverController>, readonly transitions: readonly Transition[] = []) {
     const all = new Map(controllers);
     all.set(REST, { phenome: restPhenome(restPoseActions(world.model)), oscillator: 'constant' });
     this.driver = new SpiderDriver(world, all);
   }
 
+  /** The controller running now (during a bridge: its `via`). */
   get active(): string { return this.driver.current ?? REST; }
+  /** The controller the last key asked for: `active`, or the one a bridge is on its way to. */
+  get requested(): string { return this.bridge?.to ?? this.active; }
   /** The loaded controllers, "rest" left out. */
   get names(): string[] { return this.driver.names.filter((n) => n !== REST); }
 
-  /** A fresh world (its preparation runs through tick()), with `active` selected. */
+  /** A fresh world (its preparation runs through tick()), with `active` selected (directly, no bridge). */
   reset(seed: number, active = this.active): void {
     this.driver.reset(seed);
     this.driver.use(active);
+    this.bridge = null;
   }
 
-  /** The page's key press: false (nothing happens) if `name` runs already or is not loaded. */
+  /**
+   * The page's key press: false (nothing happens) if `name` is already requested or not loaded.
+   * A bridge from the running controller to `name` whose `via` is loaded runs `via` first; a key
+   * pressed during a bridge is a new request from the controller running then (pressing the
+   * bridge's own `via` just keeps it).
+   */
   use(name: string): boolean {
-    if (name === this.active || !this.driver.names.includes(name)) return false;
-    this.driver.use(name);
+    if (name === this.requested || !this.driver.names.includes(name)) return false;
+    this.bridge = null;
+    const t = findTransition(this.transitions, this.active, name);
+    if (t && this.driver.names.includes(t.via)) {
+      this.driver.use(t.via);
+      this.bridge = { to: name, ticksLeft: Math.max(1, Math.round(t.seconds * this.world.params.controlHz)) };
+    } else this.driver.use(name);
     return true;
   }
 
-  tick(): void { this.driver.tick(); }
+  tick(): void {
+    const controlled = this.world.inControl;
+    this.driver.tick();
+    if (this.bridge && controlled && --this.bridge.ticksLeft <= 0) {
+      this.driver.use(this.bridge.to);
+      this.bridge = null;
+    }
+  }
 
   /** Horizontal sternum speed over the driver's window (what the page plots and times). */
   speed(): number { return this.driver.speed(); }
@@ -136,7 +162,7 @@ export function playSchedule(session: DriveSession, holds: readonly Hold[], seed
   session.reset(seed, REST);
   while (!w.inControl) session.tick();
   const hz = w.params.controlHz;
-  const trace: DriveTrace = { hz, initial: session.active, heading0: session.heading(), active: [], speed: [], heading: [], down: [] };
+  const trace: DriveTrace = { hz, initial: session.requested, heading0: session.heading(), active: [], running: [], speed: [], heading: [], down: [] };
   let fellAt: number | null = null;
   let nanRestarts = 0;
   let elapsed = 0;
@@ -146,15 +172,18 @@ export function playSchedule(session: DriveSession, holds: readonly Hold[], seed
     elapsed += h.seconds;
     for (const end = Math.round(elapsed * hz); tick < end; tick++) {
       const wasFell = w.fell;
+      const running = session.active; // (a bridge's last tick hands over after it runs)
       session.tick();
       if (w.nan) {
-        session.reset(seed);
+        session.reset(seed, session.requested);
         nanRestarts++;
       }
       // A fall as SpiderWorld reports it; once fallen, every later return of its condition.
       const newFall = w.fell && !wasFell;
       if (newFall && fellAt === null) fellAt = (tick + 1) / hz;
-      trace.active.push(session.active);
+      // Periods follow the keys (what the person asked for); a bridge's `via` shows in `running`.
+      trace.active.push(session.requested);
+      trace.running!.push(running);
       trace.speed.push(session.speed());
       trace.heading.push(session.heading());
       trace.down.push(newFall || (w.fell && session.downNow()));

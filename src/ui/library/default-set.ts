@@ -6,12 +6,15 @@
  */
 import { parseControllerSet, setEntries } from '../../evolve/drive/controller-set.js';
 import type { Slot } from '../controllers.js';
+import type { Transition } from '../../evolve/drive/transitions.js';
 import type { GenomeLibrary } from './store.js';
 
 export interface DefaultSet {
   /** Library entry ids by slot. */
   slots: Partial<Record<Slot, string>>;
   physics: 'training' | 'file';
+  /** The set's bridged switches (none: every switch direct). */
+  transitions: Transition[];
   warnings: string[];
 }
 
@@ -25,7 +28,7 @@ export async function loadDefaultSet(library: GenomeLibrary, base = './genomes/'
   const res = await fetch(`${base}${file}`);
   if (!res.ok) throw new Error(`${base}${file}: HTTP ${res.status}`);
   const set = parseControllerSet(await res.text());
-  const out: DefaultSet = { slots: {}, physics: set.physics, warnings: [] };
+  const out: DefaultSet = { slots: {}, physics: set.physics, transitions: set.transitions, warnings: [] };
   for (const { slot, path } of setEntries(set)) {
     const id = `shipped:${path}`; // the id GenomeLibrary gives a shipped file
     if (library.get(id)) out.slots[slot] = id;

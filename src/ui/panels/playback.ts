@@ -2,7 +2,8 @@
  * Playback and view controls (lil-gui): pause, speed (real time up to "max",
  * as fast as the live worker can step), single step, reset, camera mode, and
  * which physics the live world uses (the genome files' recorded parameters or
- * Arachne's training physics, TRAINING_SIM_PARAMS).
+ * Arachne's training physics, TRAINING_SIM_PARAMS), and whether the set's bridged switches
+ * (transitions) apply.
  */
 import GUI from 'lil-gui';
 import type { LiveClient } from '../live-client.js';
@@ -27,6 +28,7 @@ export function playbackFolder(gui: GUI, live: LiveClient, stage: Stage, slots: 
     camera: stage.cameraMode,
     physics: slots.defaultPhysics ? 'Arachne training physics' : 'from genome file',
     seed: 1,
+    bridges: slots.bridges,
     step: () => void live.api.step(1),
     reset: async () => { await live.refresh(live.api.reset(state.seed)); onReset(); },
     recentre: () => stage.recentre(),
@@ -41,6 +43,10 @@ export function playbackFolder(gui: GUI, live: LiveClient, stage: Stage, slots: 
   f.add(state, 'recentre').name('recentre camera');
   const physics = f.add(state, 'physics', ['from genome file', 'Arachne training physics']).name('physics').onChange(async (v: string) => {
     slots.defaultPhysics = v === 'Arachne training physics';
+    try { await slots.reload(); onReset(); } catch (err) { toast(errorText(err), 'error'); }
+  });
+  f.add(state, 'bridges').name('bridge switches').onChange(async (on: boolean) => {
+    slots.bridges = on;
     try { await slots.reload(); onReset(); } catch (err) { toast(errorText(err), 'error'); }
   });
   if (sets) {

@@ -17,6 +17,7 @@ export interface FrameSource {
   readonly falls: number;
   readonly touching: boolean;
   readonly active: string;
+  readonly requested: string;
   readonly controlHz: number;
 }
 
@@ -66,6 +67,7 @@ export class FrameOutbox {
       falls: s.falls,
       touching: s.touching,
       active: s.active,
+      requested: s.requested,
       ticksPerSecond,
       controlHz: s.controlHz,
     };

@@ -9,12 +9,14 @@ import type { DriverController } from '../../evolve/episode/driver.js';
 import { DriveSession, REST, driveControllers, drivePhysics } from '../../evolve/drive/drive-session.js';
 import { validateGenomeFile } from '../../evolve/files/genome-file.js';
 import { FALL_CLEAR_SECONDS } from '../../evolve/drive/drive-metrics.js';
+import type { Transition } from '../../evolve/drive/transitions.js';
 import type { LiveController } from './types.js';
 
 export class LiveSim {
   private world: SpiderWorld;
   private session!: DriveSession;
   private tasks = new Map<string, string>();
+  private transitions: readonly Transition[] = [];
   // Falls as `arachne drive` counts them: the world's own, then each return of its condition after
   // FALL_CLEAR_SECONDS clear (a spider that gets up and falls again has fallen twice).
   private fallCount = 0;
@@ -39,6 +41,8 @@ export class LiveSim {
   /** The physics produced a non-finite state; the run is void and must restart. */
   get nan(): boolean { return this.world.nan; }
   get active(): string { return this.session.active; }
+  /** The controller the last key asked for (differs from `active` while a bridged switch runs its via). */
+  get requested(): string { return this.session.requested; }
   get task(): string | null { return this.tasks.get(this.active) ?? null; }
   get controllerNames(): string[] { return this.session.names; }
   /** Horizontal sternum speed, windowed (the driver's measure, as `arachne switch` reports it). */
@@ -53,7 +57,7 @@ export class LiveSim {
   }
 
   /** Builds every controller before replacing any: a bad file leaves the running ones as they were. */
-  load(list: LiveController[], first?: string, defaultPhysics = false): void {
+  load(list: LiveController[], first?: string, defaultPhysics = false, transitions: readonly Transition[] = []): void {
     const checked = list.map((c) => ({ name: c.name, file: validateGenomeFile(c.file) }));
     const next = driveControllers(checked);
     const wanted = drivePhysics(checked, defaultPhysics ? 'training' : 'file');
@@ -62,6 +66,7 @@ export class LiveSim {
       this.world = new SpiderWorld(this.ammo, wanted);
     }
     this.tasks = new Map(checked.map((c) => [c.name, c.file.task]));
+    this.transitions = transitions;
     this.install(next, first && (next.has(first) || first === REST) ? first : next.keys().next().value ?? REST);
   }
 
@@ -79,7 +84,7 @@ export class LiveSim {
   dispose(): void { this.world.dispose(); }
 
   private install(controllers: Map<string, DriverController>, first = REST): void {
-    this.session = new DriveSession(this.world, controllers);
+    this.session = new DriveSession(this.world, controllers, this.transitions);
     this.session.reset(this.seed, first);
     this.resetFalls();
   }

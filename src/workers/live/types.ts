@@ -26,7 +26,10 @@ export interface LiveFrame {
    * scored that way): the HUD says "touching", not "fallen".
    */
   touching: boolean;
+  /** The controller running now (during a bridged switch: the bridge's via). */
   active: string;
+  /** The controller the last key asked for: `active`, or where a bridged switch is going. */
+  requested: string;
   /** Measured stepping rate over the last second of wall time (control ticks per second). */
   ticksPerSecond: number;
   /** The world's control rate (ticks per simulated second): ticksPerSecond / controlHz is the speed-up over real time. */
