@@ -13,6 +13,7 @@ const COMMANDS: Record<string, { help: string; load: () => Promise<{ run: Runner
   rank: { help: 'rank genomes by mean fitness over several seeds (robustness)', load: () => import('./rank.js') },
   switch: { help: "the paper's walk/stand control-strategy experiment", load: () => import('./switch.js') },
   drive: { help: 'play key schedules (fixed or random) on the page\'s controllers: falls, stalls, stop/start times, turn rates', load: () => import('./drive.js') },
+  mirror: { help: "a genome file's mirror image (left and right legs swapped: a left turner turns right)", load: () => import('./mirror.js') },
   decode: { help: 'print the decoded substrate network of a genome file', load: () => import('./decode.js') },
   worker: { help: 'serve evaluation jobs from Redis (BullMQ) to `train --redis` runs on other machines', load: () => import('./worker.js') },
   'import-multineat': { help: "convert the original's MultiNEAT champions", load: () => import('./import-multineat.js') },

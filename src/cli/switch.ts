@@ -10,7 +10,7 @@ import { SpiderWorld } from '../sim/world.js';
 import { validateSimParams } from '../sim/params.js';
 import { buildPhenome } from '../evolve/hyperneat/controller.js';
 import { runSwitchExperiment } from '../evolve/drive/switching.js';
-import type { GenomeFile } from '../evolve/files/genome-file.js';
+import { controllerSpecOf, type GenomeFile } from '../evolve/files/genome-file.js';
 import { readGenomeFile } from './genome-io.js';
 import { printHelp } from './args.js';
 
@@ -68,7 +68,7 @@ export async function run(argv: string[]): Promise<number> {
   const world = new SpiderWorld(ammo, sim.params);
   try {
     const controller = (f: GenomeFile) => ({
-      phenome: buildPhenome({ genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator }),
+      phenome: buildPhenome(controllerSpecOf({ genome: f.cppn.genome, substrate: f.substrate, controller: f.controller })),
       oscillator: f.controller.oscillator,
     });
     const r = runSwitchExperiment(world, controller(walkFile), controller(standFile), { interval, duration, seed: Number(values.seed) });

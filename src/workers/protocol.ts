@@ -38,6 +38,7 @@ const RequestSchema = v.object({
   genome: GenomeShape,
   substrate: SubstrateShape,
   oscillator: OscillatorShape,
+  mirror: v.optional(v.boolean()),
   task: v.picklist(TASKS),
   rules: v.optional(v.picklist(TASK_RULES_VERSIONS)),
   math: v.optional(v.picklist(MATH_RULES)),
@@ -53,6 +54,7 @@ const RequestSchema = v.object({
     genome: GenomeShape,
     substrate: SubstrateShape,
     oscillator: OscillatorShape,
+    mirror: v.optional(v.boolean()),
     seconds: v.pipe(finite, v.minValue(0), v.maxValue(MAX_LEAD_SECONDS)),
   })),
 });

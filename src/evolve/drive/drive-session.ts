@@ -20,7 +20,7 @@ import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../../sim/world.js';
 import { buildPhenome } from '../hyperneat/controller.js';
 import { SpiderDriver, type DriverController } from '../episode/driver.js';
 import type { Phenome } from '../episode/control-loop.js';
-import type { GenomeFile } from '../files/genome-file.js';
+import { controllerSpecOf, type GenomeFile } from '../files/genome-file.js';
 import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
 import type { DriveTrace } from './drive-metrics.js';
 import { findTransition, type Transition } from './transitions.js';
@@ -57,7 +57,7 @@ export function driveControllers(list: readonly NamedGenome[]): Map<string, Driv
   for (const c of list) {
     if (c.name === REST) throw new Error('"rest" is the built-in rest pose; name the controller otherwise');
     const f = c.file;
-    out.set(c.name, { phenome: buildPhenome({ genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator }), oscillator: f.controller.oscillator });
+    out.set(c.name, { phenome: buildPhenome(controllerSpecOf({ genome: f.cppn.genome, substrate: f.substrate, controller: f.controller })), oscillator: f.controller.oscillator });
   }
   return out;
 }

@@ -15,6 +15,8 @@ export interface LeadRequest {
   genome: CppnGenome;
   substrate: SubstrateSettings;
   oscillator: Oscillator;
+  /** The lead runs mirrored (hyperneat/mirror.ts); absent: false. */
+  mirror?: boolean;
   /** Lead-in seconds after the preparation (already drawn). */
   seconds: number;
 }

@@ -102,6 +102,8 @@ export const ControllerSchema = v.strictObject({
   feedbackSlots: list(count(55), 56),
   /** The IO scheme (src/sim/sensors.ts): 'sincos' / 'constant' the original's walk / stand, 'rhythm' / 'steady' Arachne's input rule 2. */
   oscillator: v.picklist(OSCILLATORS as Oscillator[], `unknown IO scheme (known: ${OSCILLATORS.join(', ')})`),
+  /** Optional: run the controller's mirror image (src/evolve/hyperneat/mirror.ts); absent: false. */
+  mirror: v.optional(v.boolean()),
 });
 
 /** A parameter value: number, boolean, short string, or one level of named numbers (e.g. activation weights). */

@@ -10,14 +10,22 @@ import type { CppnGenome } from '../genome/genome-types.js';
 import type { SubstrateSettings } from './substrate.js';
 import type { Phenome } from './phenome.js';
 import type { Oscillator } from '../../sim/sensors.js';
+import { MirroredPhenome } from './mirror.js';
 
 export interface ControllerSpec {
   genome: CppnGenome;
   substrate: SubstrateSettings;
   oscillator: Oscillator;
+  /** Run the controller's mirror image (mirror.ts: left and right legs swapped): a left turner turns right. */
+  mirror?: boolean;
 }
 
 export function buildPhenome(spec: ControllerSpec): Phenome {
+  const p = plainPhenome(spec);
+  return spec.mirror ? new MirroredPhenome(p) : p;
+}
+
+function plainPhenome(spec: ControllerSpec): Phenome {
   if (spec.oscillator !== 'rhythm') return decode(spec.genome, spec.substrate);
   const cppn = new CompiledCppn(spec.genome);
   return new RhythmPhenome(decode(cppn, spec.substrate), decodeRhythm(cppn));

@@ -32,6 +32,8 @@ export interface EvalRequest {
   genome: CppnGenome;
   substrate: SubstrateSettings;
   oscillator: Oscillator;
+  /** Run the genome's mirror image (hyperneat/mirror.ts); absent: false. */
+  mirror?: boolean;
   task: TaskName;
   /** Task rules version; absent: the current one (training always uses it). */
   rules?: TaskRules;
@@ -88,7 +90,7 @@ export class PhenomeCache {
 
   get(spec: ControllerSpec): Phenome {
     if (this.size <= 0) { this.misses++; return buildPhenome(spec); }
-    const key = JSON.stringify([spec.genome, spec.substrate, spec.oscillator, mathRule()]);
+    const key = JSON.stringify([spec.genome, spec.substrate, spec.oscillator, spec.mirror === true, mathRule()]);
     const hit = this.map.get(key);
     if (hit) {
       this.hits++;
@@ -166,7 +168,7 @@ export class EvalContext {
 
   private leadPhenome(lead: LeadRequest): Phenome {
     // The decoded weights depend on the math rule in force (evaluate's).
-    const key = JSON.stringify([lead.genome, lead.substrate, mathRule()]);
+    const key = JSON.stringify([lead.genome, lead.substrate, lead.oscillator, lead.mirror === true, mathRule()]);
     let p = this.leads.get(key);
     if (!p) {
       try {

@@ -10,7 +10,7 @@ import type { EvalRequest } from './eval-context.js';
 import type { Kicks } from '../episode/episode.js';
 import { DEFAULT_LEAD_SECONDS, drawLeadSeconds, type LeadRequest } from '../episode/lead.js';
 import { isTaskName, type TaskName, type TaskRules } from '../episode/tasks.js';
-import { recordedEvaluation, type GenomeFile } from '../files/genome-file.js';
+import { controllerSpecOf, recordedEvaluation, type GenomeFile } from '../files/genome-file.js';
 import type { MathRule } from '../../core/det-math.js';
 
 export interface FileRequestOverrides {
@@ -58,7 +58,7 @@ export function fileRequest(file: GenomeFile, overrides: FileRequestOverrides = 
   const lead = leadOf(file, o, seed);
   return {
     index: o.index ?? 0,
-    genome: file.cppn.genome, substrate: file.substrate, oscillator: file.controller.oscillator,
+    ...controllerSpecOf({ genome: file.cppn.genome, substrate: file.substrate, controller: file.controller }),
     task, sim: sim.params,
     seconds: o.seconds ?? recorded.seconds,
     seed,
@@ -72,13 +72,13 @@ export function fileRequest(file: GenomeFile, overrides: FileRequestOverrides = 
 
 /** A lead genome file's part of a request (all but its seconds): the one place a lead file becomes one (training's pool too). */
 export function leadSpec(lead: GenomeFile): Omit<LeadRequest, 'seconds'> {
-  return { genome: lead.cppn.genome, substrate: lead.substrate, oscillator: lead.controller.oscillator };
+  return controllerSpecOf({ genome: lead.cppn.genome, substrate: lead.substrate, controller: lead.controller });
 }
 
 function leadOf(file: GenomeFile, o: FileRequestOverrides, seed: number): LeadRequest | undefined {
   const spec = o.lead === null ? undefined
     : o.lead ? leadSpec(o.lead)
-      : file.lead ? { genome: file.lead.genome, substrate: file.lead.substrate, oscillator: file.lead.controller.oscillator }
+      : file.lead ? controllerSpecOf(file.lead)
         : undefined;
   if (!spec) {
     if (o.leadSeconds !== undefined) throw new Error('lead-in seconds given, but the evaluation has no lead');

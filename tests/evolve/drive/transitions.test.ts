@@ -5,7 +5,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { validateTransitions } from '../../../src/evolve/drive/transitions.js';
+import { validateTransitions, type Transition } from '../../../src/evolve/drive/transitions.js';
 import { parseControllerSet } from '../../../src/evolve/drive/controller-set.js';
 import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../../../src/evolve/drive/drive-session.js';
 import { sessionMetrics } from '../../../src/evolve/drive/drive-metrics.js';
@@ -13,7 +13,7 @@ import { validateGenomeFile } from '../../../src/evolve/files/genome-file.js';
 import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../../../src/sim/world.js';
 
-const t = (from: string, to: string, via: string, seconds: number) => ({ from, to, via, seconds });
+const t = (from: string, to: string, via: string, seconds: number) => ({ from, to, via, seconds }) as Transition;
 
 describe('transitions', () => {
   it('refuses what would be ambiguous or no bridge at all, naming the entry', () => {
