@@ -5,6 +5,7 @@
 //   npx tsx scripts/fork-handover.mts SRC/checkpoint.json DST/checkpoint.json --lead A.json [--lead B.json ...]
 //     [--lead-seconds LO,HI (1,15)] [--draws K] [--seconds S] [--kicks N,S] [--task T (same controller kind)]
 //     [--sim K=V,... (physics overrides, e.g. insertionOrder=original,restNoise=0.01)]
+//     [--mirror (evaluate the genomes' mirror images from now on: a left turner's population as right turners)]
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -16,7 +17,7 @@ import { validateSimParams } from '../src/sim/params.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' } },
+  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false } },
 });
 const [src, dst] = positionals;
 if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.mts SRC DST --lead FILE [--lead FILE ...]');
@@ -39,6 +40,7 @@ if (values.task) {
   if (!isTaskName(values.task) || controllerKind(values.task) !== controllerKind(t.config.task)) throw new Error(`--task ${values.task}: not a task of the run's controller kind (${t.config.task})`);
   t.config.task = values.task;
 }
+if (values.mirror) t.config.mirror = !t.config.mirror;
 if (values.kicks) { const [count, strength] = values.kicks.split(',').map(Number); t.config.kicks = { count, strength }; }
 t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}) });
 t.records = [];

@@ -93,6 +93,7 @@ export const TrainConfigSchema = v.pipe(
     kicks: v.optional(v.object({ count: whole(0, 1000, 'kicks.count'), strength: v.pipe(finite, v.minValue(0), v.maxValue(2)) })),
     io: v.optional(v.picklist(IO_SCHEMES)),
     initialGenome: v.optional(Genome),
+    mirror: v.optional(v.boolean()),
   }),
   problems((c) => (c.stallSeconds === undefined ? [] : thrown(() => checkedStallSeconds(c.task, c.stallSeconds!, c.seconds)))),
 );

@@ -21,7 +21,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
     task: config.task,
     genome: champion.genome,
     substrate: config.substrate,
-    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator },
+    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator, ...(config.mirror ? { mirror: true } : {}) },
     params: { sim: { ...config.sim } as Record<string, number | string>, neat: config.neat as unknown as Record<string, number> },
     fitness: { value: champion.drawFitness ?? champion.fitness, rules: TASK_RULES, math: MATH_RULE, terms: champion.terms },
     provenance: {

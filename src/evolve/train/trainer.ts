@@ -51,6 +51,11 @@ export interface TrainConfig {
   io?: IoScheme;
   /** Start the population from this genome (it, plus mutated copies) instead of the NEAT seed. */
   initialGenome?: CppnGenome;
+  /**
+   * Evaluate (and write champions as) the genomes' mirror images (hyperneat/mirror.ts), e.g. to
+   * go on from a left turner's population as right turners; absent: false.
+   */
+  mirror?: boolean;
 }
 
 export interface LeadConfig {
@@ -230,6 +235,7 @@ export class Trainer {
     const seed = draw === null ? deriveSeed(c.seed, this.generation, index) : deriveSeed(c.seed, this.generation, index, draw);
     return {
       index, genome, substrate: c.substrate, oscillator: oscillatorForTask(c.task, c.io), task: c.task, sim: c.sim, seconds: c.seconds, seed,
+      ...(c.mirror ? { mirror: true } : {}),
       ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}),
       ...(c.kicks ? { kicks: c.kicks } : {}),
       ...(c.lead ? { lead: leadRequest(c.lead, seed) } : {}),

@@ -6,6 +6,8 @@ import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
 import { EvalContext } from '../../../src/evolve/train/eval-context.js';
 import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
 import { createNodePool } from '../../../src/workers/node-pool.js';
+import { championFile } from '../../../src/evolve/train/champion-file.js';
+import { fileRequest } from '../../../src/evolve/train/file-request.js';
 
 describe('Trainer', () => {
   it('resumes from a JSON checkpoint exactly as if never stopped, and its champion replays to its fitness', async () => {
@@ -94,6 +96,30 @@ describe('trainer: repeats reuse their result when the seed cannot matter', () =
       }
       expect(episodes).toBeLessThan(4 * 12); // NEAT's elites and unmutated copies were not run again
     } finally {
+      await serial.close();
+    }
+  }, 60_000);
+
+  it('trains mirror images through the worker protocol; the champion file records the mirror and replays to its fitness', async () => {
+    const left = parseGenomeFile(readFileSync('public/genomes/arachne-turn-left-handover.json', 'utf8'));
+    const base = { ...defaultTrainConfig('turn_right', { populationSize: 4, seconds: 5, seed: 3, generations: 1, io: 'rhythm', sim: left.params.sim }), initialGenome: left.cppn.genome };
+    const serial = new SerialEvaluator(await loadAmmoNode());
+    const pool = createNodePool(2);
+    try {
+      const a = Trainer.create({ ...base, mirror: true });
+      const b = Trainer.create({ ...base, mirror: true });
+      const plain = Trainer.create(base);
+      await a.runGeneration(serial);
+      await b.runGeneration(pool);
+      await plain.runGeneration(serial);
+      expect(b.records).toEqual(a.records);
+      // The left turner's copies turn left: scored as right turners they are far behind their mirror images.
+      expect(a.records[0].bestTerms.turned).toBeGreaterThan(3 * plain.records[0].bestTerms.turned);
+      const file = championFile(a.config, a.champion!, '2026-01-01T00:00:00.000Z');
+      expect(file.controller.mirror).toBe(true);
+      expect(new EvalContext(await loadAmmoNode()).evaluate(fileRequest(file, {})).fitness).toBe(file.fitness.value);
+    } finally {
+      await pool.close();
       await serial.close();
     }
   }, 60_000);
