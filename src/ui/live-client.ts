@@ -13,7 +13,7 @@ export type { LiveFrame, LiveStatus };
 export class LiveClient {
   readonly api: Comlink.Remote<LiveApi>;
   latest: LiveFrame | null = null;
-  status: LiveStatus = { controllers: [], active: 'rest', task: null, auto: false, epoch: -1 };
+  status: LiveStatus = { controllers: [], active: 'rest', requested: 'rest', task: null, auto: false, epoch: -1 };
   private readonly listeners = new Set<(f: LiveFrame) => void>();
   private readonly worker: Worker;
 

@@ -59,7 +59,7 @@ function restarted(s: LiveSim): void {
 }
 
 function status(s: LiveSim): LiveStatus {
-  return { controllers: s.controllerNames, active: s.active, task: s.task, auto: auto.running, epoch: outbox.epoch };
+  return { controllers: s.controllerNames, active: s.active, requested: s.requested, task: s.task, auto: auto.running, epoch: outbox.epoch };
 }
 
 /**

@@ -73,7 +73,7 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
       await waitSimTime(page, 61 / 60 - 1e-6);
       const before = await simState(page);
       await page.keyboard.down(key);
-      await page.waitForFunction((s) => (window as any).__arachne.parts.live.status.active === s, slot);
+      await page.waitForFunction((s) => (window as any).__arachne.parts.live.status.requested === s, slot);
       let heading = before.heading;
       let total = 0;
       for (let k = 0; k < 12; k++) { // unwrapped in 0.5 s steps (a turn of less than pi each)

@@ -6,8 +6,10 @@
  * stops it, and the HUD's fall state is the world's at every key: "fallen" only while it is down,
  * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
- * With the session-5 default set (the handover walker and turners) the spider never falls on this
- * schedule, so that is asserted; the session-4 set fell at 3.0 s and the session-3 set at 22.1 s.
+ * With the session-7 default set (the handover walker, stander and turners, and its bridged
+ * switches: the D after S runs 2 s of walking first, in the page as in Node) the spider never
+ * falls on this schedule, so that is asserted; the session-4 set fell at 3.0 s and the session-3
+ * set at 22.1 s.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RUN_E2E, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
@@ -31,9 +33,9 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
   it('mirrors arachne drive tick for tick: no fall, W walks, S stops, the HUD shows the fall state', async () => {
     const holds = randomSchedule(new Rng(SEED), 36, [0.5, 6]);
     // Node: the CLI's code path on the default set.
-    const { list, physics } = readSet(DEFAULT_SET);
+    const { list, physics, transitions } = readSet(DEFAULT_SET);
     const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
-    const node = playSchedule(new DriveSession(world, driveControllers(list)), holds, SEED);
+    const node = playSchedule(new DriveSession(world, driveControllers(list), transitions), holds, SEED);
     const p = world.poses;
     const s = world.model.sternum * POSE_FLOATS;
     const nodeEnd = { x: p[s], z: p[s + 2] };
@@ -53,7 +55,8 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
       if (hold.key !== 'none') {
         await page.keyboard.press(hold.key.toLowerCase());
         const want = KEY_CONTROLLER[hold.key];
-        await page.waitForFunction((n) => (window as any).__arachne.parts.live.status.active === n, want);
+        // (A bridged switch runs its via first: the key's controller is the requested one.)
+        await page.waitForFunction((n) => (window as any).__arachne.parts.live.status.requested === n, want);
       }
       elapsed += hold.seconds;
       const end = Math.round(elapsed * HZ);

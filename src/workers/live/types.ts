@@ -39,6 +39,8 @@ export interface LiveFrame {
 export interface LiveStatus {
   controllers: string[];
   active: string;
+  /** The controller the last key asked for (differs from `active` while a bridged switch runs its via). */
+  requested: string;
   task: string | null;
   auto: boolean;
   /** The world's run counter; frames of an older epoch belong to the world before a reset or reload. */
