@@ -45,8 +45,8 @@ options:
                     turn_rate_left/right (rad/s while the turner runs), their event counts,
                     unreached counts and lower_bounds (percentiles an unreached event may hold
                     down: an unreached time counts as its hold's length), falls_by_controller,
-                    falls_after_switch (within 2 s of a switch) and stalls_after (the controller
-                    the walk took over from)
+                    falls_after_switch (within 2 s of a switch), stalls_after (the controller
+                    the walk took over from) and transitions (the bridges in force)
   --events          after the table, every fall and stall: session, time, the controller running,
                     seconds since it took over, and the one before it
   -h, --help        this text
