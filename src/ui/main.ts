@@ -52,7 +52,7 @@ async function main(): Promise<void> {
   const insight = new InsightPanel(insightPanel, library, live, slots);
   dock.onShow('insight', () => insight.refresh());
   live.onFrame((f) => { hud.frame(f); drive.frame(f); });
-  slots.onChange(() => hud.setControllers(slots.loaded));
+  slots.onChange(() => { hud.setControllers(slots.loaded); drive.showBridges(slots.bridges ? slots.transitions : []); });
 
   const gui = new GUI({ title: 'Arachne' });
   playbackFolder(gui, live, view.stage, slots, () => {}, {

@@ -43,6 +43,8 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
 
     // The page: paused, a fresh world through its preparation, then each key at its first tick.
     const { page, errors } = await openApp(h);
+    // The Drive tab lists the default set's bridges (the D after S below is one).
+    expect(await page.locator('[data-testid=bridges]').textContent()).toContain('stand > turn_right via walk 2 s');
     const api = 'window.__arachne.parts.live.api';
     await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(${SEED})); await ${api}.step(${PREP}); })()`);
     await waitSimTime(page, PREP / HZ - 1e-6);

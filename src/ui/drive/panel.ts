@@ -1,18 +1,21 @@
 /**
  * The Drive tab: the velocity plot with switch markers, the response-time table
  * (one row per switch, the paper's thresholds as columns), and the automatic
- * experiment (walk and stand alternating every 5 s of simulation time).
+ * experiment (walk and stand alternating every 5 s of simulation time), and the controller set's
+ * bridged switches, so a person knows why A after S walks for a second first.
  */
 import type { LiveClient, LiveFrame } from '../live-client.js';
 import { errorText, toast } from '../toast.js';
 import { VelocityPlot } from './plot.js';
 import { ResponseMeter, type SwitchRecord } from '../../evolve/episode/response-times.js';
+import { transitionText, type Transition } from '../../evolve/drive/transitions.js';
 
 export class DrivePanel {
   readonly meter = new ResponseMeter();
   private readonly plot: VelocityPlot;
   private readonly table = document.createElement('table');
   private readonly autoBtn = document.createElement('button');
+  private readonly bridgesEl = document.createElement('p');
   private shownRows = -1;
   private epoch = -1;
   private shownFilled = -1;
@@ -31,7 +34,10 @@ export class DrivePanel {
     help.className = 'muted';
     help.textContent = 'Response times after each switch: to stand, until speed < 1 and < 0.1 m/s; from stand, until > 0.5 and > 1.5 m/s (the paper, section 3.3).';
     help.style.maxWidth = '420px';
-    side.append(this.autoBtn, help, this.table);
+    this.bridgesEl.className = 'muted';
+    this.bridgesEl.dataset.testid = 'bridges';
+    this.bridgesEl.style.maxWidth = '420px';
+    side.append(this.autoBtn, help, this.bridgesEl, this.table);
     const cols = document.createElement('div');
     cols.className = 'cols';
     cols.append(plotHost, side);
@@ -68,6 +74,13 @@ export class DrivePanel {
     } catch (err) {
       toast(errorText(err), 'error');
     }
+  }
+
+  /** The bridged switches in force (none: every switch is direct). */
+  showBridges(list: readonly Transition[]): void {
+    this.bridgesEl.textContent = list.length === 0
+      ? 'Every switch is direct.'
+      : `Bridged switches (the controller set's; Playback: "bridge switches"): ${list.map(transitionText).join('; ')}.`;
   }
 
   renderAuto(on: boolean): void {
