@@ -68,6 +68,7 @@ function fromCheckpoint(config: TrainConfig, genomes: CppnGenome[], labels: stri
       request: (seed) => ({
         genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io), task: config.task,
         sim, seconds: o.seconds ?? config.seconds, seed,
+        ...(config.mirror ? { mirror: true } : {}),
         ...(stallSeconds ? { stallSeconds } : {}),
         // The run's own lead for this seed (a handover pool picks one per seed, as training does).
         ...(lead ? { lead: leadRequest(lead, seed) } : {}),

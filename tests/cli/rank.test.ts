@@ -3,7 +3,7 @@
  * a checkpoint's best written as a genome file that replays to its recorded
  * fitness. Real evaluations (ammo in Node).
  */
-import { mkdtempSync, readFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -12,6 +12,7 @@ import { run as trainRun } from '../../src/cli/train.js';
 import { run as replayRun } from '../../src/cli/replay.js';
 import { run as rankRun } from '../../src/cli/rank.js';
 import { rankSeeds } from '../../src/evolve/train/seed-rank.js';
+import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
 
 const rankJson = async (args: string[]) => JSON.parse(await captured(() => rankRun([...args, '--json', '--workers', '1'])));
 
@@ -50,4 +51,22 @@ describe('arachne rank', () => {
     expect(best.fitness.value).toBe(sorted[1]);
     await expect(rankRun(['public/genomes/arachne-walker.json', '--out', out])).rejects.toThrow(/--out needs a training checkpoint/);
   });
+
+  it("ranks a mirrored run's genomes mirrored, and --out writes them so", async () => {
+    // A checkpoint of a run that evaluates mirror images (TrainConfig.mirror), from the left turner's genome.
+    const left = JSON.parse(readFileSync('public/genomes/arachne-turn-left-handover.json', 'utf8'));
+    const dir = mkdtempSync(join(tmpdir(), 'arachne-rank-mirror-'));
+    const config = { ...defaultTrainConfig('turn_right', { populationSize: 3, seconds: 4, seed: 2, generations: 1, io: 'rhythm', sim: left.params.sim }), initialGenome: left.cppn.genome, mirror: true };
+    writeFileSync(join(dir, 'checkpoint.json'), JSON.stringify(Trainer.create(config).toCheckpoint()));
+    const out = join(dir, 'best.json');
+    const mirrored = await rankJson([join(dir, 'checkpoint.json'), '--seeds', '2', '--out', out]);
+    writeFileSync(join(dir, 'plain.json'), JSON.stringify(Trainer.create({ ...config, mirror: false }).toCheckpoint()));
+    const plain = await rankJson([join(dir, 'plain.json'), '--seeds', '2']);
+    // The left turner's copies turn right only mirrored.
+    expect(mirrored.entries[0].mean).toBeGreaterThan(2 * plain.entries[0].mean);
+    const best = JSON.parse(readFileSync(out, 'utf8'));
+    expect(best.controller.mirror).toBe(true);
+    const replayed = JSON.parse(await captured(() => replayRun([out, '--json'])));
+    expect(replayed.fitness).toBe(best.fitness.value);
+  }, 60_000);
 });
