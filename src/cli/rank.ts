@@ -16,9 +16,8 @@ import { availableParallelism } from 'node:os';
 import { validateSimParams } from '../sim/params.js';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/train/evaluator.js';
-import { Trainer, leadRequest, type TrainConfig, type TrainerCheckpoint, CHECKPOINT_FORMAT } from '../evolve/train/trainer.js';
+import { Trainer, leadRequest, runController, type TrainConfig, type TrainerCheckpoint, CHECKPOINT_FORMAT } from '../evolve/train/trainer.js';
 import { RECIPE_CHECKPOINT_FORMAT } from '../evolve/train/recipe.js';
-import { oscillatorForTask } from '../evolve/episode/controller-kinds.js';
 import { TASK_RULES, isTaskName } from '../evolve/episode/tasks.js';
 import { rankRequests, rankResults, rankSeeds, type RankCandidate, type RankEntry } from '../evolve/train/seed-rank.js';
 import { championFile } from '../evolve/train/champion-file.js';
@@ -66,9 +65,8 @@ function fromCheckpoint(config: TrainConfig, genomes: CppnGenome[], labels: stri
     return {
       label: labels[i],
       request: (seed) => ({
-        genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io), task: config.task,
+        genome, ...runController(config),
         sim, seconds: o.seconds ?? config.seconds, seed,
-        ...(config.mirror ? { mirror: true } : {}),
         ...(stallSeconds ? { stallSeconds } : {}),
         // The run's own lead for this seed (a handover pool picks one per seed, as training does).
         ...(lead ? { lead: leadRequest(lead, seed) } : {}),

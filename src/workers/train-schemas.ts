@@ -47,18 +47,23 @@ const thrown = (fn: () => unknown): string[] => {
 
 const Genome = v.pipe(CppnGenomeSchema, problems((g) => genomeProblems(g as CppnGenome)));
 
+/** Any value, checked (and normalised) by a module's own validator; its error becomes the issue. */
+function checkedBy<T>(validate: (raw: unknown) => T) {
+  return v.pipe(
+    v.unknown(),
+    v.rawTransform(({ dataset, addIssue, NEVER }) => {
+      try {
+        return validate(dataset.value);
+      } catch (err) {
+        addIssue({ message: err instanceof Error ? err.message : String(err) });
+        return NEVER;
+      }
+    }),
+  );
+}
+
 /** A genome file, checked (and normalised) by validateGenomeFile. */
-export const GenomeFileValue = v.pipe(
-  v.unknown(),
-  v.rawTransform(({ dataset, addIssue, NEVER }) => {
-    try {
-      return validateGenomeFile(dataset.value);
-    } catch (err) {
-      addIssue({ message: err instanceof Error ? err.message : String(err) });
-      return NEVER;
-    }
-  }),
-);
+export const GenomeFileValue = checkedBy(validateGenomeFile);
 
 export const WasmModule = v.custom<WebAssembly.Module>(
   (x) => typeof WebAssembly !== 'undefined' && x instanceof WebAssembly.Module,
@@ -142,17 +147,7 @@ export const CheckpointSchema = v.pipe(
 );
 
 /** A recipe, checked (and normalised) by parseRecipe. */
-export const RecipeValue = v.pipe(
-  v.unknown(),
-  v.rawTransform(({ dataset, addIssue, NEVER }) => {
-    try {
-      return parseRecipe(dataset.value);
-    } catch (err) {
-      addIssue({ message: err instanceof Error ? err.message : String(err) });
-      return NEVER;
-    }
-  }),
-);
+export const RecipeValue = checkedBy(parseRecipe);
 
 export const RecipeCheckpointSchema = v.pipe(
   v.looseObject({

@@ -162,7 +162,8 @@ export function playSchedule(session: DriveSession, holds: readonly Hold[], seed
   session.reset(seed, REST);
   while (!w.inControl) session.tick();
   const hz = w.params.controlHz;
-  const trace: DriveTrace = { hz, initial: session.requested, heading0: session.heading(), active: [], running: [], speed: [], heading: [], down: [] };
+  const running: string[] = [];
+  const trace: DriveTrace = { hz, initial: session.requested, heading0: session.heading(), active: [], running, speed: [], heading: [], down: [] };
   let fellAt: number | null = null;
   let nanRestarts = 0;
   let elapsed = 0;
@@ -172,7 +173,7 @@ export function playSchedule(session: DriveSession, holds: readonly Hold[], seed
     elapsed += h.seconds;
     for (const end = Math.round(elapsed * hz); tick < end; tick++) {
       const wasFell = w.fell;
-      const running = session.active; // (a bridge's last tick hands over after it runs)
+      const ran = session.active; // (a bridge's last tick hands over after it runs)
       session.tick();
       if (w.nan) {
         session.reset(seed, session.requested);
@@ -183,7 +184,7 @@ export function playSchedule(session: DriveSession, holds: readonly Hold[], seed
       if (newFall && fellAt === null) fellAt = (tick + 1) / hz;
       // Periods follow the keys (what the person asked for); a bridge's `via` shows in `running`.
       trace.active.push(session.requested);
-      trace.running!.push(running);
+      running.push(ran);
       trace.speed.push(session.speed());
       trace.heading.push(session.heading());
       trace.down.push(newFall || (w.fell && session.downNow()));

@@ -16,35 +16,36 @@
  * is not exactly symmetric (insertion order), so a mirrored controller is judged by its own runs.
  */
 import type { Phenome } from './phenome.js';
-
-const LEGS = 8;
-const PER_LEG_FROM = 8;
-const SIZE = 56;
+import { LEGS } from '../../sim/model.js';
+import { FOOT_SLOT, GRID_SIZE } from '../../sim/sensors.js';
 
 /** The slot a slot's value goes to under the mirror (an involution). */
 export function mirrorSlot(i: number): number {
-  if (i < PER_LEG_FROM) return i;
-  const k = (i - PER_LEG_FROM) % LEGS;
-  return i - k + ((k + LEGS / 2) % LEGS);
+  if (i < FOOT_SLOT) return i;
+  const k = (i - FOOT_SLOT) % LEGS.length;
+  return i - k + ((k + LEGS.length / 2) % LEGS.length);
 }
+
+/** mirrorSlot for every slot, computed once: the tick only looks it up. */
+const MIRROR = Uint8Array.from({ length: GRID_SIZE }, (_, i) => mirrorSlot(i));
 
 /** Input slots whose sign the mirror flips (a roll and a yaw change sign in a mirror). */
 export const MIRROR_NEGATED_INPUTS: readonly number[] = [0, 2];
 
 export class MirroredPhenome implements Phenome {
-  private readonly inputs = new Float64Array(SIZE);
-  private readonly outputs = new Float64Array(SIZE);
+  private readonly inputs = new Float64Array(GRID_SIZE);
+  private readonly outputs = new Float64Array(GRID_SIZE);
 
   constructor(readonly inner: Phenome) {}
 
   tick(inputs: Float64Array, outputs: Float64Array): void {
     const mi = this.inputs;
     const mo = this.outputs;
-    for (let i = 0; i < SIZE; i++) mi[mirrorSlot(i)] = inputs[i];
+    for (let i = 0; i < GRID_SIZE; i++) mi[MIRROR[i]] = inputs[i];
     for (const i of MIRROR_NEGATED_INPUTS) mi[i] = -inputs[i];
     // The inner controller sees its own last outputs in its own frame (a phenome may keep some).
-    for (let i = 0; i < SIZE; i++) mo[mirrorSlot(i)] = outputs[i];
+    for (let i = 0; i < GRID_SIZE; i++) mo[MIRROR[i]] = outputs[i];
     this.inner.tick(mi, mo);
-    for (let i = 0; i < SIZE; i++) outputs[mirrorSlot(i)] = mo[i];
+    for (let i = 0; i < GRID_SIZE; i++) outputs[MIRROR[i]] = mo[i];
   }
 }

@@ -4,16 +4,16 @@
  * the file embeds the lead (and its lead-in seconds) so a replay can rerun it.
  */
 import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
-import { leadAt, leadIndexFor, type Champion, type TrainConfig } from './trainer.js';
+import { leadAt, leadIndexFor, runController, type Champion, type TrainConfig } from './trainer.js';
 import { TASK_RULES } from '../episode/tasks.js';
-import { feedbackSlotsFor, oscillatorForTask } from '../episode/controller-kinds.js';
+import { feedbackSlotsFor } from '../episode/controller-kinds.js';
 import { drawLeadSeconds } from '../episode/lead.js';
 import { WASM_BUILD_ID } from '../../sim/wasm-build-id.js';
 import { ARACHNE_VERSION } from '../../core/version.js';
 import { MATH_RULE } from '../../core/det-math.js';
 
 export function championFile(config: TrainConfig, champion: Champion, createdAt: string): GenomeFile {
-  const oscillator = oscillatorForTask(config.task, config.io);
+  const { oscillator, mirror } = runController(config);
   // The lead that drove the evaluation the file's fitness records (one of a handover pool).
   const pool = config.lead;
   const lead = pool ? leadAt(pool, champion.leadIndex ?? leadIndexFor(pool, champion.seed)) : undefined;
@@ -21,7 +21,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
     task: config.task,
     genome: champion.genome,
     substrate: config.substrate,
-    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator, ...(config.mirror ? { mirror: true } : {}) },
+    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator, ...(mirror ? { mirror } : {}) },
     params: { sim: { ...config.sim } as Record<string, number | string>, neat: config.neat as unknown as Record<string, number> },
     fitness: { value: champion.drawFitness ?? champion.fitness, rules: TASK_RULES, math: MATH_RULE, terms: champion.terms },
     provenance: {

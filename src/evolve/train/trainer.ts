@@ -190,6 +190,11 @@ export function leadIndexFor(lead: LeadConfig, seed: number): number {
   return pickLead(seed, 1 + (lead.others?.length ?? 0));
 }
 
+/** How a run's genomes run: its task, substrate, IO scheme and mirror (what every request and champion file of the run says). */
+export function runController(c: TrainConfig): Pick<EvalRequest, 'task' | 'substrate' | 'oscillator' | 'mirror'> {
+  return { task: c.task, substrate: c.substrate, oscillator: oscillatorForTask(c.task, c.io), ...(c.mirror ? { mirror: true } : {}) };
+}
+
 /** The lead part of the request with seed `seed`. */
 export function leadRequest(lead: LeadConfig, seed: number): LeadRequest {
   return { ...leadSpec(leadAt(lead, leadIndexFor(lead, seed)).file), seconds: drawLeadSeconds(seed, lead.seconds) };
@@ -234,8 +239,7 @@ export class Trainer {
     const c = this.config;
     const seed = draw === null ? deriveSeed(c.seed, this.generation, index) : deriveSeed(c.seed, this.generation, index, draw);
     return {
-      index, genome, substrate: c.substrate, oscillator: oscillatorForTask(c.task, c.io), task: c.task, sim: c.sim, seconds: c.seconds, seed,
-      ...(c.mirror ? { mirror: true } : {}),
+      index, genome, ...runController(c), sim: c.sim, seconds: c.seconds, seed,
       ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}),
       ...(c.kicks ? { kicks: c.kicks } : {}),
       ...(c.lead ? { lead: leadRequest(c.lead, seed) } : {}),
