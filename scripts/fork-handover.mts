@@ -6,6 +6,8 @@
 //     [--lead-seconds LO,HI (1,15)] [--draws K] [--seconds S] [--kicks N,S] [--task T (same controller kind)]
 //     [--sim K=V,... (physics overrides, e.g. insertionOrder=original,restNoise=0.01)]
 //     [--mirror (evaluate the genomes' mirror images from now on: a left turner's population as right turners)]
+//     [--before FILE ... [--before-count LO,HI (1,2)] [--before-seconds LO,HI (1,10)]: a chain of these controllers
+//      drives before the lead, drawn per evaluation, as a person's earlier keys do (trainer.ts LeadConfig.before)]
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -17,7 +19,7 @@ import { validateSimParams } from '../src/sim/params.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false } },
+  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false }, before: { type: 'string', multiple: true }, 'before-count': { type: 'string', default: '1,2' }, 'before-seconds': { type: 'string', default: '1,10' } },
 });
 const [src, dst] = positionals;
 if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.mts SRC DST --lead FILE [--lead FILE ...]');
@@ -42,8 +44,12 @@ if (values.task) {
 }
 if (values.mirror) t.config.mirror = !t.config.mirror;
 if (values.kicks) { const [count, strength] = values.kicks.split(',').map(Number); t.config.kicks = { count, strength }; }
-t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}) });
+const pair = (s: string): [number, number] => { const [a, b] = s.split(',').map(Number); return [a, b ?? a]; };
+const before = values.before?.length
+  ? { pool: values.before.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p })), count: pair(values['before-count']), seconds: pair(values['before-seconds']) }
+  : undefined;
+t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}), ...(before ? { before } : {}) });
 t.records = [];
 t.champion = null;
 writeFileSync(dst, JSON.stringify(t));
-console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s; config`, JSON.stringify({ ...t.config, lead: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
+console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s${before ? `, after ${before.count.join('-')} of ${before.pool.length} for ${before.seconds.join('-')} s` : ''}; config`, JSON.stringify({ ...t.config, lead: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));

@@ -6,7 +6,7 @@
 import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
 import { TASKS, isTaskName, type TaskName } from '../evolve/episode/tasks.js';
-import { DEFAULT_LEAD_SECONDS, MAX_LEADS, leadRangeProblems } from '../evolve/episode/lead.js';
+import { DEFAULT_LEAD_SECONDS, MAX_LEADS, beforeDrawProblems, leadRangeProblems } from '../evolve/episode/lead.js';
 import { IO_SCHEMES, type IoScheme } from '../evolve/episode/controller-kinds.js';
 import { AGGREGATES, type Aggregate, type RobustScoring } from '../evolve/train/robust.js';
 import type { Kicks } from '../evolve/episode/episode.js';
@@ -43,7 +43,7 @@ export interface NewRunArgs {
   populationSize: number;
   stallSeconds?: number;
   /** --lead FILE (repeated: a handover pool) with its lead-in range. */
-  lead?: { paths: string[]; seconds: [number, number] };
+  lead?: { paths: string[]; seconds: [number, number]; before?: { paths: string[]; count: [number, number]; seconds: [number, number] } };
   io?: IoScheme;
   robust?: RobustScoring;
   kicks?: Kicks;
@@ -70,6 +70,10 @@ function parseFlags(argv: string[]) {
       lead: { type: 'string', multiple: true },
       init: { type: 'string' },
       'lead-seconds': { type: 'string' },
+      /** Controllers that drive before the lead (a chain drawn per evaluation, lead.ts LeadRequest.before). */
+      before: { type: 'string', multiple: true },
+      'before-count': { type: 'string' },
+      'before-seconds': { type: 'string' },
       /** End an evaluation once the spider has stalled (moved < 0.1 units) for S whole seconds: cheap long episodes. */
       'stall-stop': { type: 'string' },
       /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
@@ -106,7 +110,7 @@ function resumeArgs(values: FlagValues, generationsGiven: boolean): ResumeArgs {
   return {
     kind: 'resume',
     ...(generationsGiven ? { generations: intArg('generations', values.generations, 1, 1e6) } : {}),
-    ignoredLead: values.lead !== undefined || values['lead-seconds'] !== undefined,
+    ignoredLead: values.lead !== undefined || values['lead-seconds'] !== undefined || values.before !== undefined,
     ignoredStallStop: values['stall-stop'] !== undefined,
   };
 }
@@ -116,6 +120,8 @@ function newRunArgs(values: FlagValues): NewRunArgs {
   if (values['lead-seconds'] !== undefined && values.lead === undefined) throw new Error('--lead-seconds needs --lead FILE');
   const leadPaths = values.lead ?? [];
   if (leadPaths.length > MAX_LEADS) throw new Error(`--lead: at most ${MAX_LEADS} files`);
+  if ((values.before !== undefined || values['before-count'] !== undefined || values['before-seconds'] !== undefined) && values.lead === undefined) throw new Error('--before needs --lead FILE');
+  if ((values['before-count'] !== undefined || values['before-seconds'] !== undefined) && values.before === undefined) throw new Error('--before-count / --before-seconds need --before FILE');
   const args: NewRunArgs = {
     kind: 'new',
     task: values.task,
@@ -124,7 +130,7 @@ function newRunArgs(values: FlagValues): NewRunArgs {
     seconds: numArg('seconds', values.seconds, 0.1, 600),
     populationSize: intArg('population', values.population, 4, 10000),
     ...(values['stall-stop'] !== undefined ? { stallSeconds: intArg('stall-stop', values['stall-stop'], 1, 3600) } : {}),
-    ...(leadPaths.length > 0 ? { lead: { paths: leadPaths, seconds: leadSecondsArg(values['lead-seconds']) } } : {}),
+    ...(leadPaths.length > 0 ? { lead: { paths: leadPaths, seconds: leadSecondsArg(values['lead-seconds']), ...(values.before ? { before: beforeArg(values) } : {}) } } : {}),
     ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
     ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
     ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
@@ -152,12 +158,23 @@ function kicksArg(s: string): Kicks {
   return { count: intArg('kicks', n, 0, 1000), strength: strength === undefined ? 0.5 : numArg('kicks strength', strength, 0, 2) };
 }
 
+/** --before FILE (repeated: the chain's pool), --before-count LO,HI (default 1,2), --before-seconds LO,HI (default 1,10). */
+function beforeArg(values: FlagValues): { paths: string[]; count: [number, number]; seconds: [number, number] } {
+  const paths = values.before ?? [];
+  const [lo, hi] = (values['before-count'] ?? '1,2').split(',').map((p) => Number(p.trim()));
+  const count: [number, number] = [lo, hi ?? lo];
+  const seconds = leadSecondsArg(values['before-seconds'], [1, 10], '--before-seconds');
+  const problems = beforeDrawProblems({ count, seconds }, paths.length);
+  if (problems.length) throw new Error(`--before: ${problems.join('; ')}`);
+  return { paths, count, seconds };
+}
+
 /** "lo,hi" or one number (a fixed lead-in). */
-function leadSecondsArg(s: string | undefined): [number, number] {
-  if (s === undefined) return [DEFAULT_LEAD_SECONDS[0], DEFAULT_LEAD_SECONDS[1]];
+function leadSecondsArg(s: string | undefined, fallback: readonly [number, number] = DEFAULT_LEAD_SECONDS, flag = '--lead-seconds'): [number, number] {
+  if (s === undefined) return [fallback[0], fallback[1]];
   const parts = s.split(',').map((p) => Number(p.trim()));
   const range: [number, number] = parts.length === 1 ? [parts[0], parts[0]] : [parts[0], parts[1]];
   const problems = parts.length > 2 ? ['expected lo,hi'] : leadRangeProblems(range);
-  if (problems.length) throw new Error(`--lead-seconds ${s}: ${problems.join('; ')}`);
+  if (problems.length) throw new Error(`${flag} ${s}: ${problems.join('; ')}`);
   return range;
 }

@@ -53,6 +53,9 @@ function newRunConfig(args: NewRunArgs, log: Log): TrainConfig {
       lead: {
         file: leadFiles[0], seconds: args.lead.seconds, path: leadPaths[0],
         ...(leadFiles.length > 1 ? { others: leadFiles.slice(1).map((file, k) => ({ file, path: leadPaths[k + 1] })) } : {}),
+        ...(args.lead.before ? {
+          before: { pool: args.lead.before.paths.map((path) => ({ file: readGenomeFile(path), path })), count: args.lead.before.count, seconds: args.lead.before.seconds },
+        } : {}),
       },
     } : {}),
     ...(args.io !== undefined ? { io: args.io } : {}),

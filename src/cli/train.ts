@@ -81,6 +81,9 @@ options:
                         is drawn uniformly from the files (e.g. a walker trained to take over from
                         the stander and both turners, as a person switches on the page)
   --lead-seconds LO,HI  lead-in seconds, drawn per evaluation (one number: fixed; default ${DEFAULT_LEAD_SECONDS.join(',')})
+  --before FILE         a chain of controllers drives before the lead, as a person's earlier keys do:
+                        per evaluation --before-count LO,HI steps (default 1,2), each a file of the
+                        --before pool (repeat it) for --before-seconds LO,HI (default 1,10)
   --stall-stop S        walking tasks: end an episode once the sternum moved < 0.1 units over the last
                         S whole seconds (cheap long episodes); replay applies it too
   --sim K=V[,K=V...]    physics overrides, e.g. restNoise=0.05 (perturbed starts)

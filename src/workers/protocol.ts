@@ -4,7 +4,7 @@
  *
  *   pool -> worker  { v: 1, type: 'init', wasmModule? }      (browser: compiled Bullet)
  *                   { v: 1, type: 'evaluate', job, request }  (request.lead optional: genome,
- *                                                              substrate, oscillator, seconds)
+ *                                                              substrate, oscillator, seconds, before?)
  *   worker -> pool  { v: 1, type: 'ready' }
  *                   { v: 1, type: 'result', job, result }
  *                   { v: 1, type: 'error', job, message }   (job -1: the worker itself failed)
@@ -14,7 +14,7 @@ import { TASKS, TASK_RULES_VERSIONS } from '../evolve/episode/task-registry.js';
 import type { EvalRequest, EvalResult } from '../evolve/train/eval-context.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import type { CppnGenome } from '../evolve/genome/genome-types.js';
-import { MAX_LEAD_SECONDS } from '../evolve/episode/lead.js';
+import { MAX_BEFORE, MAX_LEAD_SECONDS } from '../evolve/episode/lead.js';
 import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
 import { MATH_RULES } from '../core/det-math.js';
 
@@ -32,6 +32,15 @@ const SubstrateShape = v.object({
   passesPerTick: v.pipe(v.number(), v.integer(), v.minValue(1), v.maxValue(64)),
 });
 const OscillatorShape = v.picklist(OSCILLATORS as Oscillator[]);
+
+/** One controller of a lead-in (evolve/episode/lead.ts LeadStep). */
+const LeadStepShape = v.object({
+  genome: GenomeShape,
+  substrate: SubstrateShape,
+  oscillator: OscillatorShape,
+  mirror: v.optional(v.boolean()),
+  seconds: v.pipe(finite, v.minValue(0), v.maxValue(MAX_LEAD_SECONDS)),
+});
 
 const RequestSchema = v.object({
   index: v.pipe(v.number(), v.integer(), v.minValue(0)),
@@ -51,11 +60,8 @@ const RequestSchema = v.object({
     strength: v.pipe(finite, v.minValue(0), v.maxValue(2)),
   })),
   lead: v.optional(v.object({
-    genome: GenomeShape,
-    substrate: SubstrateShape,
-    oscillator: OscillatorShape,
-    mirror: v.optional(v.boolean()),
-    seconds: v.pipe(finite, v.minValue(0), v.maxValue(MAX_LEAD_SECONDS)),
+    ...LeadStepShape.entries,
+    before: v.optional(v.pipe(v.array(LeadStepShape), v.maxLength(MAX_BEFORE))),
   })),
 });
 
@@ -103,7 +109,7 @@ export function parseToWorker(msg: unknown): ToWorkerMessage {
     const problems = genomeProblems(m.request.genome as CppnGenome);
     if (problems.length) throw new Error(`bad genome in request ${m.request.index}: ${problems.slice(0, 3).join('; ')}`);
     const lead = m.request.lead;
-    const leadProblems = lead ? genomeProblems(lead.genome as CppnGenome) : [];
+    const leadProblems = lead ? [lead, ...(lead.before ?? [])].flatMap((g) => genomeProblems(g.genome as CppnGenome)) : [];
     if (leadProblems.length) throw new Error(`bad lead genome in request ${m.request.index}: ${leadProblems.slice(0, 3).join('; ')}`);
   }
   return m;

@@ -90,6 +90,12 @@ export const TrainConfigSchema = v.pipe(
       path: v.optional(shortText),
       // A handover pool (trainer.ts LeadConfig.others): kept, or a resumed run would lose its leads.
       others: v.optional(v.pipe(v.array(v.object({ file: GenomeFileValue, path: v.optional(shortText) })), v.maxLength(MAX_LEADS - 1))),
+      // The chain before the lead (trainer.ts LeadConfig.before); checkedLead checks the draw.
+      before: v.optional(v.object({
+        pool: v.pipe(v.array(v.object({ file: GenomeFileValue, path: v.optional(shortText) })), v.maxLength(MAX_LEADS)),
+        count: v.tuple([finite, finite]),
+        seconds: v.tuple([finite, finite]),
+      })),
     })),
     robust: v.optional(v.pipe(
       v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number() }),

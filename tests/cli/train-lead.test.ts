@@ -57,4 +57,20 @@ describe('arachne train --lead', () => {
     const alone = JSON.parse((await quiet(() => replayRun([join(straight, 'champion.json'), '--no-lead', '--json']))).out);
     expect(alone.terms.leadSeconds).toBeUndefined();
   });
+
+  it('--before adds a chain before the lead, recorded in the checkpoint and the champion, and replay reproduces it', async () => {
+    const out = join(dir, 'before');
+    const chainArgs = ['--task', 'walk', '--lead', LEAD, '--lead-seconds', '0.25,0.5', '--before', 'public/genomes/original-stander.json', '--before', LEAD,
+      '--before-count', '1,2', '--before-seconds', '0.25,0.5', '--population', '4', '--generations', '1', '--seconds', '0.25', '--seed', '2', '--workers', '1', '--out', out, '--quiet'];
+    expect((await quiet(() => trainRun(chainArgs))).code).toBe(0);
+    const cp = JSON.parse(readFileSync(join(out, 'checkpoint.json'), 'utf8'));
+    expect(cp.config.lead.before.count).toEqual([1, 2]);
+    expect(cp.config.lead.before.pool.map((p: { path: string }) => p.path)).toEqual(['public/genomes/original-stander.json', LEAD]);
+    const champion = JSON.parse(readFileSync(join(out, 'champion.json'), 'utf8'));
+    expect(champion.lead.before.length).toBeGreaterThanOrEqual(1);
+    const replay = JSON.parse((await quiet(() => replayRun([join(out, 'champion.json'), '--json']))).out);
+    expect(replay.fitness).toBe(champion.fitness.value);
+    await expect(trainRun(['--task', 'walk', '--before', LEAD, '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/--before needs --lead/);
+    await expect(trainRun(['--task', 'walk', '--lead', LEAD, '--before', LEAD, '--before-count', '0,9', '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/before.count/);
+  });
 });

@@ -4,9 +4,10 @@
  * physics. A fall ends the episode (unless the caller asks to keep going, as
  * the switching experiment does).
  *
- * Lead-in. Another controller drives first for `lead.seconds`, then the
- * candidate takes over with nothing reset (previous outputs and the oscillator
- * clock carry on, exactly as SpiderDriver switches). The tracker, the distance
+ * Lead-in. Another controller drives first for `lead.seconds` (after a chain
+ * of earlier ones, `lead.before`, when given), then the candidate takes over
+ * with nothing reset (previous outputs and the oscillator clock carry on,
+ * exactly as SpiderDriver switches). The tracker, the distance
  * and `fellAt` cover the candidate's part only; `seconds` is the candidate's.
  * A lead that falls is not the candidate's fault: the episode is run again
  * from the reset with the lead-in cut to LEAD_FALL_MARGIN s before the lead's
@@ -63,12 +64,18 @@ export interface ControllerIO {
   oscillator: Oscillator;
 }
 
-/** The controller that drives before the candidate. */
-export interface LeadIn {
+/** A controller that drives before the candidate. */
+export interface LeadSegment {
   phenome: Phenome;
   oscillator: Oscillator;
-  /** Lead-in length (s) after the preparation; rounded to control ticks. */
+  /** How long it drives (s); rounded to control ticks. */
   seconds: number;
+}
+
+/** The controller that drives before the candidate, after an optional chain of earlier ones. */
+export interface LeadIn extends LeadSegment {
+  /** Controllers that drive first, in order, each handing over without a reset; absent: none. */
+  before?: LeadSegment[];
 }
 
 export interface EpisodeOptions {
@@ -129,7 +136,8 @@ export class EpisodeRunner {
 
   run(world: SpiderWorld, phenome: Phenome, opts: EpisodeOptions): EpisodeResult {
     const hz = world.params.controlHz;
-    let leadTicks = opts.lead ? Math.max(0, Math.round(opts.lead.seconds * hz)) : 0;
+    const segments = opts.lead ? [...(opts.lead.before ?? []), opts.lead] : [];
+    let leadTicks = segments.reduce((n, g) => n + Math.max(0, Math.round(g.seconds * hz)), 0);
     let leadFell = 0;
     const leadFallTick = this.start(world, opts, leadTicks);
     if (leadFallTick >= 0) {
@@ -223,10 +231,16 @@ export class EpisodeRunner {
     this.loop.reset();
     const lead = opts.lead;
     if (!lead) return -1;
-    for (let t = 0; t < leadTicks; t++) {
-      this.loop.tick(world, lead.phenome, lead.oscillator);
-      if (world.nan) return -1; // void: the candidate's part is skipped and the episode scores 0
-      if (world.fell) return world.fellAtTick;
+    // The chain, then the lead, each for its own ticks, all within `leadTicks` (a rerun after a fall cuts it short).
+    let left = leadTicks;
+    for (const g of [...(lead.before ?? []), lead]) {
+      const n = Math.min(left, Math.max(0, Math.round(g.seconds * world.params.controlHz)));
+      left -= n;
+      for (let t = 0; t < n; t++) {
+        this.loop.tick(world, g.phenome, g.oscillator);
+        if (world.nan) return -1; // void: the candidate's part is skipped and the episode scores 0
+        if (world.fell) return world.fellAtTick;
+      }
     }
     return -1;
   }

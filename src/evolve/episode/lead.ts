@@ -10,15 +10,64 @@ import type { Oscillator } from '../../sim/sensors.js';
 import type { CppnGenome } from '../genome/genome-types.js';
 import type { SubstrateSettings } from '../hyperneat/substrate.js';
 
-/** What an evaluation request carries about its lead. */
-export interface LeadRequest {
+/** One controller of a lead-in and how long it drives. */
+export interface LeadStep {
   genome: CppnGenome;
   substrate: SubstrateSettings;
   oscillator: Oscillator;
   /** The lead runs mirrored (hyperneat/mirror.ts); absent: false. */
   mirror?: boolean;
-  /** Lead-in seconds after the preparation (already drawn). */
+  /** Seconds it drives (already drawn). */
   seconds: number;
+}
+
+/**
+ * What an evaluation request carries about its lead. `before` is a chain of earlier controllers
+ * that drive first, in order, each handing over to the next without a reset, as a person's
+ * earlier key holds do on the page: the lead then hands over from the states a drive session
+ * leaves it in, not only from the rest pose (session 7: each controller fell after states the
+ * others left that its own training never reached).
+ */
+export interface LeadRequest extends LeadStep {
+  /** Lead-in seconds after the preparation and the `before` chain (already drawn). */
+  seconds: number;
+  /** Controllers that drive before the lead, in order; absent: none. */
+  before?: LeadStep[];
+}
+
+/** The longest `before` chain (a chain of drive-test holds; each step is decoded and cached per worker). */
+export const MAX_BEFORE = 6;
+const BEFORE_TAG = 0x4245464f; // 'BEFO'
+
+/** How a run draws each evaluation's `before` chain: its length, then per step a controller of the pool and its seconds. */
+export interface BeforeDraw {
+  /** Steps, a whole number uniform in [lo, hi] (both included), 0 <= lo <= hi <= MAX_BEFORE. */
+  count: readonly [number, number];
+  /** Seconds per step, uniform in [lo, hi). */
+  seconds: readonly [number, number];
+}
+
+/**
+ * The `before` chain of the evaluation with seed `evalSeed`: pool indices and seconds, from a
+ * stream of its own, so adding a chain changes neither the lead, its seconds nor the start.
+ */
+export function drawBefore(evalSeed: number, poolSize: number, draw: BeforeDraw): { index: number; seconds: number }[] {
+  const rng = new Rng(deriveSeed(evalSeed, BEFORE_TAG));
+  const [lo, hi] = draw.count;
+  const n = lo + rng.int(hi - lo + 1);
+  return Array.from({ length: n }, () => ({ index: rng.int(poolSize), seconds: draw.seconds[0] === draw.seconds[1] ? draw.seconds[0] : rng.uniform(draw.seconds[0], draw.seconds[1]) }));
+}
+
+/** Problems with a `before` draw ([] when fine). */
+export function beforeDrawProblems(draw: unknown, poolSize: number): string[] {
+  const d = draw as Partial<BeforeDraw> | null;
+  if (!d || typeof d !== 'object') return ['before: must be an object with count and seconds'];
+  const c = d.count as unknown[] | undefined;
+  if (!Array.isArray(c) || c.length !== 2 || !c.every((x) => Number.isInteger(x)) || (c[0] as number) < 0 || (c[0] as number) > (c[1] as number) || (c[1] as number) > MAX_BEFORE) {
+    return [`before.count must be whole numbers 0 <= lo <= hi <= ${MAX_BEFORE}`];
+  }
+  if (!(Number.isInteger(poolSize) && poolSize >= 1 && poolSize <= MAX_LEADS)) return [`before: the pool must hold 1-${MAX_LEADS} controllers (got ${poolSize})`];
+  return leadRangeProblems(d.seconds).map((p) => `before: ${p}`);
 }
 
 /** Lead-in seconds range when none is given: 2-5 s (0.4-1 of the paper's 5 s switch interval). */

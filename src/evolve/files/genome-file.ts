@@ -19,7 +19,8 @@
  *   provenance  { seed, generation, arachneVersion, wasmBuild, createdAt, source, ... }
  *   lead        optional: the controller that drove first in the evaluation that measured
  *               `fitness` (genome, substrate, controller, its provenance, the lead-in seconds
- *               and the range they were drawn from), so a replay can reproduce the fitness
+ *               and the range they were drawn from; optionally `before`, the chain of controllers
+ *               that drove before it), so a replay can reproduce the fitness
  *
  * Loading never evaluates anything from the file, rejects `__proto__` / `constructor` /
  * `prototype` keys anywhere, and reports the first problem with the path of the field.
@@ -150,9 +151,17 @@ function checkSemantics(file: GenomeFile): void {
     if (leadProblems.length > 0) throw new GenomeFileError('lead.genome', leadProblems.slice(0, 5).join('; '));
     const [lo, hi] = file.lead.secondsRange;
     if (lo > hi) throw new GenomeFileError('lead.secondsRange', `lo ${lo} > hi ${hi}`);
+    (file.lead.before ?? []).forEach((b, i) => {
+      const p = genomeProblems(b.genome as CppnGenome);
+      if (p.length > 0) throw new GenomeFileError(`lead.before[${i}].genome`, p.slice(0, 5).join('; '));
+    });
   }
   // The IO scheme decides which slots feed back (sensors.ts observe); the field records it, and must agree.
-  const controllers: [string, GenomeFile['controller']][] = [['controller', file.controller], ...(file.lead ? [['lead.controller', file.lead.controller] as [string, GenomeFile['controller']]] : [])];
+  const controllers: [string, GenomeFile['controller']][] = [
+    ['controller', file.controller],
+    ...(file.lead ? [['lead.controller', file.lead.controller] as [string, GenomeFile['controller']]] : []),
+    ...(file.lead?.before ?? []).map((b, i) => [`lead.before[${i}].controller`, b.controller] as [string, GenomeFile['controller']]),
+  ];
   for (const [path, c] of controllers) {
     const want = feedbackSlotsFor(c.oscillator);
     if (c.feedbackSlots.length !== want.length || c.feedbackSlots.some((s, i) => s !== want[i])) {

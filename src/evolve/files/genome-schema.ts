@@ -12,6 +12,7 @@ import { SQUASH_NAMES } from './neataptic-cppn.js';
 import { TASKS, TASK_RULES_VERSIONS } from '../episode/task-registry.js';
 import { OSCILLATORS, type Oscillator } from '../../sim/sensors.js';
 import { MATH_RULES } from '../../core/det-math.js';
+import { MAX_BEFORE } from '../episode/lead.js';
 
 export const GENOME_FORMAT = 'arachne-genome';
 export const GENOME_VERSION = 1;
@@ -162,6 +163,18 @@ export const LeadSchema = v.strictObject({
   seconds: leadSeconds,
   /** The range lead-in seconds were drawn from during training. */
   secondsRange: v.tuple([leadSeconds, leadSeconds]),
+  /**
+   * Optional: the chain of controllers that drove before the lead in that evaluation, in order
+   * (lead.ts LeadRequest.before), each with its seconds; a replay runs it as recorded.
+   */
+  before: v.optional(v.pipe(v.array(v.strictObject({
+    task: v.picklist(GENOME_TASKS as string[], `unknown task (known: ${GENOME_TASKS.join(', ')})`),
+    genome: CppnGenomeSchema,
+    substrate: SubstrateSchema,
+    controller: ControllerSchema,
+    path: v.optional(shortString),
+    seconds: leadSeconds,
+  })), v.maxLength(MAX_BEFORE))),
 });
 
 export const GenomeFileSchema = v.strictObject({

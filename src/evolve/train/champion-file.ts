@@ -4,7 +4,7 @@
  * the file embeds the lead (and its lead-in seconds) so a replay can rerun it.
  */
 import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
-import { leadAt, leadIndexFor, runController, type Champion, type TrainConfig } from './trainer.js';
+import { beforeChainFor, leadAt, leadIndexFor, runController, type Champion, type TrainConfig } from './trainer.js';
 import { TASK_RULES } from '../episode/tasks.js';
 import { feedbackSlotsFor } from '../episode/controller-kinds.js';
 import { drawLeadSeconds } from '../episode/lead.js';
@@ -17,6 +17,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
   // The lead that drove the evaluation the file's fitness records (one of a handover pool).
   const pool = config.lead;
   const lead = pool ? leadAt(pool, champion.leadIndex ?? leadIndexFor(pool, champion.seed)) : undefined;
+  const before = pool ? beforeChainFor(pool, champion.seed) : [];
   return createGenomeFile({
     task: config.task,
     genome: champion.genome,
@@ -49,6 +50,12 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
         ...(lead.path !== undefined ? { path: lead.path.slice(-200) } : {}),
         seconds: champion.leadSeconds ?? drawLeadSeconds(champion.seed, pool!.seconds),
         secondsRange: pool!.seconds,
+        ...(before.length ? {
+          before: before.map((b) => ({
+            task: b.file.file.task, genome: b.file.file.cppn.genome, substrate: b.file.file.substrate, controller: b.file.file.controller,
+            ...(b.file.path !== undefined ? { path: b.file.path.slice(-200) } : {}), seconds: b.seconds,
+          })),
+        } : {}),
       },
     } : {}),
   });

@@ -19,11 +19,11 @@ import type { SimParams } from '../../sim/params.js';
 import { SpiderWorld } from '../../sim/world.js';
 import type { CppnGenome } from '../genome/genome-types.js';
 import type { SubstrateSettings } from '../hyperneat/substrate.js';
-import { EpisodeRunner, type EpisodeOptions, type Kicks } from '../episode/episode.js';
+import { EpisodeRunner, type EpisodeOptions, type Kicks, type LeadSegment } from '../episode/episode.js';
 import type { Phenome } from '../episode/control-loop.js';
 import { buildPhenome, type ControllerSpec } from '../hyperneat/controller.js';
 import type { TaskName, TaskRules } from '../episode/tasks.js';
-import type { LeadRequest } from '../episode/lead.js';
+import { MAX_LEADS, type LeadRequest, type LeadStep } from '../episode/lead.js';
 import { MATH_RULE, mathRule, withMath, type MathRule } from '../../core/det-math.js';
 
 export interface EvalRequest {
@@ -141,7 +141,8 @@ export class EvalContext {
     try {
       const world = this.worldFor(req.sim);
       const phenome = this.phenomes.get(req);
-      const lead = req.lead ? { phenome: this.leadPhenome(req.lead), oscillator: req.lead.oscillator, seconds: req.lead.seconds } : undefined;
+      const segment = (g: LeadStep): LeadSegment => ({ phenome: this.leadPhenome(g), oscillator: g.oscillator, seconds: g.seconds });
+      const lead = req.lead ? { ...segment(req.lead), ...(req.lead.before?.length ? { before: req.lead.before.map(segment) } : {}) } : undefined;
       const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
       return {
         index: req.index,
@@ -166,7 +167,7 @@ export class EvalContext {
     this.phenomes.clear();
   }
 
-  private leadPhenome(lead: LeadRequest): Phenome {
+  private leadPhenome(lead: LeadStep): Phenome {
     // The decoded weights depend on the math rule in force (evaluate's).
     const key = JSON.stringify([lead.genome, lead.substrate, lead.oscillator, lead.mirror === true, mathRule()]);
     let p = this.leads.get(key);
@@ -176,7 +177,8 @@ export class EvalContext {
       } catch (err) {
         throw new Error(`lead: ${err instanceof Error ? err.message : String(err)}`);
       }
-      if (this.leads.size >= 4) this.leads.clear();
+      // A lead and its `before` chain draw from a pool of at most MAX_LEADS controllers each.
+      if (this.leads.size >= 2 * MAX_LEADS) this.leads.clear();
       this.leads.set(key, p);
     }
     return p;

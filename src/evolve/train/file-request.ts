@@ -86,5 +86,9 @@ function leadOf(file: GenomeFile, o: FileRequestOverrides, seed: number): LeadRe
   }
   const seconds = o.leadSeconds
     ?? (o.seed === undefined && file.lead ? file.lead.seconds : drawLeadSeconds(seed, file.lead?.secondsRange ?? DEFAULT_LEAD_SECONDS));
-  return { ...spec, seconds };
+  // The recorded chain before the recorded lead runs as recorded (whatever the seed: its draw range is the run's, not the file's).
+  const before = o.lead === undefined && file.lead?.before?.length
+    ? file.lead.before.map((b) => ({ ...controllerSpecOf(b), seconds: b.seconds }))
+    : [];
+  return { ...spec, seconds, ...(before.length ? { before } : {}) };
 }

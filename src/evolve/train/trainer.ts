@@ -21,7 +21,7 @@ import { failedResult, type EvalRequest, type EvalResult } from './eval-context.
 import type { SubstrateSettings } from '../hyperneat/substrate.js';
 import { controllerKind, oscillatorForTask, type IoScheme } from '../episode/controller-kinds.js';
 import { baseTask, type TaskName } from '../episode/tasks.js';
-import { MAX_LEADS, drawLeadSeconds, leadRangeProblems, pickLead, type LeadRequest } from '../episode/lead.js';
+import { MAX_LEADS, beforeDrawProblems, drawBefore, drawLeadSeconds, leadRangeProblems, pickLead, type BeforeDraw, type LeadRequest } from '../episode/lead.js';
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { leadSpec } from './file-request.js';
 import { medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
@@ -71,6 +71,16 @@ export interface LeadConfig {
    * controller a person may switch from (stand, the turners, ...) at random moments.
    */
   others?: LeadFile[];
+  /**
+   * A chain of earlier controllers before the lead (lead.ts LeadRequest.before), drawn per
+   * evaluation from `pool`: what a person pressed before the key that hands over through the
+   * lead (e.g. stand or a turn, then 1-2 s of the walker's bridge, then the candidate).
+   */
+  before?: LeadBefore;
+}
+
+export interface LeadBefore extends BeforeDraw {
+  pool: LeadFile[];
 }
 
 export interface LeadFile {
@@ -176,8 +186,26 @@ export function checkedLead(lead: LeadConfig): LeadConfig {
   if (!Array.isArray(others) || others.length + 1 > MAX_LEADS) throw new Error(`a handover pool holds at most ${MAX_LEADS} leads`);
   return {
     file, seconds: [lead.seconds[0], lead.seconds[1]], ...(lead.path !== undefined ? { path: lead.path } : {}),
-    ...(others.length ? { others: others.map((o) => ({ file: validateGenomeFile(o.file), ...(o.path !== undefined ? { path: o.path } : {}) })) } : {}),
+    ...(others.length ? { others: others.map(checkedLeadFile) } : {}),
+    ...(lead.before ? { before: checkedBefore(lead.before) } : {}),
   };
+}
+
+function checkedLeadFile(o: LeadFile): LeadFile {
+  return { file: validateGenomeFile(o.file), ...(o.path !== undefined ? { path: o.path } : {}) };
+}
+
+function checkedBefore(b: LeadBefore): LeadBefore {
+  const pool = Array.isArray(b.pool) ? b.pool : [];
+  const problems = beforeDrawProblems(b, pool.length);
+  if (problems.length) throw new Error(problems.join('; '));
+  return { pool: pool.map(checkedLeadFile), count: [b.count[0], b.count[1]], seconds: [b.seconds[0], b.seconds[1]] };
+}
+
+/** The `before` chain of the evaluation with seed `seed`: which pool file drives each step, and how long. */
+export function beforeChainFor(lead: LeadConfig, seed: number): { file: LeadFile; seconds: number }[] {
+  const b = lead.before;
+  return b ? drawBefore(seed, b.pool.length, b).map((s) => ({ file: b.pool[s.index], seconds: s.seconds })) : [];
 }
 
 /** Lead `k` of the pool (0: lead.file). */
@@ -197,7 +225,8 @@ export function runController(c: TrainConfig): Pick<EvalRequest, 'task' | 'subst
 
 /** The lead part of the request with seed `seed`. */
 export function leadRequest(lead: LeadConfig, seed: number): LeadRequest {
-  return { ...leadSpec(leadAt(lead, leadIndexFor(lead, seed)).file), seconds: drawLeadSeconds(seed, lead.seconds) };
+  const before = beforeChainFor(lead, seed).map((s) => ({ ...leadSpec(s.file.file), seconds: s.seconds }));
+  return { ...leadSpec(leadAt(lead, leadIndexFor(lead, seed)).file), seconds: drawLeadSeconds(seed, lead.seconds), ...(before.length ? { before } : {}) };
 }
 
 export class Trainer {
