@@ -4,14 +4,13 @@
  * against a hand-run control loop, through the trainer's requests, the workers, the champion file
  * and its replay.
  *
- * fixtures/lead-walker.json: see lead.test.ts.
+ * The controllers: lead-fixtures.ts.
  */
 import { readFileSync } from 'node:fs';
 import { afterAll, describe, expect, it } from 'vitest';
 import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../../../src/sim/world.js';
-import { parseGenomeFile, serializeGenomeFile, type GenomeFile } from '../../../src/evolve/files/genome-file.js';
-import { buildPhenome } from '../../../src/evolve/hyperneat/controller.js';
+import { parseGenomeFile, serializeGenomeFile } from '../../../src/evolve/files/genome-file.js';
 import { EpisodeRunner, type Phenome } from '../../../src/evolve/episode/episode.js';
 import { ControlLoop } from '../../../src/evolve/episode/control-loop.js';
 import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
@@ -21,11 +20,8 @@ import { fileRequest } from '../../../src/evolve/train/file-request.js';
 import { MAX_BEFORE, drawBefore, drawLeadSeconds } from '../../../src/evolve/episode/lead.js';
 import { parseToWorker } from '../../../src/workers/protocol.js';
 import { createNodePool } from '../../../src/workers/node-pool.js';
+import { phenomeOf, stander, walker } from './lead-fixtures.js';
 
-const read = (p: string): GenomeFile => parseGenomeFile(readFileSync(p, 'utf8'));
-const walker = read('tests/evolve/fixtures/lead-walker.json');
-const stander = read('public/genomes/original-stander.json');
-const phenomeOf = (f: GenomeFile): Phenome => buildPhenome({ genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator });
 
 const ammo = await loadAmmoNode();
 const world = new SpiderWorld(ammo, {});

@@ -7,23 +7,18 @@
  * about 6 units before falling at 2.7 s, so a 2 s lead-in carries the spider
  * well away from where it started.
  */
-import { readFileSync } from 'node:fs';
 import { afterAll, describe, expect, it } from 'vitest';
 import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
 import { SpiderWorld, POSE_FLOATS } from '../../../src/sim/world.js';
-import { parseGenomeFile, type GenomeFile } from '../../../src/evolve/files/genome-file.js';
-import { buildPhenome } from '../../../src/evolve/hyperneat/controller.js';
+import type { GenomeFile } from '../../../src/evolve/files/genome-file.js';
 import { EpisodeRunner, type Phenome } from '../../../src/evolve/episode/episode.js';
 import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
 import { Trainer, defaultTrainConfig, leadIndexFor } from '../../../src/evolve/train/trainer.js';
 import { championFile } from '../../../src/evolve/train/champion-file.js';
 import { drawLeadSeconds, pickLead } from '../../../src/evolve/episode/lead.js';
 import { createNodePool } from '../../../src/workers/node-pool.js';
+import { phenomeOf, stander, walker } from './lead-fixtures.js';
 
-const read = (p: string): GenomeFile => parseGenomeFile(readFileSync(p, 'utf8'));
-const walker = read('tests/evolve/fixtures/lead-walker.json');
-const stander = read('public/genomes/original-stander.json');
-const phenomeOf = (f: GenomeFile): Phenome => buildPhenome({ genome: f.cppn.genome, substrate: f.substrate, oscillator: f.controller.oscillator });
 
 const ammo = await loadAmmoNode();
 const world = new SpiderWorld(ammo, {});
