@@ -10,7 +10,8 @@
  * it for the recorded lead-in seconds before handing over, so the fitness is reproduced with no
  * extra flag. `--lead FILE` puts another lead controller in front (any genome file);
  * `--lead-seconds S` changes the lead-in (default: the recorded one, else drawn from the seed in
- * 2-5 s); `--no-lead` runs the candidate alone from the prepared pose.
+ * 2-5 s); `--no-lead` runs the candidate alone from the prepared pose. A recorded chain of
+ * controllers before the lead (`lead.before`) runs as recorded, before the recorded lead only.
  *
  * `--trace FILE.csv` writes the sternum at every control tick of the candidate: t (s), x, y
  * (height), z (forward), upright (world y of its up axis) and fell (0/1). The JSON output's
@@ -194,6 +195,8 @@ function report(args: ReplayArgs, { result: r, trace, wallSeconds }: Replayed) {
     seconds: req.seconds,
     seed: req.seed,
     ...(req.lead ? { lead: args.leadPath ?? 'recorded', lead_seconds: r.terms.leadSeconds, lead_fell: r.terms.leadFell === 1 } : {}),
+    // A recorded chain before the lead (lead.before) runs as recorded; lead_seconds covers it too.
+    ...(req.lead?.before?.length ? { lead_before: req.lead.before.length } : {}),
     nan: r.nan,
     hash: r.hash,
     wall_seconds: Math.round(wallSeconds * 1000) / 1000,

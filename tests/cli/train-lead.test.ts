@@ -70,6 +70,7 @@ describe('arachne train --lead', () => {
     expect(champion.lead.before.length).toBeGreaterThanOrEqual(1);
     const replay = JSON.parse((await quiet(() => replayRun([join(out, 'champion.json'), '--json']))).out);
     expect(replay.fitness).toBe(champion.fitness.value);
+    expect(replay.lead_before).toBe(champion.lead.before.length);
     await expect(trainRun(['--task', 'walk', '--before', LEAD, '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/--before needs --lead/);
     await expect(trainRun(['--task', 'walk', '--lead', LEAD, '--before', LEAD, '--before-count', '0,9', '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/before.count/);
   });
