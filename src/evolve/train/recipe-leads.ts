@@ -1,7 +1,8 @@
 /**
  * Recipe stages with a lead controller (recipe.ts, format version 2). A stage's
  *
- *   lead  { files?: [PATH, ...], stages?: [STAGE NAME, ...], seconds?: [lo, hi] }
+ *   lead  { files?: [PATH, ...], stages?: [STAGE NAME, ...], seconds?: [lo, hi],
+ *           before?: { files?: [PATH, ...], stages?: [STAGE NAME, ...], count?: [lo, hi], seconds?: [lo, hi] } }
  *
  * makes every evaluation of that stage start after a lead-in by another controller, as `arachne
  * train --lead FILE [--lead FILE ...]` does (trainer.ts's lead and handover pool): the pool is the
@@ -9,7 +10,9 @@
  * of them and its lead-in seconds, uniform in `seconds` (default DEFAULT_LEAD_SECONDS, 2-5 s), from
  * its own seed. The *_after_* tasks (stand_after_walk, walk_after_stand) need a lead, and at least
  * one lead of the kind they take over from (a mover for stand_after_walk, a stander for
- * walk_after_stand).
+ * walk_after_stand). `before` adds a lead-in chain (trainer.ts LeadConfig.before): per evaluation
+ * `count` controllers (default 1-2) of its pool, files then stage champions as above, drive before
+ * the lead, `seconds` each (default 1-10 s), as a person's earlier keys do on the page.
  *
  * A lead file is named by its path under public/, the page's root, e.g.
  * "genomes/arachne-stander.json": the page fetches "./" + PATH and the CLI reads public/PATH, for
@@ -22,7 +25,7 @@
  */
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { controllerKind, type ControllerKindName } from '../episode/controller-kinds.js';
-import { DEFAULT_LEAD_SECONDS, MAX_LEADS, leadRangeProblems } from '../episode/lead.js';
+import { DEFAULT_LEAD_SECONDS, MAX_LEADS, beforeDrawProblems, leadRangeProblems } from '../episode/lead.js';
 import type { TaskName } from '../episode/task-registry.js';
 import type { LeadConfig, LeadFile } from './trainer.js';
 import type { Recipe, RecipeStage } from './recipe.js';
@@ -84,17 +87,30 @@ export function stageLeadProblems(recipe: Recipe, k: number, task: TaskName, kin
     const kind = leadKindProblem(task, kinds);
     if (kind) problems.push(`${at}.lead: ${kind}`);
   }
+  const b = s.lead.before;
+  if (b) {
+    const n = (b.files?.length ?? 0) + (b.stages?.length ?? 0);
+    problems.push(...beforeDrawProblems({ count: b.count ?? DEFAULT_BEFORE_COUNT, seconds: b.seconds ?? DEFAULT_BEFORE_SECONDS }, n).map((p) => `${at}.lead.${p}`));
+    (b.stages ?? []).forEach((name, i) => {
+      const j = earlierStage(recipe, k, name);
+      if (typeof j === 'string') problems.push(`${at}.lead.before.stages.${i}: ${j}`);
+    });
+  }
   return problems;
 }
 
+/** A chain's steps and seconds when the recipe does not say: as `train --before`. */
+export const DEFAULT_BEFORE_COUNT: readonly [number, number] = [1, 2];
+export const DEFAULT_BEFORE_SECONDS: readonly [number, number] = [1, 10];
+
 /** Every lead file the recipe names, once each, in order of appearance. */
 export function recipeLeadPaths(recipe: Recipe): string[] {
-  return [...new Set(recipe.stages.flatMap((s) => s.lead?.files ?? []))];
+  return [...new Set(recipe.stages.flatMap((s) => [...(s.lead?.files ?? []), ...(s.lead?.before?.files ?? [])]))];
 }
 
 /** The names of the stages whose champions a later stage's lead names. */
 export function leadStageNames(recipe: Recipe): Set<string> {
-  return new Set(recipe.stages.flatMap((s) => s.lead?.stages ?? []));
+  return new Set(recipe.stages.flatMap((s) => [...(s.lead?.stages ?? []), ...(s.lead?.before?.stages ?? [])]));
 }
 
 /**
@@ -106,15 +122,18 @@ export function leadStageNames(recipe: Recipe): Set<string> {
 export function checkedLeadFiles(recipe: Recipe, read: Readonly<Record<string, unknown>>, taskOf: (k: number) => TaskName, kindOfStage: (j: number) => ControllerKindName): Record<string, GenomeFile> {
   const files: Record<string, GenomeFile> = {};
   recipe.stages.forEach((s, k) => {
-    (s.lead?.files ?? []).forEach((path, i) => {
-      if (files[path]) return;
-      if (!Object.prototype.hasOwnProperty.call(read, path) || read[path] === undefined) throw new Error(`recipe: stages.${k}.lead.files.${i}: ${path} was not read (lead files are paths under public/)`);
-      try {
-        files[path] = validateGenomeFile(read[path]);
-      } catch (err) {
-        throw new Error(`recipe: stages.${k}.lead.files.${i}: ${path} is not a genome file: ${(err as Error).message}`);
-      }
-    });
+    const named: [string, string[]][] = [['lead.files', s.lead?.files ?? []], ['lead.before.files', s.lead?.before?.files ?? []]];
+    for (const [field, paths] of named) {
+      paths.forEach((path, i) => {
+        if (files[path]) return;
+        if (!Object.prototype.hasOwnProperty.call(read, path) || read[path] === undefined) throw new Error(`recipe: stages.${k}.${field}.${i}: ${path} was not read (lead files are paths under public/)`);
+        try {
+          files[path] = validateGenomeFile(read[path]);
+        } catch (err) {
+          throw new Error(`recipe: stages.${k}.${field}.${i}: ${path} is not a genome file: ${(err as Error).message}`);
+        }
+      });
+    }
     if (s.lead?.files?.length) {
       const kinds = [...s.lead.files.map((p) => controllerKind(files[p].task).name), ...(s.lead.stages ?? []).map((n) => kindOfStage(recipe.stages.findIndex((t) => t.name === n)))];
       const problem = leadKindProblem(taskOf(k), kinds);
@@ -136,18 +155,29 @@ export function stageFileName(recipe: Recipe, j: number): string {
 export function stageLead(recipe: Recipe, k: number, sources: LeadSources): LeadConfig | undefined {
   const s: RecipeStage = recipe.stages[k];
   if (!s.lead) return undefined;
-  const pool: LeadFile[] = [
-    ...(s.lead.files ?? []).map((path) => {
+  const pool = leadPool(recipe, k, s.lead, sources);
+  const seconds = s.lead.seconds ?? DEFAULT_LEAD_SECONDS;
+  const b = s.lead.before;
+  const count = b?.count ?? DEFAULT_BEFORE_COUNT;
+  const bSeconds = b?.seconds ?? DEFAULT_BEFORE_SECONDS;
+  return {
+    file: pool[0].file, path: pool[0].path, seconds: [seconds[0], seconds[1]], ...(pool.length > 1 ? { others: pool.slice(1) } : {}),
+    ...(b ? { before: { pool: leadPool(recipe, k, b, sources), count: [count[0], count[1]], seconds: [bSeconds[0], bSeconds[1]] } } : {}),
+  };
+}
+
+/** The genome files a lead (or its chain) names: its files, then the named stages' champions. */
+function leadPool(recipe: Recipe, k: number, names: { files?: string[]; stages?: string[] }, sources: LeadSources): LeadFile[] {
+  return [
+    ...(names.files ?? []).map((path) => {
       const file = sources.files[path];
       if (!file) throw new Error(`recipe: stages.${k}.lead: the lead file ${path} is not in the run`);
       return { file, path };
     }),
-    ...(s.lead.stages ?? []).map((name) => {
+    ...(names.stages ?? []).map((name) => {
       const file = sources.champions[name];
       if (!file) throw new Error(`recipe: stages.${k}.lead: stage ${name}'s champion is not in the run`);
       return { file, path: stageFileName(recipe, recipe.stages.findIndex((t) => t.name === name)) };
     }),
   ];
-  const seconds = s.lead.seconds ?? DEFAULT_LEAD_SECONDS;
-  return { file: pool[0].file, path: pool[0].path, seconds: [seconds[0], seconds[1]], ...(pool.length > 1 ? { others: pool.slice(1) } : {}) };
 }

@@ -18,7 +18,8 @@
  *   stages   [{ name, population? (which one this stage trains: required with `populations`), task?,
  *              seconds, stallSeconds?, sim? (over TRAINING_SIM_PARAMS), draws?, aggregate?, racing?,
  *              kicks?: { count, strength },
- *              lead?: { files?: [PATH under public/], stages?: [NAME of an earlier stage], seconds?: [lo, hi] },
+ *              lead?: { files?: [PATH under public/], stages?: [NAME of an earlier stage], seconds?: [lo, hi],
+ *                       before?: { files?, stages?, count?: [lo, hi], seconds?: [lo, hi] } },
  *              advance: { fitness?, minGenerations?, maxGenerations } }]
  *
  * A stage's `task` (default: its population's) may change what the population learns, within one
@@ -44,7 +45,7 @@ import type { Evaluator } from './evaluator.js';
 import type { EvalResult } from './eval-context.js';
 import { IO_SCHEMES, controllerKind, type ControllerKindName, type IoScheme } from '../episode/controller-kinds.js';
 import { TASKS, baseTask, type BaseTask, type TaskName } from '../episode/task-registry.js';
-import { MAX_LEADS, MAX_LEAD_SECONDS } from '../episode/lead.js';
+import { MAX_BEFORE, MAX_LEADS, MAX_LEAD_SECONDS } from '../episode/lead.js';
 import { AGGREGATES, type Aggregate } from './robust.js';
 import { validateSimParams } from '../../sim/params.js';
 import { deriveSeed } from '../../core/rng.js';
@@ -83,6 +84,12 @@ const StageSchema = v.strictObject({
     files: v.optional(v.pipe(v.array(leadPath), v.maxLength(MAX_LEADS))),
     stages: v.optional(v.pipe(v.array(stageName), v.maxLength(MAX_LEADS))),
     seconds: v.optional(v.tuple([real(0, MAX_LEAD_SECONDS), real(0, MAX_LEAD_SECONDS)])),
+    before: v.optional(v.strictObject({
+      files: v.optional(v.pipe(v.array(leadPath), v.maxLength(MAX_LEADS))),
+      stages: v.optional(v.pipe(v.array(stageName), v.maxLength(MAX_LEADS))),
+      count: v.optional(v.tuple([count(0, MAX_BEFORE), count(0, MAX_BEFORE)])),
+      seconds: v.optional(v.tuple([real(0, MAX_LEAD_SECONDS), real(0, MAX_LEAD_SECONDS)])),
+    })),
   })),
   advance: v.strictObject({ fitness: v.optional(real(0, 1e9)), minGenerations: v.optional(count(1, 1e6)), maxGenerations: count(1, 1e6) }),
 });

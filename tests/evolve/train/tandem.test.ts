@@ -14,6 +14,7 @@ import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RecipeRun, parseRecipe, recipePopulations, stageConfig, type Recipe, type RecipeCheckpoint, type StageEvent } from '../../../src/evolve/train/recipe.js';
 import { recipeLeadPaths } from '../../../src/evolve/train/recipe-leads.js';
+import { Trainer } from '../../../src/evolve/train/trainer.js';
 import { SerialEvaluator, type Evaluator } from '../../../src/evolve/train/evaluator.js';
 import type { EvalRequest, EvalResult } from '../../../src/evolve/train/eval-context.js';
 import { championFile } from '../../../src/evolve/train/champion-file.js';
@@ -261,5 +262,44 @@ describe('bad leads are refused, naming the stage and the field', () => {
     expect(() => RecipeRun.fromCheckpoint(cp({ champions: { gait: { format: 'arachne-genome' } as never } }))).toThrow(/champions\.gait/);
     expect(() => RecipeRun.fromCheckpoint(cp({ parked: { stander: straight.trainer } }))).toThrow(/parked\.stander: not a population waiting/);
     expect(() => RecipeRun.fromCheckpoint(cp({ version: 3 as never }))).toThrow(/version 3 is not supported/);
+  });
+});
+
+describe('a stage with a lead-in chain (lead.before)', () => {
+  const chained = (): Recipe => {
+    const r = structuredClone(tandem);
+    r.stages[3].lead!.before = { files: [STANDER], stages: ['gait', 'stop'], count: [1, 2], seconds: [0.25, 0.5] };
+    return parseRecipe(r);
+  };
+
+  it('draws its chain from files and earlier stages\' champions, and the run reads the chain\'s files', () => {
+    const r = chained();
+    expect(recipeLeadPaths(r)).toEqual([WALKER, STANDER]);
+    const files = { [WALKER]: read(WALKER), [STANDER]: read(STANDER) };
+    const run = RecipeRun.create(r, SEED, files);
+    const sources = { files: run.toCheckpoint().leads!, champions: { gait: validateGenomeFile(read(WALKER)), stop: validateGenomeFile(read(STANDER)), start: validateGenomeFile(read(WALKER)) } };
+    const config = stageConfig(r, 3, SEED, 0, sources);
+    expect(config.lead!.before!.pool.map((p) => p.path)).toEqual([STANDER, 'stage-1-gait.json', 'stage-2-stop.json']);
+    expect(config.lead!.before!.count).toEqual([1, 2]);
+    expect(config.lead!.before!.seconds).toEqual([0.25, 0.5]);
+    // The defaults: 1-2 steps of 1-10 s, as `train --before`.
+    const d = structuredClone(tandem);
+    d.stages[3].lead!.before = { stages: ['gait'] };
+    const dc = stageConfig(parseRecipe(d), 3, SEED, 0, sources);
+    expect([dc.lead!.before!.count, dc.lead!.before!.seconds]).toEqual([[1, 2], [1, 10]]);
+    // Every request of that stage carries a chain of 1-2 steps.
+    for (const req of Trainer.create(config).requests()) expect([1, 2]).toContain(req.lead!.before!.length);
+  });
+
+  it('refuses a bad chain, naming the stage and the field', () => {
+    const bad = (before: unknown): (() => Recipe) => () => { const r = structuredClone(tandem); (r.stages[3].lead as { before?: unknown }).before = before; return parseRecipe(r); };
+    expect(bad({ stages: ['gait'], count: [2, 1] })).toThrow(/stages\.3\.lead\.before\.count must be whole numbers/);
+    expect(bad({ stages: ['gait'], count: [0, 7] })).toThrow(/stages\.3\.lead\.before\.count/);
+    expect(bad({ stages: ['gait'], seconds: [3, 1] })).toThrow(/stages\.3\.lead\.before: lead-in seconds must satisfy/);
+    expect(bad({})).toThrow(/stages\.3\.lead\.before: the pool must hold/);
+    expect(bad({ stages: ['stop-again'] })).toThrow(/stages\.3\.lead\.before\.stages\.0: stage stop-again does not come before this one/);
+    expect(bad({ files: ['../x.json'] })).toThrow(/stages\.3\.lead\.before\.files\.0: a lead file is a path under public\//);
+    const r = chained();
+    expect(() => RecipeRun.create(r, 1, { [WALKER]: read(WALKER) })).toThrow(/stages\.3\.lead\.before\.files\.0: genomes\/arachne-stander\.json was not read/);
   });
 });
