@@ -51,5 +51,16 @@ const before = values.before?.length
 t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}), ...(before ? { before } : {}) });
 t.records = [];
 t.champion = null;
+// The old scores were measured on other conditions: NEAT's stagnation counters start afresh too, or the
+// population's best-ever from before the fork reads as 20 generations without progress and delta coding
+// cuts the population to its two best species (it did so in session 8's first chain forks).
+resetStagnation(t.population);
 writeFileSync(dst, JSON.stringify(t));
 console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s${before ? `, after ${before.count.join('-')} of ${before.pool.length} for ${before.seconds.join('-')} s` : ''}; config`, JSON.stringify({ ...t.config, lead: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
+
+/** Forgets the population's and its species' best fitness so far (the scores of the run before the fork). */
+function resetStagnation(p: { bestEver: unknown; gensSinceBestFitnessLastChanged: number; species: { bestFitness: number; gensNoImprovement: number }[] }): void {
+  p.bestEver = null;
+  p.gensSinceBestFitnessLastChanged = 0;
+  for (const s of p.species) { s.bestFitness = 0; s.gensNoImprovement = 0; }
+}
