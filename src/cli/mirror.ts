@@ -46,7 +46,13 @@ export function mirroredFile(file: GenomeFile, from: string): GenomeFile {
     task: swapTask(file.task),
     controller: flip(file.controller),
     provenance: { ...file.provenance, notes: [note, file.provenance.notes].filter(Boolean).join(' ').slice(0, 2000) },
-    ...(file.lead ? { lead: { ...file.lead, task: swapTask(file.lead.task), controller: flip(file.lead.controller) } } : {}),
+    ...(file.lead ? {
+      lead: {
+        ...file.lead, task: swapTask(file.lead.task), controller: flip(file.lead.controller),
+        // The whole recorded drive stretch is mirrored: its chain before the lead too.
+        ...(file.lead.before ? { before: file.lead.before.map((b) => ({ ...b, task: swapTask(b.task), controller: flip(b.controller) })) } : {}),
+      },
+    } : {}),
   });
 }
 

@@ -4,7 +4,8 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { captured } from './capture.js';
-import { run } from '../../src/cli/mirror.js';
+import { mirroredFile, run } from '../../src/cli/mirror.js';
+import { parseGenomeFile } from '../../src/evolve/files/genome-file.js';
 import { run as replay } from '../../src/cli/replay.js';
 
 const IN = 'public/genomes/arachne-turn-left-handover.json';
@@ -32,6 +33,16 @@ describe('arachne mirror', () => {
     expect(again.lead.controller).toEqual(original.lead.controller);
     expect(again.cppn.genome).toEqual(original.cppn.genome);
     expect(again.fitness.value).toBe(original.fitness.value); // the same evaluation as the original's
+  });
+
+  it('mirrors a recorded chain before the lead with it, and twice gives the chain back', () => {
+    const left = parseGenomeFile(readFileSync(IN, 'utf8'));
+    const step = { task: 'turn_right', genome: left.cppn.genome, substrate: left.substrate, controller: left.controller, seconds: 1.5 };
+    const chained = parseGenomeFile(JSON.stringify({ ...left, lead: { ...left.lead, before: [step, { ...step, task: 'walk' }] } }));
+    const m = mirroredFile(chained, IN);
+    expect(m.lead!.before!.map((b) => b.task)).toEqual(['turn_left', 'walk']);
+    expect(m.lead!.before!.every((b) => b.controller.mirror === true)).toBe(true);
+    expect(mirroredFile(m, 'm').lead!.before).toEqual(chained.lead!.before);
   });
 
   it('refuses what it cannot do, clearly', async () => {
