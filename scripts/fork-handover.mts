@@ -7,12 +7,12 @@
 //     [--sim K=V,... (physics overrides, e.g. insertionOrder=original,restNoise=0.01)]
 //     [--mirror (evaluate the genomes' mirror images from now on: a left turner's population as right turners)]
 //     [--before FILE ... [--before-count LO,HI (1,2)] [--before-seconds LO,HI (1,10)]: a chain of these controllers
-//      drives before the lead, drawn per evaluation, as a person's earlier keys do (trainer.ts LeadConfig.before)]
+//      drives before the lead, drawn per evaluation, as a person's earlier keys do (lead-config.ts LeadConfig.before)]
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { parseGenomeFile } from '../src/evolve/files/genome-file.js';
-import { checkedLead } from '../src/evolve/train/trainer.js';
+import { checkedLead } from '../src/evolve/train/lead-config.js';
 import { controllerKind } from '../src/evolve/episode/controller-kinds.js';
 import { isTaskName } from '../src/evolve/episode/task-registry.js';
 import { validateSimParams } from '../src/sim/params.js';
@@ -26,7 +26,8 @@ if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.
 const ck = JSON.parse(readFileSync(src, 'utf8'));
 const t = ck.format === 'arachne-recipe-checkpoint' ? ck.trainer : ck;
 const leads = values.lead.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p }));
-const [lo, hi] = values['lead-seconds'].split(',').map(Number);
+const pair = (s: string): [number, number] => { const [a, b] = s.split(',').map(Number); return [a, b ?? a]; };
+const [lo, hi] = pair(values['lead-seconds']);
 t.config.generations = Math.max(300, t.population.generation + 1);
 if (values.draws) t.config.robust = { draws: Number(values.draws), aggregate: 'lowerHalfMean', racing: true, keep: 0.5 };
 if (values.seconds) t.config.seconds = Number(values.seconds);
@@ -44,7 +45,6 @@ if (values.task) {
 }
 if (values.mirror) t.config.mirror = !t.config.mirror;
 if (values.kicks) { const [count, strength] = values.kicks.split(',').map(Number); t.config.kicks = { count, strength }; }
-const pair = (s: string): [number, number] => { const [a, b] = s.split(',').map(Number); return [a, b ?? a]; };
 const before = values.before?.length
   ? { pool: values.before.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p })), count: pair(values['before-count']), seconds: pair(values['before-seconds']) }
   : undefined;

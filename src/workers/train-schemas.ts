@@ -64,6 +64,8 @@ function checkedBy<T>(validate: (raw: unknown) => T) {
 
 /** A genome file, checked (and normalised) by validateGenomeFile. */
 export const GenomeFileValue = checkedBy(validateGenomeFile);
+/** A lead file of a run's config (lead-config.ts LeadConfig: a pool's other leads, a chain's pool). */
+const LeadFileValue = v.object({ file: GenomeFileValue, path: v.optional(shortText) });
 
 export const WasmModule = v.custom<WebAssembly.Module>(
   (x) => typeof WebAssembly !== 'undefined' && x instanceof WebAssembly.Module,
@@ -88,11 +90,11 @@ export const TrainConfigSchema = v.pipe(
       file: GenomeFileValue,
       seconds: v.pipe(v.tuple([finite, finite]), problems((r) => leadRangeProblems(r))),
       path: v.optional(shortText),
-      // A handover pool (trainer.ts LeadConfig.others): kept, or a resumed run would lose its leads.
-      others: v.optional(v.pipe(v.array(v.object({ file: GenomeFileValue, path: v.optional(shortText) })), v.maxLength(MAX_LEADS - 1))),
-      // The chain before the lead (trainer.ts LeadConfig.before); checkedLead checks the draw.
+      // A handover pool (lead-config.ts LeadConfig.others): kept, or a resumed run would lose its leads.
+      others: v.optional(v.pipe(v.array(LeadFileValue), v.maxLength(MAX_LEADS - 1))),
+      // The chain before the lead (lead-config.ts LeadConfig.before); checkedLead checks the draw.
       before: v.optional(v.object({
-        pool: v.pipe(v.array(v.object({ file: GenomeFileValue, path: v.optional(shortText) })), v.maxLength(MAX_LEADS)),
+        pool: v.pipe(v.array(LeadFileValue), v.maxLength(MAX_LEADS)),
         count: v.tuple([finite, finite]),
         seconds: v.tuple([finite, finite]),
       })),

@@ -136,14 +136,15 @@ export class EpisodeRunner {
 
   run(world: SpiderWorld, phenome: Phenome, opts: EpisodeOptions): EpisodeResult {
     const hz = world.params.controlHz;
-    const segments = opts.lead ? [...(opts.lead.before ?? []), opts.lead] : [];
-    let leadTicks = segments.reduce((n, g) => n + Math.max(0, Math.round(g.seconds * hz)), 0);
+    // The chain, then the lead: each segment's ticks, computed once for the run and its rerun.
+    const segments = opts.lead ? [...(opts.lead.before ?? []), opts.lead].map((g) => ({ g, ticks: Math.max(0, Math.round(g.seconds * hz)) })) : [];
+    let leadTicks = segments.reduce((n, x) => n + x.ticks, 0);
     let leadFell = 0;
-    const leadFallTick = this.start(world, opts, leadTicks);
+    const leadFallTick = this.start(world, opts, segments, leadTicks);
     if (leadFallTick >= 0) {
       leadFell = 1;
       leadTicks = Math.max(0, leadFallTick - Math.round(LEAD_FALL_MARGIN * hz));
-      this.start(world, opts, leadTicks);
+      this.start(world, opts, segments, leadTicks);
     }
     const tracker = createTracker(opts.task, hz, opts.rules);
     const total = Math.round(opts.seconds * hz);
@@ -222,19 +223,17 @@ export class EpisodeRunner {
   }
 
   /**
-   * Reset, preparation and `leadTicks` ticks of the lead. Returns the lead's
-   * fall tick (control ticks at the fall) if it fell, else -1.
+   * Reset, preparation and `leadTicks` ticks of the lead-in (its chain, then the
+   * lead). Returns the fall tick (control ticks at the fall) if it fell, else -1.
    */
-  private start(world: SpiderWorld, opts: EpisodeOptions, leadTicks: number): number {
+  private start(world: SpiderWorld, opts: EpisodeOptions, segments: readonly { g: LeadSegment; ticks: number }[], leadTicks: number): number {
     world.reset(opts.seed);
     world.prepare();
     this.loop.reset();
-    const lead = opts.lead;
-    if (!lead) return -1;
-    // The chain, then the lead, each for its own ticks, all within `leadTicks` (a rerun after a fall cuts it short).
+    // Each segment for its own ticks, all within `leadTicks` (a rerun after a fall cuts it short).
     let left = leadTicks;
-    for (const g of [...(lead.before ?? []), lead]) {
-      const n = Math.min(left, Math.max(0, Math.round(g.seconds * world.params.controlHz)));
+    for (const { g, ticks } of segments) {
+      const n = Math.min(left, ticks);
       left -= n;
       for (let t = 0; t < n; t++) {
         this.loop.tick(world, g.phenome, g.oscillator);

@@ -143,6 +143,9 @@ export const ProvenanceSchema = v.strictObject({
   notes: v.optional(v.pipe(v.string(), v.maxLength(2000))),
 });
 
+/** A genome file's task (the file's, its lead's, a chain step's). */
+const TaskField = v.picklist(GENOME_TASKS as string[], `unknown task (known: ${GENOME_TASKS.join(', ')})`);
+
 const leadSeconds = v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(600));
 
 /**
@@ -151,7 +154,7 @@ const leadSeconds = v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(600
  */
 export const LeadSchema = v.strictObject({
   /** The lead's own task and fitness, as its file recorded them. */
-  task: v.picklist(GENOME_TASKS as string[], `unknown task (known: ${GENOME_TASKS.join(', ')})`),
+  task: TaskField,
   genome: CppnGenomeSchema,
   substrate: SubstrateSchema,
   controller: ControllerSchema,
@@ -168,7 +171,7 @@ export const LeadSchema = v.strictObject({
    * (lead.ts LeadRequest.before), each with its seconds; a replay runs it as recorded.
    */
   before: v.optional(v.pipe(v.array(v.strictObject({
-    task: v.picklist(GENOME_TASKS as string[], `unknown task (known: ${GENOME_TASKS.join(', ')})`),
+    task: TaskField,
     genome: CppnGenomeSchema,
     substrate: SubstrateSchema,
     controller: ControllerSchema,
@@ -180,7 +183,7 @@ export const LeadSchema = v.strictObject({
 export const GenomeFileSchema = v.strictObject({
   format: v.literal(GENOME_FORMAT),
   version: v.literal(GENOME_VERSION),
-  task: v.picklist(GENOME_TASKS as string[], `unknown task (known: ${GENOME_TASKS.join(', ')})`),
+  task: TaskField,
   cppn: v.strictObject({ network: NetworkSchema, genome: CppnGenomeSchema }),
   substrate: SubstrateSchema,
   controller: ControllerSchema,

@@ -4,7 +4,8 @@
  * the file embeds the lead (and its lead-in seconds) so a replay can rerun it.
  */
 import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
-import { beforeChainFor, leadAt, leadIndexFor, runController, type Champion, type TrainConfig } from './trainer.js';
+import { runController, type Champion, type TrainConfig } from './trainer.js';
+import { beforeChainFor, leadAt, leadIndexFor } from './lead-config.js';
 import { TASK_RULES } from '../episode/tasks.js';
 import { feedbackSlotsFor } from '../episode/controller-kinds.js';
 import { drawLeadSeconds } from '../episode/lead.js';

@@ -5,12 +5,12 @@
  *           before?: { files?: [PATH, ...], stages?: [STAGE NAME, ...], count?: [lo, hi], seconds?: [lo, hi] } }
  *
  * makes every evaluation of that stage start after a lead-in by another controller, as `arachne
- * train --lead FILE [--lead FILE ...]` does (trainer.ts's lead and handover pool): the pool is the
+ * train --lead FILE [--lead FILE ...]` does (lead-config.ts: the lead and handover pool): the pool is the
  * files, then the champions of the named earlier stages, in that order; each evaluation draws one
  * of them and its lead-in seconds, uniform in `seconds` (default DEFAULT_LEAD_SECONDS, 2-5 s), from
  * its own seed. The *_after_* tasks (stand_after_walk, walk_after_stand) need a lead, and at least
  * one lead of the kind they take over from (a mover for stand_after_walk, a stander for
- * walk_after_stand). `before` adds a lead-in chain (trainer.ts LeadConfig.before): per evaluation
+ * walk_after_stand). `before` adds a lead-in chain (lead-config.ts LeadConfig.before): per evaluation
  * `count` controllers (default 1-2) of its pool, files then stage champions as above, drive before
  * the lead, `seconds` each (default 1-10 s), as a person's earlier keys do on the page.
  *
@@ -27,7 +27,7 @@ import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { controllerKind, type ControllerKindName } from '../episode/controller-kinds.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEADS, beforeDrawProblems, leadRangeProblems } from '../episode/lead.js';
 import type { TaskName } from '../episode/task-registry.js';
-import type { LeadConfig, LeadFile } from './trainer.js';
+import type { LeadConfig, LeadFile } from './lead-config.js';
 import type { Recipe, RecipeStage } from './recipe.js';
 
 /** A path under public/: segments of letters, digits, '_', '-', '.' (none starting with '.'), ending in .json. */

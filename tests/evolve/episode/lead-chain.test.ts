@@ -14,7 +14,8 @@ import { parseGenomeFile, serializeGenomeFile } from '../../../src/evolve/files/
 import { EpisodeRunner, type Phenome } from '../../../src/evolve/episode/episode.js';
 import { ControlLoop } from '../../../src/evolve/episode/control-loop.js';
 import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
-import { Trainer, beforeChainFor, defaultTrainConfig, leadIndexFor } from '../../../src/evolve/train/trainer.js';
+import { Trainer, defaultTrainConfig } from '../../../src/evolve/train/trainer.js';
+import { beforeChainFor, leadIndexFor } from '../../../src/evolve/train/lead-config.js';
 import { championFile } from '../../../src/evolve/train/champion-file.js';
 import { fileRequest } from '../../../src/evolve/train/file-request.js';
 import { MAX_BEFORE, drawBefore, drawLeadSeconds } from '../../../src/evolve/episode/lead.js';
