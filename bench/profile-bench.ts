@@ -39,7 +39,8 @@ import { buildPhenome } from '../src/evolve/hyperneat/controller.js';
 import { oscillatorForTask } from '../src/evolve/episode/controller-kinds.js';
 import { stageConfig } from '../src/evolve/train/recipe.js';
 import { recipeForRun } from '../src/evolve/train/recipe-loop.js';
-import { Trainer, type TrainConfig, type TrainerCheckpoint } from '../src/evolve/train/trainer.js';
+import type { TrainConfig } from '../src/evolve/train/trainer.js';
+import { checkpointGenomes } from './checkpoint-genomes.js';
 import { Population } from '../src/evolve/neat/index.js';
 import type { CppnGenome } from '../src/evolve/genome/genome-types.js';
 import { race, raceEpisodes, type RobustScoring } from '../src/evolve/train/robust.js';
@@ -420,10 +421,3 @@ function mutatedCopies(genome: CppnGenome, config: TrainConfig, n: number, seed:
   const params = { ...config.neat, populationSize: Math.max(n, 4) };
   return Population.create(params, new Rng(deriveSeed(seed, 0x50524f46)), genome).ask().slice(0, n); // 'PROF'
 }
-
-/** The first n genomes of a training checkpoint's next generation (a trainer or a recipe checkpoint). */
-function checkpointGenomes(path: string, n: number): CppnGenome[] {
-  const raw = JSON.parse(readFileSync(path, 'utf8')) as { trainer?: TrainerCheckpoint } & TrainerCheckpoint;
-  return Trainer.fromCheckpoint(raw.trainer ?? raw).nextGenomes.slice(0, n);
-}
-

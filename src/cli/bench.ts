@@ -41,6 +41,7 @@ const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P
        arachne bench --redis URL [--json] [--evals N] [--seconds T] [--rounds R] [--max-workers W]
        arachne bench --profile [--json] [--genome FILE] [--recipe NAME|FILE] [--stage K] [--rounds R]
                      [--genomes N] [--checkpoint FILE] [--workers W] [--no-pool]
+       arachne bench --racing [--json] [--checkpoint FILE] [--genomes N] [--recipe NAME|FILE] [--stage K]
        arachne bench --time-to-walker [--seeds N] [--workers N] [--json] [--recipe NAME|FILE] [--max-minutes M]
                      [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]
 
@@ -76,6 +77,11 @@ options:
                        (default 2) interleaved; --checkpoint FILE: the genomes of a training
                        checkpoint; --workers W: also through a W-worker pool; --no-pool: skip the
                        one-worker round trip (bench/profile-bench.ts)
+  --racing             instead: genomes robustly scored per CPU-second, every draw against raced
+                       (successive halving) and raced with the stall stop, on one population (the first
+                       --genomes (64) of --checkpoint, or mutated copies of NEAT's seed) and a recipe
+                       stage (default walker stage 3), and whether each selects the same champion and
+                       top tenth as scoring every draw (bench/racing-bench.ts)
   --time-to-walker     instead: run --recipe (default walker) from NEAT's minimal seed for run seeds
                        1..--seeds (default 3) until the champion first passes the walker criterion,
                        at most --max-minutes (default 30) per seed; prints per seed wall seconds and
@@ -113,6 +119,7 @@ function otherBench(argv: string[]): (() => Promise<number>) | null {
   if (argv.includes('--redis')) return async () => (await import('../../bench/queue-bench.js')).run(argv);
   if (argv.includes('--profile')) return async () => (await import('../../bench/profile-bench.js')).run(without('--profile'));
   if (argv.includes('--time-to-walker')) return async () => (await import('../../bench/time-to-walker.js')).run(without('--time-to-walker'));
+  if (argv.includes('--racing')) return async () => (await import('../../bench/racing-bench.js')).run(without('--racing'));
   return null;
 }
 

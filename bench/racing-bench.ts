@@ -1,0 +1,136 @@
+/**
+ * `arachne bench --racing [--json] [--checkpoint FILE] [--genomes N] [--recipe NAME|FILE] [--stage K]
+ *   [--seed S]`: robust evaluations (genomes scored over K draws) per CPU-second, scored every draw
+ * against raced and stopped early, and whether the cheaper scoring selects the same genomes.
+ *
+ * One population (the first N genomes of a training checkpoint, or of NEAT's minimal seed's mutated
+ * copies without one) is scored on a recipe stage's settings (default: the walker recipe's stage 3,
+ * 30 s, 8 draws, 2 kicks) three ways, in this thread (one core), each with a fresh EvalContext:
+ *   every draw     K draws per genome, to the episode's end or a fall: robust scoring as it was
+ *                  before issue 10's item 3, and the truth the other two are judged by;
+ *   raced          successive halving (robust.ts): rungs of 1, 2, 4, ... K draws, the better half on;
+ *   raced + stall  the same with the stage's stall stop (an episode ends once the spider stopped).
+ * Draw k of genome i has the same seed in all three, so a raced draw is the very episode of the
+ * every-draw run (checked: the same fitness to the bit), and racing changes only which draws run.
+ *
+ * Selection quality, against the every-draw aggregates (the truth): each way's champion (its best
+ * score) and its true aggregate and true rank, and how many of the true top tenth are in each way's
+ * top tenth. Equal selection = the same champion, or one whose true aggregate is as good.
+ */
+import { parseArgs } from 'node:util';
+import { availableParallelism, cpus, loadavg } from 'node:os';
+import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
+import { formatTable } from '../src/cli/bench-report.js';
+import { EvalContext, type EvalRequest } from '../src/evolve/train/eval-context.js';
+import { oscillatorForTask } from '../src/evolve/episode/controller-kinds.js';
+import { stageConfig } from '../src/evolve/train/recipe.js';
+import { recipeForRun } from '../src/evolve/train/recipe-loop.js';
+import { checkpointGenomes } from './checkpoint-genomes.js';
+import { Population } from '../src/evolve/neat/index.js';
+import { aggregate, race, type RobustScoring } from '../src/evolve/train/robust.js';
+import { Rng, deriveSeed } from '../src/core/rng.js';
+import { readRecipe } from '../src/cli/train-recipe.js';
+import { intArg } from '../src/cli/args.js';
+import type { CppnGenome } from '../src/evolve/genome/genome-types.js';
+
+interface Way { key: 'every' | 'raced' | 'stall'; label: string; racing: boolean; stall: boolean }
+const WAYS: readonly Way[] = [
+  { key: 'every', label: 'every draw', racing: false, stall: false },
+  { key: 'raced', label: 'raced', racing: true, stall: false },
+  { key: 'stall', label: 'raced + stall stop', racing: true, stall: true },
+];
+
+interface WayRun { episodes: number; ticks: number; cpuSeconds: number; scores: number[]; fitness: number[][] }
+
+export async function run(argv: string[]): Promise<number> {
+  const { values } = parseArgs({
+    args: argv,
+    options: {
+      json: { type: 'boolean', default: false },
+      checkpoint: { type: 'string' },
+      genomes: { type: 'string', default: '64' },
+      recipe: { type: 'string', default: 'walker' },
+      stage: { type: 'string', default: '3' },
+      seed: { type: 'string', default: '1' },
+    },
+  });
+  const log = (s: string): void => void process.stderr.write(s + '\n');
+  const count = intArg('genomes', values.genomes, 10, 10000);
+  const seed = intArg('seed', values.seed, 0, 0xffffffff);
+  const recipe = recipeForRun(readRecipe(values.recipe), count);
+  const stage = intArg('stage', values.stage, 1, recipe.stages.length) - 1;
+  const config = stageConfig(recipe, stage, seed, 0);
+  const robust: RobustScoring = config.robust ?? { draws: 1, aggregate: 'mean', racing: false, keep: 1 };
+  if (robust.draws < 2) throw new Error(`stage ${stage + 1} scores ${robust.draws} draw: nothing to race`);
+  const genomes = values.checkpoint ? checkpointGenomes(values.checkpoint, count) : seedCopies(config.neat, count, seed);
+  const source = values.checkpoint ? `the first ${genomes.length} genomes of ${values.checkpoint}` : `${genomes.length} mutated copies of NEAT's seed`;
+  const load0 = loadavg()[0];
+  const ammo = await loadAmmoNode();
+  const request = (i: number, k: number, stall: boolean): EvalRequest => ({
+    index: 0, genome: genomes[i], substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io), task: config.task,
+    sim: config.sim, seconds: config.seconds, seed: deriveSeed(seed, 0x52414345, i, k), // 'RACE'
+    ...(stall && config.stallSeconds ? { stallSeconds: config.stallSeconds } : {}), ...(config.kicks ? { kicks: config.kicks } : {}),
+  });
+  log(`racing: ${source}, recipe ${recipe.name} stage ${stage + 1} (${recipe.stages[stage].name}): ${config.seconds} s, ${robust.draws} draws, ` +
+    `aggregate ${robust.aggregate}, keep ${robust.keep}, stall stop ${config.stallSeconds ?? 0} s`);
+
+  const runs = {} as Record<Way['key'], WayRun>;
+  for (const way of WAYS) {
+    const ctx = new EvalContext(ammo);
+    let episodes = 0, ticks = 0;
+    const c0 = process.cpuUsage();
+    const outcome = await race(genomes.length, { ...robust, racing: way.racing }, async (pairs) => pairs.map(([i, k]) => {
+      const r = ctx.evaluate(request(i, k, way.stall));
+      episodes++;
+      ticks += r.ticks ?? 0;
+      return r.fitness;
+    }));
+    const c = process.cpuUsage(c0);
+    ctx.dispose();
+    runs[way.key] = { episodes, ticks, cpuSeconds: (c.user + c.system) / 1e6, ...outcome };
+    log(`${way.label}: ${episodes} episodes, ${ticks} ticks, ${runs[way.key].cpuSeconds.toFixed(1)} CPU-s`);
+  }
+
+  const truth = runs.every.fitness.map((f) => aggregate(f, robust.aggregate));
+  const order = (scores: number[]): number[] => scores.map((_, i) => i).sort((a, b) => scores[b] - scores[a] || a - b);
+  const trueOrder = order(truth);
+  const trueRank = new Map(trueOrder.map((g, r) => [g, r + 1]));
+  const tenth = Math.max(1, Math.round(genomes.length / 10));
+  const trueTop = new Set(trueOrder.slice(0, tenth));
+  // Racing without the stall stop runs a subset of the every-draw episodes: the same fitness, draw by draw.
+  const sameDraws = runs.raced.fitness.every((f, i) => f.every((x, k) => Object.is(x, runs.every.fitness[i][k])));
+  const base = genomes.length / runs.every.cpuSeconds;
+  const rows = WAYS.map((w) => {
+    const r = runs[w.key];
+    const champ = order(r.scores)[0];
+    const top = order(r.scores).slice(0, tenth).filter((g) => trueTop.has(g)).length;
+    return {
+      way: w.key, label: w.label, episodes: r.episodes, ticks: r.ticks, cpu_seconds: round(r.cpuSeconds),
+      genomes_per_cpu_s: round(genomes.length / r.cpuSeconds), ratio: round(genomes.length / r.cpuSeconds / base),
+      ticks_per_cpu_s: Math.round(r.ticks / r.cpuSeconds), champion: champ, champion_true: round(truth[champ]),
+      champion_true_rank: trueRank.get(champ)!, top_tenth_kept: top,
+    };
+  });
+  process.stdout.write([
+    `robust evaluations per core: ${source}, ${robust.draws} draws of ${config.seconds} s, in this thread`,
+    formatTable([['', 'episodes', 'physics ticks', 'CPU-s', 'genomes / CPU-s', 'x every draw', 'champion', 'its true score', 'true rank', `true top ${tenth} kept`],
+      ...rows.map((r) => [r.label, String(r.episodes), String(r.ticks), r.cpu_seconds.toFixed(1), r.genomes_per_cpu_s.toFixed(3), r.ratio.toFixed(2),
+        `#${r.champion}`, r.champion_true.toFixed(3), String(r.champion_true_rank), `${r.top_tenth_kept} of ${tenth}`])]),
+    `true best score ${truth[trueOrder[0]].toFixed(3)} (#${trueOrder[0]}); raced draws equal the every-draw run's to the bit: ${sameDraws ? 'yes' : 'NO'}`,
+    `${availableParallelism()} cores (${cpus()[0]?.model ?? 'unknown'}); 1-min load ${load0.toFixed(2)} -> ${loadavg()[0].toFixed(2)}`,
+  ].join('\n') + '\n');
+  if (values.json) {
+    process.stdout.write(JSON.stringify({
+      source, recipe: recipe.name, stage: stage + 1, seconds: config.seconds, draws: robust.draws, genomes: genomes.length,
+      ways: rows, true_best: round(truth[trueOrder[0]]), same_draws: sameDraws, cores: availableParallelism(), node: process.version,
+    }) + '\n');
+  }
+  return sameDraws ? 0 : 1;
+}
+
+const round = (v: number): number => Math.round(v * 1000) / 1000;
+
+/** Mutated copies of NEAT's minimal seed, as a recipe's first generation is. */
+function seedCopies(neat: Parameters<typeof Population.create>[0], n: number, seed: number): CppnGenome[] {
+  return Population.create({ ...neat, populationSize: n }, new Rng(deriveSeed(seed, 0x52414345))).ask().slice(0, n);
+}
