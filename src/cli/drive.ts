@@ -15,6 +15,7 @@ import { parseKeySchedule, randomSchedule, type Hold } from '../evolve/drive/dri
 import { sessionMetrics, summarize, type SessionMetrics } from '../evolve/drive/drive-metrics.js';
 import { baseTask, isTaskName } from '../evolve/episode/tasks.js';
 import { transitionText, type Transition } from '../evolve/drive/transitions.js';
+import { steeringText, type Steering } from '../evolve/drive/steering.js';
 import { readGenomeFile } from './genome-io.js';
 import { intArg, numArg } from './args.js';
 
@@ -63,7 +64,7 @@ example:
 `;
 
 /** A controller set file and the genome files it names (paths relative to it). */
-export function readSet(path: string): { list: NamedGenome[]; physics: 'training' | 'file'; transitions: Transition[] } {
+export function readSet(path: string): { list: NamedGenome[]; physics: 'training' | 'file'; transitions: Transition[]; steering: Steering[] } {
   let text: string;
   try {
     text = readFileSync(path, 'utf8');
@@ -81,7 +82,7 @@ export function readSet(path: string): { list: NamedGenome[]; physics: 'training
     if (!isTaskName(file.task) || baseTask(file.task) !== slot) process.stderr.write(`warning: ${rel} was trained for ${file.task}, driven as ${slot}\n`);
     return { name: slot, file };
   });
-  return { list, physics: set.physics, transitions: set.transitions };
+  return { list, physics: set.physics, transitions: set.transitions, steering: set.steering };
 }
 
 const fmt = (x: number | null, digits = 2): string => (x === null ? '-' : x.toFixed(digits));
@@ -131,14 +132,15 @@ export async function run(argv: string[]): Promise<number> {
     schedules = (i) => randomSchedule(sessionSeeds(seed, i).schedule, seconds);
   }
   const setPath = values.set ?? DEFAULT_SET;
-  const { list, physics, transitions: setTransitions } = readSet(setPath);
+  const { list, physics, transitions: setTransitions, steering } = readSet(setPath);
   const transitions = values.direct ? [] : setTransitions;
   for (const t of transitions) process.stderr.write(`bridge: ${transitionText(t)}\n`);
+  for (const s of steering) process.stderr.write(`steering: ${steeringText(s)}\n`);
   const ammo = await loadAmmoNode();
   const world = new SpiderWorld(ammo, drivePhysics(list, physics));
   try {
     // Decoded once: a substrate network keeps no state between ticks, and the page too keeps them across resets.
-    const session = new DriveSession(world, driveControllers(list), transitions);
+    const session = new DriveSession(world, driveControllers(list), transitions, steering);
     const rows: { label: string; m: SessionMetrics; fellAt: number | null }[] = [];
     let nanRestarts = 0;
     let fallen = 0;
@@ -153,7 +155,7 @@ export async function run(argv: string[]): Promise<number> {
     process.stdout.write(table(count > 1 ? [...rows, { label: 'all', m: pooled(ms), fellAt: null }] : rows));
     if (values.events) process.stdout.write(eventList(rows));
     if (values.json) {
-      const out = { ...summarize(ms), sessions_fallen: fallen, nan_restarts: nanRestarts, seed, set: values.set ?? 'public/genomes/default-set.json', physics, transitions: transitions.map(transitionText), schedule: values.keys ?? `random ${count} x ${values.minutes} min` };
+      const out = { ...summarize(ms), sessions_fallen: fallen, nan_restarts: nanRestarts, seed, set: values.set ?? 'public/genomes/default-set.json', physics, transitions: transitions.map(transitionText), steering: steering.map(steeringText), schedule: values.keys ?? `random ${count} x ${values.minutes} min` };
       process.stdout.write(JSON.stringify(out) + '\n');
     }
     return 0;

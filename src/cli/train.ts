@@ -1,5 +1,5 @@
 /**
- * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand
+ * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand|walk_steer
  *   --population 150 --generations 300 --workers N --seed S --out DIR [--seconds 10] [--resume]
  *   [--lead FILE [--lead-seconds 2,5]] [--init FILE] [--sim key=value,...] [--stall-stop S]`
  *

@@ -7,6 +7,7 @@ import type { GenomeLibrary } from './library/store.js';
 import type { LiveClient } from './live-client.js';
 import { baseTask, isTaskName, type BaseTask } from '../evolve/episode/tasks.js';
 import type { Transition } from '../evolve/drive/transitions.js';
+import type { Steering } from '../evolve/drive/steering.js';
 
 export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const satisfies readonly BaseTask[];
 export type Slot = BaseTask;
@@ -31,11 +32,19 @@ export class ControllerSlots {
   transitions: Transition[] = [];
   /** Apply `transitions` (the Playback folder's "bridge switches"); off: every switch is direct. */
   bridges = true;
+  /**
+   * The loaded set's steered turns (steering.ts), kept when a slot's genome changes. One is in
+   * force while its slot has no genome of its own and its controller (the walker) has one: a turner
+   * assigned to the slot takes the key over, and clearing it gives the key back to the steering.
+   */
+  steering: Steering[] = [];
 
   constructor(private readonly library: GenomeLibrary, private readonly live: LiveClient) {}
 
   get(slot: Slot): string | undefined { return this.assigned.get(slot); }
-  get loaded(): Slot[] { return SLOTS.filter((s) => this.assigned.has(s)); }
+  get loaded(): Slot[] { return SLOTS.filter((s) => this.assigned.has(s) || this.steered.includes(s)); }
+  /** The slots whose key steers the walker now. */
+  get steered(): Slot[] { return this.steeringFor(this.assigned).map((s) => s.slot); }
   onChange(fn: () => void): void { this.listeners.add(fn); }
 
   /** Assigns entries to slots (null clears one) and reloads the live world; throws, changing nothing, on failure. */
@@ -51,9 +60,13 @@ export class ControllerSlots {
       if (id) specs.push({ name: slot, file: await this.library.file(id) });
     }
     const start = first ?? (next.has('stand') ? 'stand' : specs[0]?.name);
-    await this.live.refresh(this.live.api.load(specs, start, this.defaultPhysics, this.bridges ? this.transitions : []));
+    await this.live.refresh(this.live.api.load(specs, start, this.defaultPhysics, this.bridges ? this.transitions : [], this.steeringFor(next)));
     this.assigned = next;
     for (const fn of this.listeners) fn();
+  }
+
+  private steeringFor(assigned: ReadonlyMap<Slot, string>): Steering[] {
+    return this.steering.filter((s) => !assigned.has(s.slot) && assigned.has(s.controller));
   }
 
   /** Reloads the current assignment (e.g. after switching the physics source). */

@@ -46,13 +46,14 @@ async function main(): Promise<void> {
   if (defaultSet) {
     slots.defaultPhysics = defaultSet.physics === 'training';
     slots.transitions = defaultSet.transitions;
+    slots.steering = defaultSet.steering;
   }
   const libraryPanel = new LibraryPanel(genomesPanel, library, slots);
   const drive = new DrivePanel(drivePanel, live);
   const insight = new InsightPanel(insightPanel, library, live, slots);
   dock.onShow('insight', () => insight.refresh());
   live.onFrame((f) => { hud.frame(f); drive.frame(f); });
-  slots.onChange(() => { hud.setControllers(slots.loaded); drive.showBridges(slots.bridges ? slots.transitions : []); });
+  slots.onChange(() => { hud.setControllers(slots.loaded); drive.showBridges(slots.bridges ? slots.transitions : [], slots.steering.filter((s) => slots.steered.includes(s.slot))); });
 
   const gui = new GUI({ title: 'Arachne' });
   playbackFolder(gui, live, view.stage, slots, () => {}, {
@@ -64,6 +65,7 @@ async function main(): Promise<void> {
       for (const w of set.warnings) toast(w, 'error');
       slots.defaultPhysics = set.physics === 'training';
       slots.transitions = set.transitions;
+      slots.steering = set.steering;
       await slots.assign(Object.fromEntries(SLOTS.map((s) => [s, set.slots[s] ?? null])), 'rest');
     },
   });

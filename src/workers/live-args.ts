@@ -7,6 +7,7 @@
  */
 import * as v from 'valibot';
 import { TransitionListSchema } from '../evolve/drive/transitions.js';
+import { SteeringListSchema } from '../evolve/drive/steering.js';
 
 /** Longest single step() call: 10 minutes of control at 60 Hz (a bigger one would hang the worker). */
 export const MAX_STEP_TICKS = 36_000;
@@ -40,6 +41,7 @@ export const LIVE_ARGS = {
   names: v.pipe(v.array(name, 'expected a list of controller names'), v.maxLength(MAX_CONTROLLERS, `at most ${MAX_CONTROLLERS} controllers`)),
   optionalName: v.optional(name),
   transitions: TransitionListSchema,
+  steering: SteeringListSchema,
   specs: v.pipe(
     v.array(v.object({ name, file: v.unknown() }), 'expected a list of {name, file}'),
     v.maxLength(MAX_CONTROLLERS, `at most ${MAX_CONTROLLERS} controllers`),

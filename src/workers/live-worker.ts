@@ -19,6 +19,7 @@ import { AutoSwitch } from './live/auto-switch.js';
 import { evaluateFile, substrateLinks, type SubstrateLinks } from './live/insight.js';
 import type { LiveController, LiveFrame, LiveStatus } from './live/types.js';
 import type { Transition } from '../evolve/drive/transitions.js';
+import type { Steering } from '../evolve/drive/steering.js';
 
 export type { LiveController, LiveFrame, LiveStatus } from './live/types.js';
 
@@ -101,13 +102,14 @@ const api = {
     return status(s);
   },
   /** Replaces the controllers (genome files by name). Throws, changing nothing, if one does not decode. */
-  load(specs: LiveController[], first?: string, defaultPhysics = false, transitions: Transition[] = []): LiveStatus {
+  load(specs: LiveController[], first?: string, defaultPhysics = false, transitions: Transition[] = [], steering: Steering[] = []): LiveStatus {
     liveArg('load', 'specs', 'specs', specs);
     liveArg('load', 'first', 'optionalName', first);
     liveArg('load', 'defaultPhysics', 'flag', defaultPhysics);
     const bridges = liveArg('load', 'transitions', 'transitions', transitions);
+    const steered = liveArg('load', 'steering', 'steering', steering);
     const s = requireSim();
-    s.load(specs, first, defaultPhysics, bridges);
+    s.load(specs, first, defaultPhysics, bridges, steered);
     restarted(s);
     return status(s);
   },

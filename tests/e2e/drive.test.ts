@@ -33,9 +33,9 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
   it('mirrors arachne drive tick for tick: no fall, W walks, S stops, the HUD shows the fall state', async () => {
     const holds = randomSchedule(new Rng(SEED), 36, [0.5, 6]);
     // Node: the CLI's code path on the default set.
-    const { list, physics, transitions } = readSet(DEFAULT_SET);
+    const { list, physics, transitions, steering } = readSet(DEFAULT_SET);
     const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
-    const node = playSchedule(new DriveSession(world, driveControllers(list), transitions), holds, SEED);
+    const node = playSchedule(new DriveSession(world, driveControllers(list), transitions, steering), holds, SEED);
     const p = world.poses;
     const s = world.model.sternum * POSE_FLOATS;
     const nodeEnd = { x: p[s], z: p[s + 2] };

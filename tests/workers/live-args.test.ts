@@ -23,6 +23,8 @@ describe('live worker arguments', () => {
     expect(liveArg('load', 'specs', 'specs', [{ name: 'walk', file: {} }])).toEqual([{ name: 'walk', file: {} }]);
     const bridge = { from: 'stand', to: 'turn_left', via: 'walk', seconds: 1 };
     expect(liveArg('load', 'transitions', 'transitions', [bridge])).toEqual([bridge]);
+    const steer = { slot: 'turn_right', controller: 'walk', rate: 1 };
+    expect(liveArg('load', 'steering', 'steering', [steer])).toEqual([steer]);
   });
 
   it('refuse bad numbers with the call, argument, range and value in the message', () => {
@@ -56,6 +58,8 @@ describe('live worker arguments', () => {
       ['load', 'transitions', 'transitions', [{ from: 'stand', to: 'walk', via: 'walk', seconds: 1 }], /three different controllers/],
       ['load', 'transitions', 'transitions', [{ from: 'stand', to: 'walk', via: 'rest', seconds: 1e9 }], /0\.seconds: must be > 0 and at most 5/],
       ['load', 'transitions', 'transitions', 'walk', /\(got "walk"\)/],
+      ['load', 'steering', 'steering', [{ slot: 'turn_right', controller: 'walk', rate: 99 }], /0\.rate: must be > 0 and at most 4/],
+      ['load', 'steering', 'steering', [{ slot: 'walk', controller: 'walk', rate: 1 }], /0\.slot/],
       ['init', 'wasmModule', 'wasmModule', new Uint8Array(8), /expected a compiled WebAssembly\.Module \(got object\)/],
     ];
     for (const [call, arg, kind, value, want] of cases) expect(() => liveArg(call, arg, kind, value), `${call}(${String(value)})`).toThrow(want);

@@ -10,7 +10,8 @@
  * - a key selects its controller; one already running (or already on its way), or not loaded,
  *   changes nothing; releasing a key changes nothing (a switch holds until the next key); a fall
  *   never stops the world;
- * - a bridged switch (transitions.ts) runs its `via` controller first, for whole control ticks.
+ * - a bridged switch (transitions.ts) runs its `via` controller first, for whole control ticks;
+ * - a steered turn (steering.ts) runs the walker with a turning commanded heading instead of a turner.
  */
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { restPoseActions } from '../../sim/rest-pose.js';
@@ -24,6 +25,7 @@ import { controllerSpecOf, type GenomeFile } from '../files/genome-file.js';
 import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
 import type { DriveTrace } from './drive-metrics.js';
 import { findTransition, type Transition } from './transitions.js';
+import { steeredControllers, type Steering } from './steering.js';
 
 export const REST = 'rest';
 
@@ -76,8 +78,10 @@ export class DriveSession {
   /** A bridge under way: `to` takes over after `ticksLeft` more control ticks. */
   private bridge: { to: string; ticksLeft: number } | null = null;
 
-  constructor(readonly world: SpiderWorld, controllers: ReadonlyMap<string, DriverController>, readonly transitions: readonly Transition[] = []) {
+  constructor(readonly world: SpiderWorld, controllers: ReadonlyMap<string, DriverController>, readonly transitions: readonly Transition[] = [],
+    readonly steering: readonly Steering[] = []) {
     const all = new Map(controllers);
+    for (const [slot, c] of steeredControllers(steering, controllers)) all.set(slot, c);
     all.set(REST, { phenome: restPhenome(restPoseActions(world.model)), oscillator: 'constant' });
     this.driver = new SpiderDriver(world, all);
   }

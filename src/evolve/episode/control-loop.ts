@@ -10,6 +10,11 @@
  * The one thing a new controller gets afresh is input rule 2's heading frame
  * (sensors.ts): its heading input starts at 0 when it takes over, so "forward"
  * is wherever the spider faces when a person presses W.
+ *
+ * Steering (drive/steering.ts): a tick with `steer` (rad/s, + turns left) rotates that frame by
+ * steer / controlHz before the sensors read it, so a controller that holds its heading (a walker)
+ * follows a commanded heading that turns; when steering ends the frame starts afresh where the
+ * spider faces, so it walks straight on instead of turning back to the commanded heading.
  */
 import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../../sim/sensors.js';
 import type { SpiderWorld } from '../../sim/world.js';
@@ -29,17 +34,21 @@ export class ControlLoop {
   private rest: { model: SpiderWorld['model']; actions: Float64Array } | null = null;
   private readonly headingFrame: HeadingFrame = { ref: 0, set: false };
   private lastPhenome: Phenome | null = null;
+  private lastSteer = 0;
 
   /** A fresh episode: no previous outputs. */
   reset(): void {
     this.outputs.fill(0);
     this.headingFrame.set = false;
     this.lastPhenome = null;
+    this.lastSteer = 0;
   }
 
   /** One control tick of `phenome` on `world` (which must be past its preparation). */
-  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null): void {
+  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null, steer = 0): void {
     if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; }
+    if (steer !== this.lastSteer) { if (steer === 0) this.headingFrame.set = false; this.lastSteer = steer; }
+    if (steer !== 0 && this.headingFrame.set) this.headingFrame.ref += steer / world.params.controlHz;
     observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame });
     phenome.tick(this.inputs, this.outputs);
     for (let j = 0; j < ACTUATED_JOINTS; j++) {
@@ -55,6 +64,7 @@ export class ControlLoop {
   /** One tick with every actuated joint commanded to its rest angle (no controller selected). */
   holdStill(world: SpiderWorld): void {
     this.lastPhenome = null;
+    this.lastSteer = 0;
     if (this.rest?.model !== world.model) this.rest = { model: world.model, actions: restPoseActions(world.model) };
     this.actions.set(this.rest.actions);
     world.step(this.actions);

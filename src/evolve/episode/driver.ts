@@ -14,6 +14,8 @@ export { SPEED_WINDOW_TICKS } from './response-times.js';
 export interface DriverController {
   phenome: Phenome;
   oscillator: Oscillator;
+  /** Steering (rad/s, + left): the heading frame turns this fast while it runs (ControlLoop). */
+  steer?: number;
 }
 
 export class SpiderDriver {
@@ -47,7 +49,7 @@ export class SpiderDriver {
     else if (this.active === null) this.loop.holdStill(w);
     else {
       const c = this.controllers.get(this.active)!;
-      this.loop.tick(w, c.phenome, c.oscillator);
+      this.loop.tick(w, c.phenome, c.oscillator, null, c.steer ?? 0);
     }
     const [x, , z] = this.sternum();
     this.meter.push(x, z);

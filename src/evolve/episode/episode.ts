@@ -146,7 +146,7 @@ export class EpisodeRunner {
       leadTicks = Math.max(0, leadFallTick - Math.round(LEAD_FALL_MARGIN * hz));
       this.start(world, opts, segments, leadTicks);
     }
-    const tracker = createTracker(opts.task, hz, opts.rules);
+    const tracker = createTracker(opts.task, hz, opts.rules, opts.seed, opts.seconds);
     const total = Math.round(opts.seconds * hz);
     const s = world.model.sternum * POSE_FLOATS;
     const view: TickView = { x: 0, y: 0, z: 0, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 };
@@ -172,7 +172,7 @@ export class EpisodeRunner {
         while (kickIndex < kicks.at.length && t >= kicks.at[kickIndex] + KICK_TICKS) kickIndex++;
         if (kickIndex < kicks.at.length && t >= kicks.at[kickIndex]) kick = kicks.offsets[kickIndex];
       }
-      this.loop.tick(world, phenome, opts.io.oscillator, kick);
+      this.loop.tick(world, phenome, opts.io.oscillator, kick, tracker.steerAt ? tracker.steerAt(t) : 0);
       if (world.nan) break;
       if (ring) {
         const o = this.loop.outputs;

@@ -20,14 +20,14 @@
  *      walk and its start response (forward speed above 0.5 and 1.5) in that frame.
  */
 
-export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand'] as const;
+export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand', 'walk_steer'] as const;
 export type TaskName = (typeof TASKS)[number];
 export type BaseTask = 'walk' | 'stand' | 'turn_left' | 'turn_right';
 
-/** The controller kind a task trains (its substrate, oscillator and NEAT preset): the *_after_* tasks train a stander / walker. */
+/** The controller kind a task trains (its substrate, oscillator and NEAT preset): the *_after_* tasks train a stander / walker, walk_steer a walker. */
 export function baseTask(task: TaskName): BaseTask {
   if (task === 'stand_after_walk') return 'stand';
-  if (task === 'walk_after_stand') return 'walk';
+  if (task === 'walk_after_stand' || task === 'walk_steer') return 'walk';
   return task;
 }
 

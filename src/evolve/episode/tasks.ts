@@ -32,6 +32,8 @@
  * Starting to walk counts forward speed only (+z), so lunging backward or
  * sideways earns no response credit; stopping counts any horizontal motion.
  *
+ * Walk and steer: a walker following a commanded heading that turns (steer-task.ts).
+ *
  * The task names and the rules versions are in task-registry.ts (re-exported here).
  */
 import { TASK_RULES, isTaskRules, TASK_RULES_VERSIONS, type TaskName, type TaskRules } from './task-registry.js';
@@ -40,6 +42,7 @@ import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
 import { cos, hypot2, hypot3, sin } from '../../core/det-math.js';
 import { PAPER_RESPONSE_TIMES, RESPONSE_THRESHOLDS, SpeedMeter, crossed, thresholdLabel } from './response-times.js';
+import { SteerTracker } from './steer-task.js';
 
 /** Units of forward credit a 1 s window can earn at most (a lunge cannot earn more than this once). */
 export const WALK_WINDOW_CAP = 2;
@@ -75,9 +78,12 @@ export interface TaskTracker {
   tick(v: TickView): void;
   /** Fitness at the end; `alive` seconds survived of `seconds` scheduled. */
   finish(alive: number, seconds: number): Fitness;
+  /** A task that steers (steer-task.ts): the commanded steering (rad/s, + left) at candidate control tick t. */
+  steerAt?(t: number): number;
 }
 
-export function createTracker(task: TaskName, hz: number, rules: TaskRules = TASK_RULES): TaskTracker {
+/** `seed` and `seconds` (the episode's) draw walk_steer's commands; the other tasks ignore them. */
+export function createTracker(task: TaskName, hz: number, rules: TaskRules = TASK_RULES, seed = 0, seconds = 10): TaskTracker {
   if (!isTaskRules(rules)) throw new RangeError(`unknown task rules version ${String(rules)} (known: ${TASK_RULES_VERSIONS.join(', ')})`);
   const leapRule = rules >= 2;
   const leapFloor = rules >= 3 ? LEAP_HEIGHT : 0;
@@ -89,6 +95,7 @@ export function createTracker(task: TaskName, hz: number, rules: TaskRules = TAS
     case 'turn_right': return new TurnTracker(hz, -1, leapRule, leapFloor);
     case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand', false);
     case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor, ownFrame), hz, 'stand->walk', ownFrame);
+    case 'walk_steer': return new SteerTracker(hz, seed, seconds, leapRule, leapFloor);
   }
 }
 
@@ -265,7 +272,7 @@ class TurnTracker implements TaskTracker {
  * Watches for a leap: the sternum above LEAP_FACTOR x its first height during the open credit
  * window (1 s). Disabled (rules 1), it still counts leaps but never withholds credit.
  */
-class LeapWatch {
+export class LeapWatch {
   private y0 = NaN;
   private high = false;
   leaps = 0;

@@ -9,6 +9,7 @@ import { errorText, toast } from '../toast.js';
 import { VelocityPlot } from './plot.js';
 import { ResponseMeter, type SwitchRecord } from '../../evolve/episode/response-times.js';
 import { transitionText, type Transition } from '../../evolve/drive/transitions.js';
+import { steeringText, type Steering } from '../../evolve/drive/steering.js';
 
 export class DrivePanel {
   readonly meter = new ResponseMeter();
@@ -76,11 +77,13 @@ export class DrivePanel {
     }
   }
 
-  /** The bridged switches in force (none: every switch is direct). */
-  showBridges(list: readonly Transition[]): void {
-    this.bridgesEl.textContent = list.length === 0
+  /** The bridged switches and steered turns in force (none: every switch is direct, every turn a turner). */
+  showBridges(list: readonly Transition[], steering: readonly Steering[] = []): void {
+    const bridges = list.length === 0
       ? 'Every switch is direct.'
       : `Bridged switches (the controller set's; Playback: "bridge switches"): ${list.map(transitionText).join('; ')}.`;
+    const steered = steering.length === 0 ? '' : ` Steered turns (the walker follows a turning heading, no handover): ${steering.map(steeringText).join('; ')}.`;
+    this.bridgesEl.textContent = bridges + steered;
   }
 
   renderAuto(on: boolean): void {

@@ -7,6 +7,7 @@
 import { parseControllerSet, setEntries } from '../../evolve/drive/controller-set.js';
 import type { Slot } from '../controllers.js';
 import type { Transition } from '../../evolve/drive/transitions.js';
+import type { Steering } from '../../evolve/drive/steering.js';
 import type { GenomeLibrary } from './store.js';
 
 export interface DefaultSet {
@@ -15,6 +16,8 @@ export interface DefaultSet {
   physics: 'training' | 'file';
   /** The set's bridged switches (none: every switch direct). */
   transitions: Transition[];
+  /** The set's steered turns (none: the turn keys run their slots' files). */
+  steering: Steering[];
   warnings: string[];
 }
 
@@ -28,7 +31,7 @@ export async function loadDefaultSet(library: GenomeLibrary, base = './genomes/'
   const res = await fetch(`${base}${file}`);
   if (!res.ok) throw new Error(`${base}${file}: HTTP ${res.status}`);
   const set = parseControllerSet(await res.text());
-  const out: DefaultSet = { slots: {}, physics: set.physics, transitions: set.transitions, warnings: [] };
+  const out: DefaultSet = { slots: {}, physics: set.physics, transitions: set.transitions, steering: set.steering, warnings: [] };
   for (const { slot, path } of setEntries(set)) {
     const id = `shipped:${path}`; // the id GenomeLibrary gives a shipped file
     if (library.get(id)) out.slots[slot] = id;

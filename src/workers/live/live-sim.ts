@@ -10,6 +10,7 @@ import { DriveSession, REST, driveControllers, drivePhysics } from '../../evolve
 import { validateGenomeFile } from '../../evolve/files/genome-file.js';
 import { FALL_CLEAR_SECONDS } from '../../evolve/drive/drive-metrics.js';
 import type { Transition } from '../../evolve/drive/transitions.js';
+import type { Steering } from '../../evolve/drive/steering.js';
 import type { LiveController } from './types.js';
 
 export class LiveSim {
@@ -17,6 +18,7 @@ export class LiveSim {
   private session!: DriveSession;
   private tasks = new Map<string, string>();
   private transitions: readonly Transition[] = [];
+  private steering: readonly Steering[] = [];
   // Falls as `arachne drive` counts them: the world's own, then each return of its condition after
   // FALL_CLEAR_SECONDS clear (a spider that gets up and falls again has fallen twice).
   private fallCount = 0;
@@ -57,7 +59,7 @@ export class LiveSim {
   }
 
   /** Builds every controller before replacing any: a bad file leaves the running ones as they were. */
-  load(list: LiveController[], first?: string, defaultPhysics = false, transitions: readonly Transition[] = []): void {
+  load(list: LiveController[], first?: string, defaultPhysics = false, transitions: readonly Transition[] = [], steering: readonly Steering[] = []): void {
     const checked = list.map((c) => ({ name: c.name, file: validateGenomeFile(c.file) }));
     const next = driveControllers(checked);
     const wanted = drivePhysics(checked, defaultPhysics ? 'training' : 'file');
@@ -66,8 +68,11 @@ export class LiveSim {
       this.world = new SpiderWorld(this.ammo, wanted);
     }
     this.tasks = new Map(checked.map((c) => [c.name, c.file.task]));
+    // A steered turn runs its controller's genome: the task shown is that one's.
+    for (const s of steering) if (this.tasks.has(s.controller)) this.tasks.set(s.slot, this.tasks.get(s.controller)!);
     this.transitions = transitions;
-    this.install(next, first && (next.has(first) || first === REST) ? first : next.keys().next().value ?? REST);
+    this.steering = steering;
+    this.install(next, first && (this.tasks.has(first) || first === REST) ? first : next.keys().next().value ?? REST);
   }
 
   use(name: string): boolean { return this.session.use(name); }
@@ -84,7 +89,7 @@ export class LiveSim {
   dispose(): void { this.world.dispose(); }
 
   private install(controllers: Map<string, DriverController>, first = REST): void {
-    this.session = new DriveSession(this.world, controllers, this.transitions);
+    this.session = new DriveSession(this.world, controllers, this.transitions, this.steering);
     this.session.reset(this.seed, first);
     this.resetFalls();
   }

@@ -1,0 +1,73 @@
+/**
+ * Steered turns: a turning key (turn_left, turn_right) that runs another controller of the set,
+ * the walker, with a commanded heading that turns at `rate` rad/s (ControlLoop's heading frame
+ * rotates; the walker steers after it), instead of switching to a turner. A controller set
+ * (version 3) lists them; DriveSession applies them, so the page and `arachne drive` agree.
+ *
+ * Why: the drive test's falls were handovers, most of them a turner taking over from the walker or
+ * the walker from a turner. The walker holds the heading its input shows (input rule 2): rotating
+ * that heading 0.5-2 rad/s turned the handover walker 0.2-0.4 rad/s in 30 s from 3 starts without
+ * a fall. Steering it is no handover at all: the same network keeps running (its phenome object is
+ * shared, so the frame is not reset on the switch), only its heading input changes.
+ */
+import * as v from 'valibot';
+import type { DriverController } from '../episode/driver.js';
+
+export const STEERED_SLOTS = ['turn_left', 'turn_right'] as const;
+export type SteeredSlot = (typeof STEERED_SLOTS)[number];
+/** Controllers a turn may steer: the set's slots that walk. */
+export const STEERABLE = ['walk'] as const;
+/** A faster commanded turn only saturates the heading input (sensors.ts HEADING_RANGE). */
+export const MAX_STEER_RATE = 4;
+
+export interface Steering {
+  slot: SteeredSlot;
+  controller: (typeof STEERABLE)[number];
+  /** How fast the commanded heading turns (rad/s, > 0; the slot gives the direction). */
+  rate: number;
+}
+
+export const SteeringSchema = v.strictObject({
+  slot: v.picklist(STEERED_SLOTS),
+  controller: v.picklist(STEERABLE),
+  rate: v.pipe(v.number(), v.check((r) => Number.isFinite(r) && r > 0 && r <= MAX_STEER_RATE, `must be > 0 and at most ${MAX_STEER_RATE} rad/s`)),
+});
+
+export const SteeringListSchema = v.pipe(
+  v.array(SteeringSchema),
+  v.maxLength(STEERED_SLOTS.length),
+  v.check((list) => new Set(list.map((s) => s.slot)).size === list.length, 'steers the same slot twice'),
+);
+
+/** Checks a list from outside (a worker message, a set file); throws a message naming the problem. */
+export function validateSteering(raw: unknown): Steering[] {
+  const r = v.safeParse(SteeringListSchema, raw);
+  if (r.success) return r.output;
+  const issue = r.issues[0];
+  const at = v.getDotPath(issue);
+  throw new Error(`steering${at ? `.${at}` : ''}: ${issue.message}`);
+}
+
+/** Signed steering rate (rad/s, + left) of a steered slot. */
+export function steerRate(s: Steering): number {
+  return s.slot === 'turn_left' ? s.rate : -s.rate;
+}
+
+/**
+ * The steered slots as driver controllers: each the steered controller's phenome (the same object,
+ * so a switch between them resets nothing) with its rate. A slot whose controller is not loaded is
+ * left out (its key does nothing, as an empty slot).
+ */
+export function steeredControllers(list: readonly Steering[], controllers: ReadonlyMap<string, DriverController>): Map<string, DriverController> {
+  const out = new Map<string, DriverController>();
+  for (const s of list) {
+    const base = controllers.get(s.controller);
+    if (base) out.set(s.slot, { phenome: base.phenome, oscillator: base.oscillator, steer: steerRate(s) });
+  }
+  return out;
+}
+
+/** "turn_left steers walk at 1 rad/s", for tables and the page. */
+export function steeringText(s: Steering): string {
+  return `${s.slot} steers ${s.controller} at ${s.rate} rad/s`;
+}
