@@ -4,7 +4,7 @@
  * commanded (ControlLoop's `steer`), and it is rewarded for following.
  *
  * The commands are a schedule drawn from the episode seed (a stream of its own, 'STER'): first
- * straight for 2-4 s, as a person presses W before A or D, then segments of 2-5 whole seconds,
+ * straight for 0-3 s (a person presses W before A or D, or D at once), then segments of 2-5 whole seconds,
  * each left or right (0.4 each) or straight (0.2). Segments are whole seconds, so every 1 s credit
  * window has one command:
  *   straight  forward progress along the heading at the window's start (capped, as walk's), less
@@ -31,7 +31,7 @@ export function steerSchedule(seed: number, seconds: number): Int8Array {
   const n = Math.ceil(seconds);
   const out = new Int8Array(n);
   const rng = new Rng(deriveSeed(seed, 0x53544552)); // 'STER'
-  let k = 2 + Math.floor(rng.uniform(0, 3)); // straight first: 2-4 s
+  let k = Math.floor(rng.uniform(0, 4)); // straight first for 0-3 s (a D from standing turns at once)
   while (k < n) {
     const len = 2 + Math.floor(rng.uniform(0, 4)); // 2-5 s
     const u = rng.uniform(0, 1);

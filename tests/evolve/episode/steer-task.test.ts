@@ -15,12 +15,14 @@ const HZ = 60;
 const view = (x: number, z: number, heading: number): TickView => ({ x, y: 0.9, z, vx: 0, vy: 0, vz: 0, heading, upright: 1 });
 
 describe('walk_steer', () => {
-  it('draws its commands from the seed: straight for 2-4 s, then whole-second segments of 2-5 s', () => {
+  it('draws its commands from the seed: straight for 0-3 s, then whole-second segments of 2-5 s', () => {
     const a = steerSchedule(7, 600);
     expect(steerSchedule(7, 600)).toEqual(a);
     expect(steerSchedule(8, 600)).not.toEqual(a);
-    const first = a.findIndex((c) => c !== 0);
-    expect(first).toBeGreaterThanOrEqual(2);
+    // 0-3 s straight, then a turn in 4 of 5 seeds (the next segment may be straight too).
+    const firsts = Array.from({ length: 200 }, (_, s) => steerSchedule(s, 60).findIndex((c) => c !== 0));
+    expect(firsts.filter((f) => f <= 3).length / 200).toBeGreaterThan(0.7);
+    expect(firsts).toContain(0);
     const runs: { c: number; len: number }[] = [];
     for (let k = 0; k < a.length; k++) {
       if (k > 0 && runs.length && a[k] === runs[runs.length - 1].c) runs[runs.length - 1].len++;
@@ -76,7 +78,8 @@ describe('walk_steer', () => {
     const file = readGenome('public/genomes/arachne-walker-handover.json');
     const world = new SpiderWorld(await loadAmmoNode(), file.params.sim);
     try {
-      const seed = 11;
+      // A seed whose first turn comes after some straight walking.
+      const seed = [11, 12, 13, 14, 15, 16].find((s) => steerSchedule(s, 10).findIndex((c) => c !== 0) >= 2)!;
       const first = steerSchedule(seed, 10).findIndex((c) => c !== 0);
       const heads = (task: 'walk' | 'walk_steer'): number[] => {
         const out: number[] = [];
