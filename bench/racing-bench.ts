@@ -5,9 +5,11 @@
  *
  * One population (the first N genomes of a training checkpoint, or of NEAT's minimal seed's mutated
  * copies without one) is scored on a recipe stage's settings (default: the walker recipe's stage 3,
- * 30 s, 8 draws, 2 kicks) three ways, in this thread (one core), each with a fresh EvalContext:
- *   every draw     K draws per genome, to the episode's end or a fall: robust scoring as it was
- *                  before issue 10's item 3, and the truth the other two are judged by;
+ * 30 s, 8 draws, 2 kicks) four ways, in this thread (one core), each with a fresh EvalContext:
+ *   before         every draw as robust scoring ran when issue 10 was filed: a decode per request
+ *                  (no phenome cache) and the JS network loops (no wasm kernel);
+ *   every draw     K draws per genome, to the episode's end or a fall, with the phenome cache and
+ *                  the kernel: the truth the others are judged by (before scores the same, to the bit);
  *   raced          successive halving (robust.ts): rungs of 1, 2, 4, ... K draws, the better half on;
  *   raced + stall  the same with the stage's stall stop (an episode ends once the spider stopped).
  * Draw k of genome i has the same seed in all three, so a raced draw is the very episode of the
@@ -31,13 +33,15 @@ import { aggregate, race, type RobustScoring } from '../src/evolve/train/robust.
 import { Rng, deriveSeed } from '../src/core/rng.js';
 import { readRecipe } from '../src/cli/train-recipe.js';
 import { intArg } from '../src/cli/args.js';
+import { useDenseKernel } from '../src/evolve/hyperneat/dense-kernel.js';
 import type { CppnGenome } from '../src/evolve/genome/genome-types.js';
 
-interface Way { key: 'every' | 'raced' | 'stall'; label: string; racing: boolean; stall: boolean }
+interface Way { key: 'before' | 'every' | 'raced' | 'stall'; label: string; racing: boolean; stall: boolean; fast: boolean }
 const WAYS: readonly Way[] = [
-  { key: 'every', label: 'every draw', racing: false, stall: false },
-  { key: 'raced', label: 'raced', racing: true, stall: false },
-  { key: 'stall', label: 'raced + stall stop', racing: true, stall: true },
+  { key: 'before', label: 'every draw, before (no cache, JS network)', racing: false, stall: false, fast: false },
+  { key: 'every', label: 'every draw', racing: false, stall: false, fast: true },
+  { key: 'raced', label: 'raced', racing: true, stall: false, fast: true },
+  { key: 'stall', label: 'raced + stall stop', racing: true, stall: true, fast: true },
 ];
 
 interface WayRun { episodes: number; ticks: number; cpuSeconds: number; scores: number[]; fitness: number[][] }
@@ -76,7 +80,8 @@ export async function run(argv: string[]): Promise<number> {
 
   const runs = {} as Record<Way['key'], WayRun>;
   for (const way of WAYS) {
-    const ctx = new EvalContext(ammo);
+    useDenseKernel(way.fast);
+    const ctx = new EvalContext(ammo, way.fast ? {} : { phenomeCache: 0 });
     let episodes = 0, ticks = 0;
     const c0 = process.cpuUsage();
     const outcome = await race(genomes.length, { ...robust, racing: way.racing }, async (pairs) => pairs.map(([i, k]) => {
@@ -90,6 +95,7 @@ export async function run(argv: string[]): Promise<number> {
     runs[way.key] = { episodes, ticks, cpuSeconds: (c.user + c.system) / 1e6, ...outcome };
     log(`${way.label}: ${episodes} episodes, ${ticks} ticks, ${runs[way.key].cpuSeconds.toFixed(1)} CPU-s`);
   }
+  useDenseKernel(true);
 
   const truth = runs.every.fitness.map((f) => aggregate(f, robust.aggregate));
   const order = (scores: number[]): number[] => scores.map((_, i) => i).sort((a, b) => scores[b] - scores[a] || a - b);
@@ -98,8 +104,10 @@ export async function run(argv: string[]): Promise<number> {
   const tenth = Math.max(1, Math.round(genomes.length / 10));
   const trueTop = new Set(trueOrder.slice(0, tenth));
   // Racing without the stall stop runs a subset of the every-draw episodes: the same fitness, draw by draw.
-  const sameDraws = runs.raced.fitness.every((f, i) => f.every((x, k) => Object.is(x, runs.every.fitness[i][k])));
-  const base = genomes.length / runs.every.cpuSeconds;
+  const sameDraws = runs.raced.fitness.every((f, i) => f.every((x, k) => Object.is(x, runs.every.fitness[i][k])))
+    && runs.before.fitness.every((f, i) => f.every((x, k) => Object.is(x, runs.every.fitness[i][k])));
+  const base = genomes.length / runs.before.cpuSeconds;
+  const every = genomes.length / runs.every.cpuSeconds;
   const rows = WAYS.map((w) => {
     const r = runs[w.key];
     const champ = order(r.scores)[0];
@@ -107,16 +115,17 @@ export async function run(argv: string[]): Promise<number> {
     return {
       way: w.key, label: w.label, episodes: r.episodes, ticks: r.ticks, cpu_seconds: round(r.cpuSeconds),
       genomes_per_cpu_s: round(genomes.length / r.cpuSeconds), ratio: round(genomes.length / r.cpuSeconds / base),
+      ratio_every: round(genomes.length / r.cpuSeconds / every),
       ticks_per_cpu_s: Math.round(r.ticks / r.cpuSeconds), champion: champ, champion_true: round(truth[champ]),
       champion_true_rank: trueRank.get(champ)!, top_tenth_kept: top,
     };
   });
   process.stdout.write([
     `robust evaluations per core: ${source}, ${robust.draws} draws of ${config.seconds} s, in this thread`,
-    formatTable([['', 'episodes', 'physics ticks', 'CPU-s', 'genomes / CPU-s', 'x every draw', 'champion', 'its true score', 'true rank', `true top ${tenth} kept`],
-      ...rows.map((r) => [r.label, String(r.episodes), String(r.ticks), r.cpu_seconds.toFixed(1), r.genomes_per_cpu_s.toFixed(3), r.ratio.toFixed(2),
+    formatTable([['', 'episodes', 'physics ticks', 'CPU-s', 'genomes / CPU-s', 'x before', 'x every draw', 'champion', 'its true score', 'true rank', `true top ${tenth} kept`],
+      ...rows.map((r) => [r.label, String(r.episodes), String(r.ticks), r.cpu_seconds.toFixed(1), r.genomes_per_cpu_s.toFixed(3), r.ratio.toFixed(2), r.ratio_every.toFixed(2),
         `#${r.champion}`, r.champion_true.toFixed(3), String(r.champion_true_rank), `${r.top_tenth_kept} of ${tenth}`])]),
-    `true best score ${truth[trueOrder[0]].toFixed(3)} (#${trueOrder[0]}); raced draws equal the every-draw run's to the bit: ${sameDraws ? 'yes' : 'NO'}`,
+    `true best score ${truth[trueOrder[0]].toFixed(3)} (#${trueOrder[0]}); raced and before draws equal the every-draw run's to the bit: ${sameDraws ? 'yes' : 'NO'}`,
     `${availableParallelism()} cores (${cpus()[0]?.model ?? 'unknown'}); 1-min load ${load0.toFixed(2)} -> ${loadavg()[0].toFixed(2)}`,
   ].join('\n') + '\n');
   if (values.json) {

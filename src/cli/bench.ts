@@ -77,8 +77,9 @@ options:
                        (default 2) interleaved; --checkpoint FILE: the genomes of a training
                        checkpoint; --workers W: also through a W-worker pool; --no-pool: skip the
                        one-worker round trip (bench/profile-bench.ts)
-  --racing             instead: genomes robustly scored per CPU-second, every draw against raced
-                       (successive halving) and raced with the stall stop, on one population (the first
+  --racing             instead: genomes robustly scored per CPU-second, every draw (as when issue 10 was
+                       filed: no phenome cache, JS network; and with both) against raced (successive
+                       halving) and raced with the stall stop, on one population (the first
                        --genomes (64) of --checkpoint, or mutated copies of NEAT's seed) and a recipe
                        stage (default walker stage 3), and whether each selects the same champion and
                        top tenth as scoring every draw (bench/racing-bench.ts)
