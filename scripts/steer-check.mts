@@ -5,7 +5,7 @@
  * held at -LEAD rad (--lead: a fixed commanded offset, + left, beyond the frame's saturation too);
  * prints per start the turn rate over the 30 s, the falls and the mean speed.
  *
- *   npx tsx scripts/steer-check.mts public/genomes/arachne-walker-handover.json --rate 1 [--seeds 3]
+ *   npx tsx scripts/steer-check.mts public/genomes/arachne-walker-handover.json --rate 1 [--seeds 3]   (right: --rate=-1)
  *   npx tsx scripts/steer-check.mts public/genomes/arachne-walker-handover.json --lead 2.5 [--seeds 3]
  */
 import { readFileSync } from 'node:fs';

@@ -4,14 +4,19 @@
  * commanded (ControlLoop's `steer`), and it is rewarded for following.
  *
  * The commands are a schedule drawn from the episode seed (a stream of its own, 'STER'): first
- * straight for 0-3 s (a person presses W before A or D, or D at once), then segments of 2-5 whole seconds,
- * each left or right (0.4 each) or straight (0.2). Segments are whole seconds, so every 1 s credit
- * window has one command:
+ * straight for 0-3 s (a person presses W before A or D, or D at once), then segments of 2-5 whole
+ * seconds, each straight (0.2) or a turn, the turns alternating left and right (the first either
+ * way), so that an episode asks for both. Segments are whole seconds, so every 1 s credit window
+ * has one command:
  *   straight  forward progress along the heading at the window's start (capped, as walk's), less
  *             the heading change (rad): walk straight when no turn is asked;
- *   turning   STEER_TURN_WEIGHT x the heading change in the commanded direction (capped at
- *             TURN_WINDOW_CAP rad, a turn the wrong way counts against), plus half the forward
- *             progress: turning while walking on is what a person sees on the page.
+ *   turning   the heading change in the commanded direction (capped at TURN_WINDOW_CAP rad, a turn
+ *             the wrong way counts against), plus half the forward progress: turning while
+ *             walking on is what a person sees on the page.
+ * The turns are credited at the worse direction's rate: STEER_TURN_WEIGHT x (turning windows) x
+ * min(left turn per window, right turn per window), so a walker is as good as its worse turn (one
+ * that turns one way only earns little; measured: the handover walker follows left at 0.24-0.31
+ * rad/s and right at 0.18-0.24, and a first run crediting the sum learnt left only).
  * A window with a leap (LeapWatch) earns nothing positive; survival earns SURVIVAL_CREDIT per second.
  * Why a task of its own: a walker that merely holds its heading follows a turning frame at 0.2-0.3
  * rad/s (measured on the handover walker), below the 0.5 rad/s a turn should reach.
@@ -32,10 +37,12 @@ export function steerSchedule(seed: number, seconds: number): Int8Array {
   const out = new Int8Array(n);
   const rng = new Rng(deriveSeed(seed, 0x53544552)); // 'STER'
   let k = Math.floor(rng.uniform(0, 4)); // straight first for 0-3 s (a D from standing turns at once)
+  let turn = rng.uniform(0, 1) < 0.5 ? 1 : -1;
   while (k < n) {
     const len = 2 + Math.floor(rng.uniform(0, 4)); // 2-5 s
-    const u = rng.uniform(0, 1);
-    const c = u < 0.4 ? 1 : u < 0.8 ? -1 : 0;
+    const straight = rng.uniform(0, 1) < 0.2;
+    const c = straight ? 0 : turn;
+    if (!straight) turn = -turn;
     for (let i = k; i < Math.min(n, k + len); i++) out[i] = c;
     k += len;
   }
@@ -45,6 +52,9 @@ export function steerSchedule(seed: number, seconds: number): Int8Array {
 export class SteerTracker implements TaskTracker {
   private ticks = 0;
   private credit = 0;
+  /** Per direction (left, right): turning windows and their summed turn credit (rad). */
+  private readonly turnWindows = [0, 0];
+  private readonly turnCredit = [0, 0];
   private turned = 0; private straightTurn = 0; private forward = 0;
   private lastHeading = 0;
   private x0 = 0; private z0 = 0; private h0 = 0; private turn0 = 0;
@@ -89,18 +99,30 @@ export class SteerTracker implements TaskTracker {
     if (c === 0) {
       w = step - Math.abs(dh);
       this.straightTurn += Math.abs(dh);
-    } else w = STEER_TURN_WEIGHT * Math.max(-TURN_WINDOW_CAP, Math.min(TURN_WINDOW_CAP, c * dh)) + 0.5 * step;
+    } else w = 0.5 * step;
     this.forward += step;
-    this.credit += this.leap.closeWindow() ? Math.min(0, w) : w;
+    const leapt = this.leap.closeWindow();
+    this.credit += leapt ? Math.min(0, w) : w;
+    if (c !== 0) {
+      const turn = Math.max(-TURN_WINDOW_CAP, Math.min(TURN_WINDOW_CAP, c * dh));
+      const d = c > 0 ? 0 : 1;
+      this.turnWindows[d]++;
+      this.turnCredit[d] += leapt ? Math.min(0, turn) : turn;
+    }
     this.openWindow(this.lastX, this.lastZ, this.lastHeading);
   }
 
   finish(alive: number, seconds: number): Fitness {
-    if (this.ticks === 0) return makeFitness(0, { progress: 0, forward: 0, turned: 0, straightTurn: 0, lifespan: 0, leaps: 0 });
+    if (this.ticks === 0) return makeFitness(0, { progress: 0, forward: 0, turned: 0, straightTurn: 0, turnLeft: 0, turnRight: 0, lifespan: 0, leaps: 0 });
     if (this.ticks % this.hz !== 0) this.closeWindow();
-    const value = Math.max(0, this.credit) + SURVIVAL_CREDIT * alive;
+    const [wl, wr] = this.turnWindows;
+    const rates = [wl ? this.turnCredit[0] / wl : null, wr ? this.turnCredit[1] / wr : null].filter((r): r is number => r !== null);
+    const worse = rates.length ? Math.min(...rates) : 0;
+    const progress = this.credit + STEER_TURN_WEIGHT * (wl + wr) * worse;
+    const value = Math.max(0, progress) + SURVIVAL_CREDIT * alive;
     return makeFitness(value, {
-      progress: this.credit, forward: this.forward, turned: this.turned, straightTurn: this.straightTurn,
+      progress, forward: this.forward, turned: this.turned, straightTurn: this.straightTurn,
+      turnLeft: wl ? this.turnCredit[0] / wl : 0, turnRight: wr ? this.turnCredit[1] / wr : 0,
       lifespan: alive, leaps: this.leap.leaps, scheduled: seconds,
     });
   }

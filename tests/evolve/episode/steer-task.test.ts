@@ -34,6 +34,9 @@ describe('walk_steer', () => {
     expect(left / a.length).toBeGreaterThan(0.25);
     expect(right / a.length).toBeGreaterThan(0.25);
     expect(new Set(a)).toEqual(new Set([-1, 0, 1]));
+    // The turns alternate, so an episode asks for both.
+    const turns = runs.filter((r) => r.c !== 0).map((r) => r.c);
+    expect(turns.every((c, i) => i === 0 || c === -turns[i - 1])).toBe(true);
     expect(steerSchedule(7, 9.5)).toHaveLength(10);
   });
 
@@ -67,6 +70,21 @@ describe('walk_steer', () => {
       x += Math.sin(h) / HZ; z += Math.cos(h) / HZ;
     }
     expect(wrong.finish(20, 20).terms.progress).toBeLessThan(f.terms.progress - 10);
+
+    // Turning left only: the turns are credited at the worse (right) rate, 0.
+    const oneWay = new SteerTracker(HZ, seed, 20, true, 2.5);
+    x = 0; z = 0; h = 0.3;
+    for (let k = 0; k < 20 * HZ; k++) {
+      oneWay.tick(view(x, z, h));
+      h += (0.5 * Math.max(0, cmd[Math.floor(k / HZ)])) / HZ;
+      x += Math.sin(h) / HZ; z += Math.cos(h) / HZ;
+    }
+    const g = oneWay.finish(20, 20);
+    expect(g.terms.turnLeft).toBeCloseTo(f.terms.turnLeft, 9);
+    expect(g.terms.turnRight).toBeCloseTo(0, 9);
+    const turningWindows = cmd.filter((c) => c !== 0).length;
+    // It loses the turn credit (less what its straighter path gains in forward progress).
+    expect(f.value - g.value).toBeGreaterThan(0.9 * STEER_TURN_WEIGHT * turningWindows * f.terms.turnLeft);
   });
 
   it('createTracker makes one with the episode seed; the other tasks do not steer', () => {
