@@ -13,8 +13,10 @@
  *
  * Steering (drive/steering.ts): a tick with `steer` (rad/s, + turns left) rotates that frame by
  * steer / controlHz before the sensors read it, so a controller that holds its heading (a walker)
- * follows a commanded heading that turns; when steering ends the frame starts afresh where the
- * spider faces, so it walks straight on instead of turning back to the commanded heading.
+ * follows a commanded heading that turns. Whenever the steering changes (a turn starts, ends or
+ * changes direction) the frame starts afresh where the spider faces: it walks straight on after
+ * a turn instead of turning back, and A then D turns right at once instead of first unwinding
+ * the left turn's lead.
  */
 import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../../sim/sensors.js';
 import type { SpiderWorld } from '../../sim/world.js';
@@ -47,7 +49,7 @@ export class ControlLoop {
   /** One control tick of `phenome` on `world` (which must be past its preparation). */
   tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null, steer = 0): void {
     if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; }
-    if (steer !== this.lastSteer) { if (steer === 0) this.headingFrame.set = false; this.lastSteer = steer; }
+    if (steer !== this.lastSteer) { this.headingFrame.set = false; this.lastSteer = steer; }
     if (steer !== 0 && this.headingFrame.set) this.headingFrame.ref += steer / world.params.controlHz;
     observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame });
     phenome.tick(this.inputs, this.outputs);

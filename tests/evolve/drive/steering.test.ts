@@ -80,17 +80,17 @@ describe('steering', () => {
     try {
       const s = new DriveSession(world, driveControllers(list), [], [steer('turn_left', 1), steer('turn_right', 1)]);
       expect(s.names.sort()).toEqual(['turn_left', 'turn_right', 'walk']);
-      const a = playSchedule(s, [{ key: 'W', seconds: 3 }, { key: 'A', seconds: 8 }, { key: 'W', seconds: 2 }, { key: 'D', seconds: 8 }], 5);
+      const a = playSchedule(s, [{ key: 'W', seconds: 3 }, { key: 'A', seconds: 15 }, { key: 'W', seconds: 2 }, { key: 'D', seconds: 15 }], 5);
       const m = sessionMetrics(a.trace);
       expect(a.fell).toBe(false);
-      expect(m.turnLeft.seconds).toBeCloseTo(8, 9);
+      expect(m.turnLeft.seconds).toBeCloseTo(15, 9);
       expect(m.turnLeft.radians / m.turnLeft.seconds).toBeGreaterThan(0.1);
       expect(m.turnRight.radians / m.turnRight.seconds).toBeLessThan(-0.1);
       // Unsteered, the same walk goes straight on where the steered one turned.
-      const plain = playSchedule(new DriveSession(world, driveControllers(list)), [{ key: 'W', seconds: 11 }], 5);
+      const plain = playSchedule(new DriveSession(world, driveControllers(list)), [{ key: 'W', seconds: 18 }], 5);
       const hz = world.params.controlHz;
       expect(plain.trace.speed.slice(0, 3 * hz)).toEqual(a.trace.speed.slice(0, 3 * hz));
-      expect(Math.abs(wrap(plain.trace.heading[11 * hz - 1] - plain.trace.heading[3 * hz]))).toBeLessThan(Math.abs(wrap(a.trace.heading[11 * hz - 1] - a.trace.heading[3 * hz])));
+      expect(Math.abs(wrap(plain.trace.heading[18 * hz - 1] - plain.trace.heading[3 * hz]))).toBeLessThan(Math.abs(wrap(a.trace.heading[18 * hz - 1] - a.trace.heading[3 * hz])));
     } finally {
       world.dispose();
     }
