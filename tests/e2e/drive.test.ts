@@ -6,10 +6,10 @@
  * stops it, and the HUD's fall state is the world's at every key: "fallen" only while it is down,
  * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
- * With the session-9 default set (the handover walker, stander and left turner, its bridged
- * switches, and D steering the walker instead of a right turner, in the page as in Node) the
- * spider never falls on this schedule, so that is asserted; so did session 7's set, while the
- * session-4 set fell at 3.0 s and the session-3 set at 22.1 s.
+ * With the session-9 default set (the handover walker and stander, A and D steering the walker
+ * instead of running turners, in the page as in Node) the spider never falls on this schedule, so
+ * that is asserted; nor did session 7's set, while the session-4 set fell at 3.0 s and the
+ * session-3 set at 22.1 s.
  */
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { RUN_E2E, mean, openApp, simState, startHarness, waitSimTime, type Harness } from './harness.js';
@@ -43,9 +43,9 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
 
     // The page: paused, a fresh world through its preparation, then each key at its first tick.
     const { page, errors } = await openApp(h);
-    // The Drive tab lists the default set's bridges and its steered turn (the D keys below steer the walker).
+    // The Drive tab lists the default set's steered turns (the A and D keys below steer the walker).
     const bridges = await page.locator('[data-testid=bridges]').textContent();
-    expect(bridges).toContain('stand > turn_left via walk 1 s');
+    expect(bridges).toContain('turn_left steers walk at 1 rad/s');
     expect(bridges).toContain('turn_right steers walk at 1 rad/s');
     const api = 'window.__arachne.parts.live.api';
     await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(${SEED})); await ${api}.step(${PREP}); })()`);

@@ -24,7 +24,7 @@ export interface DefaultSet {
 /** The shipped controller sets the page offers, by label; the first is the default. */
 export const SHIPPED_SETS: readonly { label: string; file: string }[] = [
   { label: 'Arachne controllers', file: 'default-set.json' },
-  { label: 'Walker steering both turns', file: 'steered-set.json' },
+  { label: 'Left turner, D steers', file: 'left-turner-set.json' },
   { label: "The paper's champions", file: 'paper-set.json' },
 ];
 
