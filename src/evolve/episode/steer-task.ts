@@ -24,7 +24,7 @@
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { cos, sin } from '../../core/det-math.js';
 import { makeFitness, type Fitness } from './fitness.js';
-import { LeapWatch, SURVIVAL_CREDIT, TURN_WINDOW_CAP, WALK_WINDOW_CAP, type TaskTracker, type TickView } from './tasks.js';
+import { LeapWatch, SURVIVAL_CREDIT, TURN_WINDOW_CAP, WALK_WINDOW_CAP, headingStep, type TaskTracker, type TickView } from './tasks.js';
 
 /** Commanded turn rate (rad/s) of the schedule's turns: the rate a set should steer this walker at. */
 export const STEER_RATE = 1;
@@ -74,12 +74,8 @@ export class SteerTracker implements TaskTracker {
 
   tick(v: TickView): void {
     this.leap.tick(v.y);
-    if (this.ticks > 0) {
-      let d = v.heading - this.lastHeading;
-      if (d > Math.PI) d -= 2 * Math.PI;
-      else if (d < -Math.PI) d += 2 * Math.PI;
-      this.turned += d;
-    } else this.openWindow(v.x, v.z, v.heading);
+    if (this.ticks > 0) this.turned += headingStep(this.lastHeading, v.heading);
+    else this.openWindow(v.x, v.z, v.heading);
     this.lastHeading = v.heading;
     this.lastX = v.x; this.lastZ = v.z;
     this.ticks++;

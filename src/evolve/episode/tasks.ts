@@ -243,12 +243,7 @@ class TurnTracker implements TaskTracker {
   constructor(private readonly hz: number, private readonly direction: 1 | -1, leapRule: boolean, leapFloor: number) { this.leap = new LeapWatch(leapRule, leapFloor); }
   tick(v: TickView): void {
     this.leap.tick(v.y);
-    if (this.ticks > 0) {
-      let d = v.heading - this.lastHeading;
-      if (d > Math.PI) d -= 2 * Math.PI;
-      else if (d < -Math.PI) d += 2 * Math.PI;
-      this.turned += this.direction * d;
-    }
+    if (this.ticks > 0) this.turned += this.direction * headingStep(this.lastHeading, v.heading);
     this.lastHeading = v.heading;
     this.ticks++;
     this.uprightSum += Math.max(0, v.upright);
@@ -266,6 +261,14 @@ class TurnTracker implements TaskTracker {
     const value = Math.max(0, this.credit) * upright + SURVIVAL_CREDIT * alive;
     return makeFitness(value, { turned: this.turned, progress: this.credit, upright, lifespan: alive, leaps: this.leap.leaps, scheduled: seconds });
   }
+}
+
+/** The heading change from one tick to the next (rad), unwrapped across +-pi. */
+export function headingStep(from: number, to: number): number {
+  let d = to - from;
+  if (d > Math.PI) d -= 2 * Math.PI;
+  else if (d < -Math.PI) d += 2 * Math.PI;
+  return d;
 }
 
 /**
