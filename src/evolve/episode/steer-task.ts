@@ -1,7 +1,7 @@
 /**
  * Walk and steer (task `walk_steer`, a walker): the walker is driven the way a steered turn drives
  * it on the page (drive/steering.ts): its heading frame turns at STEER_RATE rad/s while a turn is
- * commanded (ControlLoop's `steer`), and it is rewarded for following.
+ * commanded (ControlLoop's `steer`; a set should steer it at that rate), and it is rewarded for following.
  *
  * The commands are a schedule drawn from the episode seed (a stream of its own, 'STER'): first
  * straight for 0-3 s (a person presses W before A or D, or D at once), then segments of 2-5 whole
@@ -26,10 +26,16 @@ import { cos, sin } from '../../core/det-math.js';
 import { makeFitness, type Fitness } from './fitness.js';
 import { LeapWatch, SURVIVAL_CREDIT, TURN_WINDOW_CAP, WALK_WINDOW_CAP, headingStep, type TaskTracker, type TickView } from './tasks.js';
 
-/** Commanded turn rate (rad/s) of the schedule's turns: the rate a set should steer this walker at. */
-export const STEER_RATE = 1;
-/** Credit per radian turned the commanded way (a unit of walking is worth 1). */
-export const STEER_TURN_WEIGHT = 2;
+/**
+ * Commanded turn rate (rad/s) of the schedule's turns: the rate a set should steer this walker at.
+ * 3, not 1: the frame starts afresh at each change of command, and at 1 rad/s the commanded heading
+ * needs 1.6 s to reach the input's saturation, so most of a 2-5 s turn was ramp, which the page's
+ * walker hardly follows (a first run at 1 rad/s, training/walk-steer-s1, did not turn faster in 35
+ * generations; its champion's median draw turned 0.03 and 0.13 rad per window).
+ */
+export const STEER_RATE = 3;
+/** Credit per radian turned the commanded way (a unit of walking is worth 1): turning, not walking, is what this task adds. */
+export const STEER_TURN_WEIGHT = 4;
 
 /** Per whole second of the candidate's part, the command: +1 left, -1 right, 0 straight. */
 export function steerSchedule(seed: number, seconds: number): Int8Array {
