@@ -11,6 +11,7 @@
  * shared, so the frame is not reset on the switch), only its heading input changes.
  */
 import * as v from 'valibot';
+import { checkedList } from './checked-list.js';
 import type { DriverController } from '../episode/driver.js';
 
 export const STEERED_SLOTS = ['turn_left', 'turn_right'] as const;
@@ -41,11 +42,7 @@ export const SteeringListSchema = v.pipe(
 
 /** Checks a list from outside (a worker message, a set file); throws a message naming the problem. */
 export function validateSteering(raw: unknown): Steering[] {
-  const r = v.safeParse(SteeringListSchema, raw);
-  if (r.success) return r.output;
-  const issue = r.issues[0];
-  const at = v.getDotPath(issue);
-  throw new Error(`steering${at ? `.${at}` : ''}: ${issue.message}`);
+  return checkedList(SteeringListSchema, raw, 'steering');
 }
 
 /** Signed steering rate (rad/s, + left) of a steered slot. */

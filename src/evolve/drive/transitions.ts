@@ -11,6 +11,7 @@
  * and a key pressed during a bridge is a new request as usual (see DriveSession.use).
  */
 import * as v from 'valibot';
+import { checkedList } from './checked-list.js';
 
 /** The names a transition may use: the set's slots and the built-in rest pose. */
 export const TRANSITION_NAMES = ['walk', 'stand', 'turn_left', 'turn_right', 'rest'] as const;
@@ -48,11 +49,7 @@ export const TransitionListSchema = v.pipe(
 
 /** Checks a list from outside (a worker message, a set file); throws a message naming the problem. */
 export function validateTransitions(raw: unknown): Transition[] {
-  const r = v.safeParse(TransitionListSchema, raw);
-  if (r.success) return r.output;
-  const issue = r.issues[0];
-  const at = v.getDotPath(issue);
-  throw new Error(`transitions${at ? `.${at}` : ''}: ${issue.message}`);
+  return checkedList(TransitionListSchema, raw, 'transitions');
 }
 
 export function findTransition(list: readonly Transition[], from: string, to: string): Transition | undefined {
