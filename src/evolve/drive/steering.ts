@@ -20,19 +20,31 @@ export type SteeredSlot = (typeof STEERED_SLOTS)[number];
 export const STEERABLE = ['walk'] as const;
 /** A faster commanded turn only saturates the heading input (sensors.ts HEADING_RANGE). */
 export const MAX_STEER_RATE = 4;
+/** The largest held lead: beyond about 4 rad the page's walker fell (steer-check --lead). */
+export const MAX_STEER_LEAD = 4;
 
+/**
+ * A steered turn, one of two ways: `rate` turns the walker's heading frame (version 3 sets), `lead`
+ * (version 4) holds its heading input at +-lead rad, beyond what a real heading error shows: the
+ * command a walker trained on walk_steer rules 5 (steer-task.ts) follows.
+ */
 export interface Steering {
   slot: SteeredSlot;
   controller: (typeof STEERABLE)[number];
   /** How fast the commanded heading turns (rad/s, > 0; the slot gives the direction). */
-  rate: number;
+  rate?: number;
+  /** Or: the held heading input (rad, > 0; the slot gives the direction). Exactly one of the two (SteeringSchema). */
+  lead?: number;
 }
 
-export const SteeringSchema = v.strictObject({
+const positive = (max: number, unit: string) => v.pipe(v.number(), v.check((r) => Number.isFinite(r) && r > 0 && r <= max, `must be > 0 and at most ${max} ${unit}`));
+
+export const SteeringSchema = v.pipe(v.strictObject({
   slot: v.picklist(STEERED_SLOTS),
   controller: v.picklist(STEERABLE),
-  rate: v.pipe(v.number(), v.check((r) => Number.isFinite(r) && r > 0 && r <= MAX_STEER_RATE, `must be > 0 and at most ${MAX_STEER_RATE} rad/s`)),
-});
+  rate: v.optional(positive(MAX_STEER_RATE, 'rad/s')),
+  lead: v.optional(positive(MAX_STEER_LEAD, 'rad')),
+}), v.check((s) => (s.rate === undefined) !== (s.lead === undefined), 'needs either rate (rad/s) or lead (rad), not both'));
 
 export const SteeringListSchema = v.pipe(
   v.array(SteeringSchema),
@@ -45,10 +57,11 @@ export function validateSteering(raw: unknown): Steering[] {
   return checkedList(SteeringListSchema, raw, 'steering');
 }
 
-/** Signed steering rate (rad/s, + left) of a steered slot. */
-export function steerRate(s: Steering): number {
-  return s.slot === 'turn_left' ? s.rate : -s.rate;
-}
+const signed = (s: Steering, x: number | undefined): number => (x === undefined ? 0 : s.slot === 'turn_left' ? x : -x);
+/** Signed steering rate (rad/s, + left) of a steered slot; 0 for a held lead. */
+export const steerRate = (s: Steering): number => signed(s, s.rate);
+/** Signed held lead (rad, + left) of a steered slot; 0 for a turning frame. */
+export const steerLead = (s: Steering): number => signed(s, s.lead);
 
 /**
  * The steered slots as driver controllers: each the steered controller's phenome (the same object,
@@ -59,12 +72,12 @@ export function steeredControllers(list: readonly Steering[], controllers: Reado
   const out = new Map<string, DriverController>();
   for (const s of list) {
     const base = controllers.get(s.controller);
-    if (base) out.set(s.slot, { phenome: base.phenome, oscillator: base.oscillator, steer: steerRate(s) });
+    if (base) out.set(s.slot, { phenome: base.phenome, oscillator: base.oscillator, steer: steerRate(s), lead: steerLead(s) });
   }
   return out;
 }
 
 /** "turn_left steers walk at 1 rad/s", for tables and the page. */
 export function steeringText(s: Steering): string {
-  return `${s.slot} steers ${s.controller} at ${s.rate} rad/s`;
+  return s.lead !== undefined ? `${s.slot} steers ${s.controller} with a held lead of ${s.lead} rad` : `${s.slot} steers ${s.controller} at ${s.rate} rad/s`;
 }

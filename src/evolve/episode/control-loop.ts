@@ -17,6 +17,10 @@
  * changes direction) the frame starts afresh where the spider faces: it walks straight on after
  * a turn instead of turning back, and A then D turns right at once instead of first unwinding
  * the left turn's lead.
+ *
+ * A held lead (`lead`, rad, + left; drive/steering.ts, walk_steer rules 5) instead sets the heading
+ * input itself to -lead each tick, beyond the +-HEADING_RANGE a real error shows: a distinct "turn"
+ * command. A change of lead, like one of steering, starts the frame afresh.
  */
 import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../../sim/sensors.js';
 import type { SpiderWorld } from '../../sim/world.js';
@@ -37,6 +41,7 @@ export class ControlLoop {
   private readonly headingFrame: HeadingFrame = { ref: 0, set: false };
   private lastPhenome: Phenome | null = null;
   private lastSteer = 0;
+  private lastLead = 0;
 
   /** A fresh episode: no previous outputs. */
   reset(): void {
@@ -44,14 +49,17 @@ export class ControlLoop {
     this.headingFrame.set = false;
     this.lastPhenome = null;
     this.lastSteer = 0;
+    this.lastLead = 0;
   }
 
   /** One control tick of `phenome` on `world` (which must be past its preparation). */
-  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null, steer = 0): void {
+  tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null, steer = 0, lead = 0): void {
     if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; }
     if (steer !== this.lastSteer) { this.headingFrame.set = false; this.lastSteer = steer; }
+    if (lead !== this.lastLead) { this.headingFrame.set = false; this.lastLead = lead; }
     if (steer !== 0 && this.headingFrame.set) this.headingFrame.ref += steer / world.params.controlHz;
     observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame });
+    if (lead !== 0) this.inputs[2] = -lead;
     phenome.tick(this.inputs, this.outputs);
     for (let j = 0; j < ACTUATED_JOINTS; j++) {
       const o = this.outputs[JOINT_SLOT + j];
@@ -67,6 +75,7 @@ export class ControlLoop {
   holdStill(world: SpiderWorld): void {
     this.lastPhenome = null;
     this.lastSteer = 0;
+    this.lastLead = 0;
     if (this.rest?.model !== world.model) this.rest = { model: world.model, actions: restPoseActions(world.model) };
     this.actions.set(this.rest.actions);
     world.step(this.actions);

@@ -16,6 +16,8 @@ export interface DriverController {
   oscillator: Oscillator;
   /** Steering (rad/s, + left): the heading frame turns this fast while it runs (ControlLoop). */
   steer?: number;
+  /** A held lead (rad, + left): the heading input held at -lead while it runs (ControlLoop). */
+  lead?: number;
 }
 
 export class SpiderDriver {
@@ -49,7 +51,7 @@ export class SpiderDriver {
     else if (this.active === null) this.loop.holdStill(w);
     else {
       const c = this.controllers.get(this.active)!;
-      this.loop.tick(w, c.phenome, c.oscillator, null, c.steer ?? 0);
+      this.loop.tick(w, c.phenome, c.oscillator, null, c.steer ?? 0, c.lead ?? 0);
     }
     const [x, , z] = this.sternum();
     this.meter.push(x, z);

@@ -172,7 +172,7 @@ export class EpisodeRunner {
         while (kickIndex < kicks.at.length && t >= kicks.at[kickIndex] + KICK_TICKS) kickIndex++;
         if (kickIndex < kicks.at.length && t >= kicks.at[kickIndex]) kick = kicks.offsets[kickIndex];
       }
-      this.loop.tick(world, phenome, opts.io.oscillator, kick, tracker.steerAt ? tracker.steerAt(t) : 0);
+      this.loop.tick(world, phenome, opts.io.oscillator, kick, tracker.steerAt ? tracker.steerAt(t) : 0, tracker.leadAt ? tracker.leadAt(t) : 0);
       if (world.nan) break;
       if (ring) {
         const o = this.loop.outputs;

@@ -34,6 +34,13 @@ import { LeapWatch, SURVIVAL_CREDIT, TURN_WINDOW_CAP, WALK_WINDOW_CAP, headingSt
  * generations; its champion's median draw turned 0.03 and 0.13 rad per window).
  */
 export const STEER_RATE = 3;
+/**
+ * Rules 5: a commanded turn holds the heading input at this lead (rad, + left) instead, beyond the
+ * +-HEADING_RANGE (pi/2) a real heading error shows, so a turn command is distinct from being off
+ * course. Measured before training it (scripts/steer-check.mts --lead): the page's walker turned
+ * left 0.36-0.45 rad/s at lead 3 without a fall, right 0.23-0.30 at lead 1.5 and fell at 2.5-3.
+ */
+export const STEER_LEAD = 3;
 /** Credit per radian turned the commanded way (a unit of walking is worth 1): turning, not walking, is what this task adds. */
 export const STEER_TURN_WEIGHT = 4;
 
@@ -68,14 +75,19 @@ export class SteerTracker implements TaskTracker {
   private readonly leap: LeapWatch;
   private readonly commands: Int8Array;
 
-  constructor(private readonly hz: number, seed: number, seconds: number, leapRule: boolean, leapFloor: number) {
+  constructor(private readonly hz: number, seed: number, seconds: number, leapRule: boolean, leapFloor: number, private readonly heldLead = false) {
     this.leap = new LeapWatch(leapRule, leapFloor);
     this.commands = steerSchedule(seed, seconds);
   }
 
   /** The commanded steering (rad/s, + left) for candidate control tick `t`. */
   steerAt(t: number): number {
-    return STEER_RATE * (this.commands[Math.floor(t / this.hz)] ?? 0);
+    return this.heldLead ? 0 : STEER_RATE * (this.commands[Math.floor(t / this.hz)] ?? 0);
+  }
+
+  /** Rules 5: the held heading input (rad, + left) for candidate control tick `t`; 0 when going straight. */
+  leadAt(t: number): number {
+    return this.heldLead ? STEER_LEAD * (this.commands[Math.floor(t / this.hz)] ?? 0) : 0;
   }
 
   tick(v: TickView): void {

@@ -18,6 +18,10 @@
  *      was the world's +z, which after a turner's lead-in can be sideways or backward. From the
  *      prepared pose the two differ only by the start noise's yaw. walk_after_stand too: its
  *      walk and its start response (forward speed above 0.5 and 1.5) in that frame.
+ *   5  walk_steer commands a turn by holding the heading input at +-STEER_LEAD (steer-task.ts),
+ *      beyond the +-HEADING_RANGE a real heading error can show, instead of turning the heading
+ *      frame at STEER_RATE (which only saturates the input at what any large error shows).
+ *      The other tasks score as in version 4.
  */
 
 export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand', 'walk_steer'] as const;
@@ -36,9 +40,9 @@ export function isTaskName(s: unknown): s is TaskName {
 }
 
 /** The rules every new evaluation uses (see the header). */
-export const TASK_RULES = 4;
+export const TASK_RULES = 5;
 /** Rules versions a file or request may name. */
-export const TASK_RULES_VERSIONS = [1, 2, 3, 4] as const;
+export const TASK_RULES_VERSIONS = [1, 2, 3, 4, 5] as const;
 export type TaskRules = (typeof TASK_RULES_VERSIONS)[number];
 /** The rules of a genome file that records none: the field came with version 2. */
 export const TASK_RULES_WHEN_ABSENT: TaskRules = 2;

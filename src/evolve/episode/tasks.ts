@@ -80,6 +80,8 @@ export interface TaskTracker {
   finish(alive: number, seconds: number): Fitness;
   /** A task that steers (steer-task.ts): the commanded steering (rad/s, + left) at candidate control tick t. */
   steerAt?(t: number): number;
+  /** A task that commands a held heading (steer-task.ts, rules 5): the heading input's value (rad, + left; 0: none) at candidate control tick t. */
+  leadAt?(t: number): number;
 }
 
 /** `seed` and `seconds` (the episode's) draw walk_steer's commands; the other tasks ignore them. */
@@ -95,7 +97,7 @@ export function createTracker(task: TaskName, hz: number, rules: TaskRules = TAS
     case 'turn_right': return new TurnTracker(hz, -1, leapRule, leapFloor);
     case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand', false);
     case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor, ownFrame), hz, 'stand->walk', ownFrame);
-    case 'walk_steer': return new SteerTracker(hz, seed, seconds, leapRule, leapFloor);
+    case 'walk_steer': return new SteerTracker(hz, seed, seconds, leapRule, leapFloor, rules >= 5);
   }
 }
 

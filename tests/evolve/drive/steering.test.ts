@@ -5,7 +5,7 @@
  */
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
-import { validateSteering, type Steering } from '../../../src/evolve/drive/steering.js';
+import { steerLead, steerRate, steeredControllers, validateSteering, type Steering } from '../../../src/evolve/drive/steering.js';
 import { parseControllerSet } from '../../../src/evolve/drive/controller-set.js';
 import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../../../src/evolve/drive/drive-session.js';
 import { sessionMetrics } from '../../../src/evolve/drive/drive-metrics.js';
@@ -38,6 +38,23 @@ describe('steering', () => {
     expect(() => validateSteering([steer('turn_left', 1), steer('turn_left', 2)])).toThrow(/same slot twice/);
   });
 
+  it('a held lead instead of a rate: exactly one of the two, signed by the slot', () => {
+    const lead = { slot: 'turn_right', controller: 'walk', lead: 2.5 };
+    expect(validateSteering([lead])).toEqual([lead]);
+    expect(() => validateSteering([{ ...lead, rate: 1 }])).toThrow(/steering\.0: needs either rate \(rad\/s\) or lead \(rad\), not both/);
+    expect(() => validateSteering([{ slot: 'turn_left', controller: 'walk' }])).toThrow(/needs either rate/);
+    expect(() => validateSteering([{ ...lead, lead: 4.5 }])).toThrow(/steering\.0\.lead: must be > 0 and at most 4 rad/);
+    const s = validateSteering([lead, { slot: 'turn_left', controller: 'walk', lead: 3 }]);
+    expect(s.map(steerLead)).toEqual([-2.5, 3]);
+    expect(s.map(steerRate)).toEqual([0, 0]);
+    expect(steerRate(steer('turn_right', 1))).toBe(-1);
+    expect(steerLead(steer('turn_right', 1))).toBe(0);
+    const phenome: Phenome = { tick: () => {} };
+    const made = steeredControllers(s, new Map([['walk', { phenome, oscillator: 'rhythm' as const }]]));
+    expect(made.get('turn_right')).toEqual({ phenome, oscillator: 'rhythm', steer: 0, lead: -2.5 });
+    expect(made.get('turn_right')!.phenome).toBe(phenome);
+  });
+
   it('a controller set: version 3 carries it, older versions may not, a steered slot names no file', () => {
     const base = { format: 'arachne-controller-set', controllers: { walk: 'w.json' } };
     const list = [steer('turn_left', 1)];
@@ -46,6 +63,32 @@ describe('steering', () => {
     expect(() => parseControllerSet(JSON.stringify({ ...base, version: 2, steering: list }))).toThrow(/steering needs version 3/);
     expect(() => parseControllerSet(JSON.stringify({ ...base, controllers: { walk: 'w.json', turn_left: 't.json' }, version: 3, steering: list })))
       .toThrow(/a steered slot names no file/);
+    const held = [{ slot: 'turn_left', controller: 'walk', lead: 3 }];
+    expect(parseControllerSet(JSON.stringify({ ...base, version: 4, steering: held })).steering).toEqual(held);
+    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 3, steering: held }))).toThrow(/held lead needs version 4/);
+    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 5 }))).toThrow(/version 5 is newer than this Arachne supports \(4\)/);
+  });
+
+  it('a held lead shows -lead as the heading input every tick; ended, the frame starts afresh', async () => {
+    const world = new SpiderWorld(await loadAmmoNode());
+    try {
+      world.reset(1);
+      while (!world.inControl) world.step(null);
+      const seen: number[] = [];
+      const still: Phenome = { tick: (inputs) => void seen.push(inputs[2]) };
+      const loop = new ControlLoop();
+      for (let k = 0; k < 20; k++) loop.tick(world, still, 'rhythm', null, 0, 3);
+      for (let k = 0; k < 20; k++) loop.tick(world, still, 'rhythm', null, 0, -1);
+      expect(seen).toEqual([...Array(20).fill(-3), ...Array(20).fill(1)]);
+      const h = yaw(world);
+      loop.tick(world, still, 'rhythm');
+      expect(seen[40]).toBeCloseTo(0, 12);
+      const next = yaw(world);
+      loop.tick(world, still, 'rhythm');
+      expect(seen[41]).toBeCloseTo(wrap(next - h), 7);
+    } finally {
+      world.dispose();
+    }
   });
 
   it('a steered tick shows the heading against a frame turning at the rate; steering ended, the frame starts afresh', async () => {

@@ -4,7 +4,7 @@
  * control loop (the same episode as plain walking until the first turn, then not).
  */
 import { describe, expect, it } from 'vitest';
-import { STEER_RATE, STEER_TURN_WEIGHT, SteerTracker, steerSchedule } from '../../../src/evolve/episode/steer-task.js';
+import { STEER_LEAD, STEER_RATE, STEER_TURN_WEIGHT, SteerTracker, steerSchedule } from '../../../src/evolve/episode/steer-task.js';
 import { SURVIVAL_CREDIT, createTracker, type TickView } from '../../../src/evolve/episode/tasks.js';
 import { EpisodeRunner } from '../../../src/evolve/episode/episode.js';
 import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
@@ -90,6 +90,17 @@ describe('walk_steer', () => {
   it('createTracker makes one with the episode seed; the other tasks do not steer', () => {
     expect(createTracker('walk_steer', HZ, 4, 5, 30).steerAt!(HZ * 29)).toBe(STEER_RATE * steerSchedule(5, 30)[29]);
     expect(createTracker('walk', HZ).steerAt).toBeUndefined();
+    expect(createTracker('walk_steer', HZ, 4, 5, 30).leadAt!(HZ * 29)).toBe(0);
+  });
+
+  it('rules 5 commands a held lead instead of a turning frame', () => {
+    const cmd = steerSchedule(5, 30);
+    const t = createTracker('walk_steer', HZ, 5, 5, 30);
+    for (let s = 0; s < 30; s++) {
+      expect(t.leadAt!(HZ * s + 7)).toBe(STEER_LEAD * cmd[s]);
+      expect(t.steerAt!(HZ * s + 7)).toBe(0);
+    }
+    expect(cmd.some((c) => c !== 0)).toBe(true);
   });
 
   it('steers the episode: the same as walking until the first turn, then not', async () => {

@@ -71,7 +71,7 @@ describe('walk fitness', () => {
       expect(v1.terms.leaps).toBe(1);
       expect(v1.value - v2.value).toBeCloseTo(task === 'turn_left' ? 0.5 : 1.5, 6);
     }
-    expect(() => createTracker('walk', hz, 5 as TaskRules)).toThrow(/unknown task rules version 5/);
+    expect(() => createTracker('walk', hz, 6 as TaskRules)).toThrow(/unknown task rules version 6/);
   });
 
   it('rules 4: a walk is measured from the heading it starts with, so a spider a turner left facing sideways walks forward', () => {

@@ -128,8 +128,8 @@ describe('genome file: malformed corpus', () => {
     rejects(c, 'task', /unknown task \(known: walk, stand, turn_left, turn_right, stand_after_walk, walk_after_stand, walk_steer\)/);
     const d = raw(); d.params.neat.deep = { a: { b: 1 } };
     rejects(d, 'params.neat.deep', /Invalid type/);
-    const e = raw(); e.fitness.rules = 5;
-    rejects(e, 'fitness.rules', /unknown task rules version \(known: 1, 2, 3, 4\)/);
+    const e = raw(); e.fitness.rules = 6;
+    rejects(e, 'fitness.rules', /unknown task rules version \(known: 1, 2, 3, 4, 5\)/);
   });
 
   it('genome structure and network agreement', () => {
