@@ -6,8 +6,9 @@
  * stops it, and the HUD's fall state is the world's at every key: "fallen" only while it is down,
  * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
- * With the session-9 default set (the handover walker and stander, A and D steering the walker
- * instead of running turners, in the page as in Node) the spider never falls on this schedule, so
+ * With the session-10 default set (the handover walker and stander, A and D steering the walker
+ * instead of running turners, W from a stand bridged through the rest pose, in the page as in
+ * Node) the spider never falls on this schedule, so
  * that is asserted; nor did session 7's set, while the session-4 set fell at 3.0 s and the
  * session-3 set at 22.1 s.
  */
@@ -47,6 +48,7 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     const bridges = await page.locator('[data-testid=bridges]').textContent();
     expect(bridges).toContain('turn_left steers walk at 1 rad/s');
     expect(bridges).toContain('turn_right steers walk at 1 rad/s');
+    expect(bridges).toContain('stand > walk via rest 0.75 s');
     const api = 'window.__arachne.parts.live.api';
     await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(${SEED})); await ${api}.step(${PREP}); })()`);
     await waitSimTime(page, PREP / HZ - 1e-6);
