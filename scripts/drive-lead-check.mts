@@ -17,7 +17,8 @@ const { list, physics } = readSet(values.set);
 const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
 const base = driveControllers(list);
 const walk = base.get('walk')!;
-const held = (lead: number): DriverController => ({ phenome: { tick: (i, o) => { i[2] = -lead; walk.phenome.tick(i, o); } }, oscillator: walk.oscillator });
+// As a set's steering by a held lead does it (ControlLoop's lead), on the walker's own phenome.
+const held = (lead: number): DriverController => ({ ...walk, lead });
 const all = new Map(base);
 all.set('turn_left', held(Number(values.left)));
 all.set('turn_right', held(-Number(values.right)));

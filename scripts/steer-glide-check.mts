@@ -10,29 +10,32 @@ import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
 import { validateGenomeFile } from '../src/evolve/files/genome-file.js';
 import { DriveSession, driveControllers, drivePhysics } from '../src/evolve/drive/drive-session.js';
-import { mirrorSlot, MIRROR_NEGATED_INPUTS } from '../src/evolve/hyperneat/mirror.js';
+import { MirroredPhenome } from '../src/evolve/hyperneat/mirror.js';
 import { GRID_SIZE } from '../src/sim/sensors.js';
 import type { Phenome } from '../src/evolve/episode/control-loop.js';
-const { values, positionals } = parseArgs({ allowPositionals: true, options: { lead: { type: 'string', default: '0' }, seeds: { type: 'string', default: '3' }, w: { type: 'string', default: '0.5' }, shift: { type: 'boolean', default: true } } });
+import { SessionWatch } from './session-watch.mjs';
+const { values, positionals } = parseArgs({ allowPositionals: true, options: { lead: { type: 'string', default: '0' }, seeds: { type: 'string', default: '3' }, w: { type: 'string', default: '0.5' } } });
 const file = validateGenomeFile(JSON.parse(readFileSync(positionals[0], 'utf8')));
 const list = [{ name: 'walk', file }];
 const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, 'file'), restNoise: 0.01 });
 const base = driveControllers(list).get('walk')!;
-const M = Uint8Array.from({ length: GRID_SIZE }, (_, i) => mirrorSlot(i));
 const wm = Number(values.w);
+/** (1 - wm) x the controller + wm x its mirror image run with the clock half a period on (sin and cos negated). */
 class Glide implements Phenome {
-  a = new Float64Array(GRID_SIZE); mi = new Float64Array(GRID_SIZE); mo = new Float64Array(GRID_SIZE);
-  constructor(readonly inner: Phenome) {}
+  private readonly a = new Float64Array(GRID_SIZE);
+  private readonly b = new Float64Array(GRID_SIZE);
+  private readonly shifted = new Float64Array(GRID_SIZE);
+  private readonly mirrored: MirroredPhenome;
+  constructor(readonly inner: Phenome) { this.mirrored = new MirroredPhenome(inner); }
   tick(inputs: Float64Array, outputs: Float64Array): void {
     this.a.set(outputs);
     this.inner.tick(inputs, this.a);
-    for (let i = 0; i < GRID_SIZE; i++) this.mi[M[i]] = inputs[i];
-    for (const i of MIRROR_NEGATED_INPUTS) this.mi[i] = -inputs[i];
-    if (values.shift) { this.mi[3] = -inputs[3]; this.mi[7] = -inputs[7]; }
-    for (let i = 0; i < GRID_SIZE; i++) this.mo[M[i]] = outputs[i];
-    this.inner.tick(this.mi, this.mo);
-    for (let i = 0; i < GRID_SIZE; i++) outputs[M[i]] = wm * this.mo[i];
-    for (let i = 0; i < GRID_SIZE; i++) outputs[i] += (1 - wm) * this.a[i];
+    this.shifted.set(inputs);
+    this.shifted[3] = -inputs[3];
+    this.shifted[7] = -inputs[7];
+    this.b.set(outputs);
+    this.mirrored.tick(this.shifted, this.b);
+    for (let i = 0; i < GRID_SIZE; i++) outputs[i] = wm * this.b[i] + (1 - wm) * this.a[i];
   }
 }
 const g = new Glide(base.phenome);
@@ -44,16 +47,16 @@ const hz = world.params.controlHz;
 for (let seed = 1; seed <= Number(values.seeds); seed++) {
   session.reset(seed, 'walk');
   while (!world.inControl) session.tick();
-  let falls = 0, down = false, turned = 0, last = session.heading(), sp = [0, 0];
+  const watch = new SessionWatch(session);
+  let turned = 0;
+  const sp = [0, 0];
   for (let t = 0; t < 60 * hz; t++) {
     if (t === 30 * hz && lead !== 0) session.use('turn');
     session.tick();
-    const h = session.heading();
-    let d = h - last; if (d > Math.PI) d -= 2 * Math.PI; else if (d < -Math.PI) d += 2 * Math.PI; last = h;
+    const d = watch.step();
     if (t >= 30 * hz) turned += d;
     sp[t < 30 * hz ? 0 : 1] += session.speed() / (30 * hz);
-    const dn = session.downNow(); if (dn && !down) falls++; down = dn;
   }
-  console.log(`w ${wm} seed ${seed}: speed ${sp[0].toFixed(2)} then ${sp[1].toFixed(2)}, turn ${(turned / 30).toFixed(2)} rad/s (lead ${lead}), falls ${falls}`);
+  console.log(`w ${wm} seed ${seed}: speed ${sp[0].toFixed(2)} then ${sp[1].toFixed(2)}, turn ${(turned / 30).toFixed(2)} rad/s (lead ${lead}), falls ${watch.falls}`);
 }
 world.dispose();

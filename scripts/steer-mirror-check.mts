@@ -12,6 +12,7 @@ import { validateGenomeFile } from '../src/evolve/files/genome-file.js';
 import { DriveSession, driveControllers, drivePhysics } from '../src/evolve/drive/drive-session.js';
 import { MirroredPhenome } from '../src/evolve/hyperneat/mirror.js';
 import { Rng } from '../src/core/rng.js';
+import { SessionWatch } from './session-watch.mjs';
 const { values, positionals } = parseArgs({ allowPositionals: true, options: { rate: { type: 'string', default: '1' }, seeds: { type: 'string', default: '4' }, secs: { type: 'string', default: '120' }, plain: { type: 'boolean', default: false } } });
 const file = validateGenomeFile(JSON.parse(readFileSync(positionals[0], 'utf8')));
 const list = [{ name: 'walk', file }];
@@ -27,22 +28,17 @@ for (let seed = 1; seed <= Number(values.seeds); seed++) {
   const rng = new Rng(seed * 7919);
   session.reset(seed, 'W');
   while (!world.inControl) session.tick();
-  let falls = 0, down = false, last = session.heading(), key = 'W', left = 0;
+  const watch = new SessionWatch(session);
+  let key = 'W', left = 0;
   for (let t = 0; t < T * hz; t++) {
     if (left <= 0) { key = ['W', 'A', 'D'][Math.floor(rng.next() * 3)]; left = Math.round((1 + 7 * rng.next()) * hz); session.use(key); }
     left--;
     session.tick();
-    const h = session.heading();
-    let d = h - last;
-    if (d > Math.PI) d -= 2 * Math.PI; else if (d < -Math.PI) d += 2 * Math.PI;
-    last = h;
+    const d = watch.step();
     tot[key][0] += key === 'D' ? -d : d; tot[key][1] += 1 / hz;
     if (key === 'W') { wspeed += session.speed(); wn++; }
-    const dn = session.downNow();
-    if (dn && !down) falls++;
-    down = dn;
   }
-  allFalls += falls;
+  allFalls += watch.falls;
 }
 console.log(`${values.plain ? 'plain' : 'mirror'} rate ${rate}: falls ${allFalls} in ${values.seeds} x ${T} s; A ${(tot.A[0] / tot.A[1]).toFixed(2)} rad/s left, D ${(tot.D[0] / tot.D[1]).toFixed(2)} right, W turn ${(tot.W[0] / tot.W[1]).toFixed(2)}, W speed ${(wspeed / wn).toFixed(2)}`);
 world.dispose();

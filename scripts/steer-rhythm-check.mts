@@ -11,6 +11,7 @@ import { SpiderWorld } from '../src/sim/world.js';
 import { validateGenomeFile } from '../src/evolve/files/genome-file.js';
 import { DriveSession, driveControllers, drivePhysics } from '../src/evolve/drive/drive-session.js';
 import { RhythmPhenome } from '../src/evolve/hyperneat/rhythm.js';
+import { SessionWatch } from './session-watch.mjs';
 const { values, positionals } = parseArgs({ allowPositionals: true, options: { k: { type: 'string', default: '0.5' }, kinds: { type: 'string', default: '0,1,2,3,4' }, rate: { type: 'string', default: '0' }, dir: { type: 'string', default: '1' }, seeds: { type: 'string', default: '3' }, secs: { type: 'string', default: '30' } } });
 const file = validateGenomeFile(JSON.parse(readFileSync(positionals[0], 'utf8')));
 const list = [{ name: 'walk', file }];
@@ -25,27 +26,20 @@ for (let j = 0; j < 40; j++) {
   const inner = dir > 0 ? left : !left;
   amp[j] *= inner ? 1 - k : 1 + k;
 }
-const steered = { phenome: new RhythmPhenome((rp as any).inner, { amplitude: amp, phase: rp.rhythm.phase }), oscillator: base.oscillator, steer: Number(values.rate) * dir };
+const steered = { phenome: new RhythmPhenome(rp.inner, { amplitude: amp, phase: rp.rhythm.phase }), oscillator: base.oscillator, steer: Number(values.rate) * dir };
 const session = new DriveSession(world, new Map([['walk', base], ['steer', steered]]));
 const hz = world.params.controlHz, T = Number(values.secs);
-const rates: number[] = []; let allFalls = 0;
 for (let seed = 1; seed <= Number(values.seeds); seed++) {
   session.reset(seed, 'walk');
   while (!world.inControl) session.tick();
-  let falls = 0, down = false, turned = 0, speed = 0, last = session.heading(), on = false;
+  const watch = new SessionWatch(session);
+  let turned = 0, speed = 0;
   for (let t = 0; t < (5 + T) * hz; t++) {
-    if (t === 5 * hz) { on = true; session.use('steer'); }
+    if (t === 5 * hz) session.use('steer');
     session.tick();
-    const h = session.heading();
-    let d = h - last;
-    if (d > Math.PI) d -= 2 * Math.PI; else if (d < -Math.PI) d += 2 * Math.PI;
-    last = h;
-    if (on) { turned += d; speed += session.speed(); }
-    const dn = session.downNow();
-    if (dn && !down) falls++;
-    down = dn;
+    const d = watch.step();
+    if (t >= 5 * hz) { turned += d; speed += session.speed(); }
   }
-  rates.push(turned / T * dir); allFalls += falls;
-  console.log(`k ${k} kinds ${values.kinds} rate ${values.rate} dir ${dir} seed ${seed}: ${(turned / T * dir).toFixed(2)} rad/s (the asked way), falls ${falls}, speed ${(speed / (T * hz)).toFixed(2)}`);
+  console.log(`k ${k} kinds ${values.kinds} rate ${values.rate} dir ${dir} seed ${seed}: ${(turned / T * dir).toFixed(2)} rad/s (the asked way), falls ${watch.falls}, speed ${(speed / (T * hz)).toFixed(2)}`);
 }
 world.dispose();

@@ -60,7 +60,7 @@ export function decodeRhythm(cppn: CompiledCppn): JointRhythm {
 export class RhythmPhenome implements Phenome {
   private readonly ac: Float64Array;
   private readonly as: Float64Array;
-  constructor(private readonly inner: Phenome, readonly rhythm: JointRhythm) {
+  constructor(readonly inner: Phenome, readonly rhythm: JointRhythm) {
     this.ac = rhythm.amplitude.map((a, j) => a * cos(rhythm.phase[j]));
     this.as = rhythm.amplitude.map((a, j) => a * sin(rhythm.phase[j]));
   }
