@@ -27,6 +27,19 @@ function yaw(world: SpiderWorld): number {
 }
 const wrap = (a: number): number => Math.atan2(Math.sin(a), Math.cos(a));
 
+/** A prepared spider, a control loop and a phenome that records the heading input it sees (its outputs stay 0: the spider stands). */
+async function withStandingSpider(run: (world: SpiderWorld, loop: ControlLoop, still: Phenome, seen: number[]) => void): Promise<void> {
+  const world = new SpiderWorld(await loadAmmoNode());
+  try {
+    world.reset(1);
+    while (!world.inControl) world.step(null);
+    const seen: number[] = [];
+    run(world, new ControlLoop(), { tick: (inputs) => void seen.push(inputs[2]) }, seen);
+  } finally {
+    world.dispose();
+  }
+}
+
 describe('steering', () => {
   it('refuses what is no steering, naming the entry', () => {
     expect(validateSteering([steer('turn_left', 1), steer('turn_right', 0.5)])).toHaveLength(2);
@@ -69,53 +82,33 @@ describe('steering', () => {
     expect(() => parseControllerSet(JSON.stringify({ ...base, version: 5 }))).toThrow(/version 5 is newer than this Arachne supports \(4\)/);
   });
 
-  it('a held lead shows -lead as the heading input every tick; ended, the frame starts afresh', async () => {
-    const world = new SpiderWorld(await loadAmmoNode());
-    try {
-      world.reset(1);
-      while (!world.inControl) world.step(null);
-      const seen: number[] = [];
-      const still: Phenome = { tick: (inputs) => void seen.push(inputs[2]) };
-      const loop = new ControlLoop();
-      for (let k = 0; k < 20; k++) loop.tick(world, still, 'rhythm', null, 0, 3);
-      for (let k = 0; k < 20; k++) loop.tick(world, still, 'rhythm', null, 0, -1);
-      expect(seen).toEqual([...Array(20).fill(-3), ...Array(20).fill(1)]);
-      const h = yaw(world);
-      loop.tick(world, still, 'rhythm');
-      expect(seen[40]).toBeCloseTo(0, 12);
-      const next = yaw(world);
-      loop.tick(world, still, 'rhythm');
-      expect(seen[41]).toBeCloseTo(wrap(next - h), 7);
-    } finally {
-      world.dispose();
-    }
-  });
+  it('a held lead shows -lead as the heading input every tick; ended, the frame starts afresh', () => withStandingSpider((world, loop, still, seen) => {
+    for (let k = 0; k < 20; k++) loop.tick(world, still, 'rhythm', null, 0, 3);
+    for (let k = 0; k < 20; k++) loop.tick(world, still, 'rhythm', null, 0, -1);
+    expect(seen).toEqual([...Array(20).fill(-3), ...Array(20).fill(1)]);
+    const h = yaw(world);
+    loop.tick(world, still, 'rhythm');
+    expect(seen[40]).toBeCloseTo(0, 12);
+    const next = yaw(world);
+    loop.tick(world, still, 'rhythm');
+    expect(seen[41]).toBeCloseTo(wrap(next - h), 7);
+  }));
 
-  it('a steered tick shows the heading against a frame turning at the rate; steering ended, the frame starts afresh', async () => {
-    const world = new SpiderWorld(await loadAmmoNode());
-    try {
-      world.reset(1);
-      while (!world.inControl) world.step(null);
-      const seen: number[] = [];
-      const still: Phenome = { tick: (inputs) => void seen.push(inputs[2]) }; // outputs stay 0: the spider stands
-      const loop = new ControlLoop();
-      const hz = world.params.controlHz;
-      const rate = 0.9;
-      const heads: number[] = [];
-      for (let k = 0; k < 200; k++) { heads.push(yaw(world)); loop.tick(world, still, 'rhythm', null, rate); }
-      for (let k = 0; k < 30; k++) expect(seen[k]).toBeCloseTo(wrap(heads[k] - heads[0] - (rate * k) / hz), 6);
-      // Past HEADING_RANGE the input saturates and the frame is dragged along.
-      expect(seen[199]).toBeCloseTo(-HEADING_RANGE, 9);
-      // Steering ended: 0 at the first tick, the heading from there on.
-      const h = yaw(world);
-      loop.tick(world, still, 'rhythm');
-      expect(seen[200]).toBeCloseTo(0, 12);
-      loop.tick(world, still, 'rhythm');
-      expect(seen[201]).toBeCloseTo(wrap(yaw(world) - h), 3);
-    } finally {
-      world.dispose();
-    }
-  });
+  it('a steered tick shows the heading against a frame turning at the rate; steering ended, the frame starts afresh', () => withStandingSpider((world, loop, still, seen) => {
+    const hz = world.params.controlHz;
+    const rate = 0.9;
+    const heads: number[] = [];
+    for (let k = 0; k < 200; k++) { heads.push(yaw(world)); loop.tick(world, still, 'rhythm', null, rate); }
+    for (let k = 0; k < 30; k++) expect(seen[k]).toBeCloseTo(wrap(heads[k] - heads[0] - (rate * k) / hz), 6);
+    // Past HEADING_RANGE the input saturates and the frame is dragged along.
+    expect(seen[199]).toBeCloseTo(-HEADING_RANGE, 9);
+    // Steering ended: 0 at the first tick, the heading from there on.
+    const h = yaw(world);
+    loop.tick(world, still, 'rhythm');
+    expect(seen[200]).toBeCloseTo(0, 12);
+    loop.tick(world, still, 'rhythm');
+    expect(seen[201]).toBeCloseTo(wrap(yaw(world) - h), 3);
+  }));
 
   it('the shipped walker, steered, turns each way while walking and its switches reset nothing', async () => {
     const list = [{ name: 'walk', file: read('arachne-walker-handover.json') }];
