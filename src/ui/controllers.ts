@@ -7,7 +7,7 @@ import type { GenomeLibrary } from './library/store.js';
 import type { LiveClient } from './live-client.js';
 import { baseTask, isTaskName, type BaseTask } from '../evolve/episode/tasks.js';
 import type { Transition } from '../evolve/drive/transitions.js';
-import type { Steering } from '../evolve/drive/steering.js';
+import { steersWhenWalking, type Steering } from '../evolve/drive/steering.js';
 
 export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const satisfies readonly BaseTask[];
 export type Slot = BaseTask;
@@ -36,6 +36,7 @@ export class ControllerSlots {
    * The loaded set's steered turns (steering.ts), kept when a slot's genome changes. One is in
    * force while its slot has no genome of its own and its controller (the walker) has one: a turner
    * assigned to the slot takes the key over, and clearing it gives the key back to the steering.
+   * A set's "walking" entry (steering only while walking) shares its key with the slot's turner.
    */
   steering: Steering[] = [];
 
@@ -65,8 +66,10 @@ export class ControllerSlots {
     for (const fn of this.listeners) fn();
   }
 
+  /** A "walking" entry keeps its slot's turner for turns from a stand; with the slot cleared it steers always. */
   private steeringFor(assigned: ReadonlyMap<Slot, string>): Steering[] {
-    return this.steering.filter((s) => !assigned.has(s.slot) && assigned.has(s.controller));
+    return this.steering.filter((s) => assigned.has(s.controller) && (steersWhenWalking(s) || !assigned.has(s.slot)))
+      .map((s) => (steersWhenWalking(s) && !assigned.has(s.slot) ? { ...s, when: 'always' as const } : s));
   }
 
   /** Reloads the current assignment (e.g. after switching the physics source). */

@@ -1,10 +1,11 @@
 /**
- * The controller set, version 4: which genome file drives each of the page's four controllers,
+ * The controller set, version 5: which genome file drives each of the page's four controllers,
  * in which physics, which switches are bridged and which turns steer the walker. The page reads its defaults from public/genomes/default-set.json and
  * `arachne drive --set FILE` reads any set, so both run the same controllers. JSON:
  *
  *   format       "arachne-controller-set"
- *   version      4, 3 (the same without steering by a held lead), 2 (without steering) or 1
+ *   version      5, 4 (the same without steering only while walking), 3 (without steering by a
+ *                held lead either), 2 (without steering) or 1
  *                (without transitions either); a newer
  *                version is refused with a message saying so, never misread
  *   description  optional, shown nowhere but kept for people
@@ -18,7 +19,9 @@
  *   steering     optional (version 3): [{ slot: turn_left | turn_right, controller: "walk", rate }],
  *                a turn that steers the walker at `rate` rad/s instead of running a turner
  *                (steering.ts); or (version 4) `lead` instead of `rate`: the walker's heading input
- *                held at `lead` rad; a steered slot names no file in `controllers`
+ *                held at `lead` rad; a steered slot names no file in `controllers`, unless (version
+ *                5) its entry says `"when": "walking"`: then the key steers the walker only while
+ *                it walks and runs the slot's turner otherwise, which the slot must name
  *
  * Parsing only: reading the files the paths name is the caller's (Node or fetch).
  */
@@ -27,7 +30,7 @@ import { TransitionListSchema } from './transitions.js';
 import { SteeringListSchema } from './steering.js';
 
 export const CONTROLLER_SET_FORMAT = 'arachne-controller-set';
-export const CONTROLLER_SET_VERSION = 4;
+export const CONTROLLER_SET_VERSION = 5;
 /** The page's controller slots, in the order the page loads them (the first decides "file" physics). */
 export const SET_SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
 export type SetSlot = (typeof SET_SLOTS)[number];
@@ -37,7 +40,7 @@ const path = v.pipe(v.string(), v.minLength(1), v.maxLength(500), v.check((s) =>
 
 const ControllerSetSchema = v.pipe(v.strictObject({
   format: v.literal(CONTROLLER_SET_FORMAT),
-  version: v.picklist([1, 2, 3, CONTROLLER_SET_VERSION]),
+  version: v.picklist([1, 2, 3, 4, CONTROLLER_SET_VERSION]),
   description: v.optional(v.pipe(v.string(), v.maxLength(2000))),
   controllers: v.pipe(
     v.strictObject({ walk: v.optional(path), stand: v.optional(path), turn_left: v.optional(path), turn_right: v.optional(path) }),
@@ -49,7 +52,9 @@ const ControllerSetSchema = v.pipe(v.strictObject({
 }), v.check((s) => s.version >= 2 || s.transitions.length === 0, 'transitions need version 2'),
 v.check((s) => s.version >= 3 || s.steering.length === 0, 'steering needs version 3'),
 v.check((s) => s.version >= 4 || s.steering.every((t) => t.lead === undefined), 'steering by a held lead needs version 4'),
-v.check((s) => s.steering.every((t) => !s.controllers[t.slot]), 'a steered slot names no file in controllers (it runs the walker)'));
+v.check((s) => s.version >= 5 || s.steering.every((t) => t.when === undefined), 'steering only while walking ("when") needs version 5'),
+v.check((s) => s.steering.every((t) => t.when === 'walking' || !s.controllers[t.slot]), 'a steered slot names no file in controllers (it runs the walker), unless it steers only while walking'),
+v.check((s) => s.steering.every((t) => t.when !== 'walking' || !!s.controllers[t.slot]), 'a slot that steers only while walking names its turner in controllers'));
 
 export type ControllerSet = v.InferOutput<typeof ControllerSetSchema>;
 

@@ -11,7 +11,10 @@
  *   changes nothing; releasing a key changes nothing (a switch holds until the next key); a fall
  *   never stops the world;
  * - a bridged switch (transitions.ts) runs its `via` controller first, for whole control ticks;
- * - a steered turn (steering.ts) runs the walker with a turning commanded heading instead of a turner.
+ * - a steered turn (steering.ts) runs the walker with a turning commanded heading instead of a turner;
+ *   one that steers only while walking does so when the walker runs (or a bridge is on its way to
+ *   it) and runs the slot's turner otherwise. A steered walker switches as the walker does: its
+ *   bridges are the walker's, and it runs under steeredName(slot) but shows as its slot.
  */
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { restPoseActions } from '../../sim/rest-pose.js';
@@ -25,7 +28,7 @@ import { controllerSpecOf, type GenomeFile } from '../files/genome-file.js';
 import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
 import type { DriveTrace } from './drive-metrics.js';
 import { findTransition, type Transition } from './transitions.js';
-import { steeredControllers, type Steering } from './steering.js';
+import { steeredControllers, steeredName, steersWhenWalking, type Steering } from './steering.js';
 
 export const REST = 'rest';
 
@@ -77,24 +80,40 @@ export class DriveSession {
   private readonly euler = [0, 0, 0];
   /** A bridge under way: `to` takes over after `ticksLeft` more control ticks. */
   private bridge: { to: string; ticksLeft: number } | null = null;
+  /** Slots that steer only while walking, by slot name. */
+  private readonly whenWalking = new Map<string, Steering>();
+  /** Run names of steered walkers ("walking" slots) -> [their slot, the controller they steer]. */
+  private readonly steeredRuns = new Map<string, [string, string]>();
 
   constructor(readonly world: SpiderWorld, controllers: ReadonlyMap<string, DriverController>, readonly transitions: readonly Transition[] = [],
     readonly steering: readonly Steering[] = []) {
     const all = new Map(controllers);
-    for (const [slot, c] of steeredControllers(steering, controllers)) all.set(slot, c);
+    for (const [name, c] of steeredControllers(steering, controllers)) all.set(name, c);
+    for (const s of steering) {
+      if (!steersWhenWalking(s) || !all.has(steeredName(s.slot))) continue;
+      this.steeredRuns.set(steeredName(s.slot), [s.slot, s.controller]);
+      if (controllers.has(s.slot)) this.whenWalking.set(s.slot, s);
+    }
     all.set(REST, { phenome: restPhenome(restPoseActions(world.model)), oscillator: 'constant' });
     this.driver = new SpiderDriver(world, all);
   }
 
-  /** The controller running now (during a bridge: its `via`). */
-  get active(): string { return this.driver.current ?? REST; }
+  /** What runs now under its own name (a steered walker of a "walking" slot: steeredName(slot)). */
+  get running(): string { return this.driver.current ?? REST; }
+  /** The controller running now (during a bridge: its `via`), a steered walker shown as its slot. */
+  get active(): string { return this.shown(this.running); }
   /** The controller the last key asked for: `active`, or the one a bridge is on its way to. */
-  get requested(): string { return this.bridge?.to ?? this.active; }
+  get requested(): string { return this.shown(this.requestedRun); }
+  /** `requested` under its own name (see running). */
+  get requestedRun(): string { return this.bridge?.to ?? this.running; }
+  private shown(name: string): string { return this.steeredRuns.get(name)?.[0] ?? name; }
+  /** The controller `name` is for switching: a steered walker is its walker. */
+  private asSwitched(name: string): string { return this.steeredRuns.get(name)?.[1] ?? name; }
   /** The loaded controllers, "rest" left out. */
   get names(): string[] { return this.driver.names.filter((n) => n !== REST); }
 
   /** A fresh world (its preparation runs through tick()), with `active` selected (directly, no bridge). */
-  reset(seed: number, active = this.active): void {
+  reset(seed: number, active = this.running): void {
     this.driver.reset(seed);
     this.driver.use(active);
     this.bridge = null;
@@ -107,13 +126,23 @@ export class DriveSession {
    * bridge's own `via` just keeps it).
    */
   use(name: string): boolean {
+    const walking = this.whenWalking.get(name);
+    if (walking && this.asSwitched(this.requestedRun) === walking.controller) return this.steer(steeredName(walking.slot));
     if (name === this.requested || !this.driver.names.includes(name)) return false;
     this.bridge = null;
-    const t = findTransition(this.transitions, this.active, name);
+    const t = findTransition(this.transitions, this.asSwitched(this.running), name);
     if (t && this.driver.names.includes(t.via)) {
       this.driver.use(t.via);
       this.bridge = { to: name, ticksLeft: Math.max(1, Math.round(t.seconds * this.world.params.controlHz)) };
     } else this.driver.use(name);
+    return true;
+  }
+
+  /** A "walking" slot's key while the walker runs: steer it (a bridge on its way to the walker goes on, to the steered walker). */
+  private steer(run: string): boolean {
+    if (this.requestedRun === run) return false;
+    if (this.bridge) this.bridge.to = run;
+    else this.driver.use(run);
     return true;
   }
 
@@ -177,10 +206,10 @@ export function playSchedule(session: DriveSession, holds: readonly Hold[], seed
     elapsed += h.seconds;
     for (const end = Math.round(elapsed * hz); tick < end; tick++) {
       const wasFell = w.fell;
-      const ran = session.active; // (a bridge's last tick hands over after it runs)
+      const ran = session.running; // (a bridge's last tick hands over after it runs)
       session.tick();
       if (w.nan) {
-        session.reset(seed, session.requested);
+        session.reset(seed, session.requestedRun);
         nanRestarts++;
       }
       // A fall as SpiderWorld reports it; once fallen, every later return of its condition.

@@ -35,7 +35,23 @@ export interface Steering {
   rate?: number;
   /** Or: the held heading input (rad, > 0; the slot gives the direction). Exactly one of the two (SteeringSchema). */
   lead?: number;
+  /**
+   * When the key steers (version 5): "always" (absent: the slot runs nothing else), or "walking":
+   * only a key pressed while the walker runs (or is on its way) steers it; otherwise the key runs
+   * the slot's own turner, named in the set's controllers. Why: a turner turns in place several
+   * times faster than the steered walker (1.2 against 0.23 rad/s), but falls taking over from the
+   * walker mid-gait; steering keeps the walker's gait, so each key does what works from where the
+   * spider is.
+   */
+  when?: SteerWhen;
 }
+
+export const STEER_WHEN = ['always', 'walking'] as const;
+export type SteerWhen = (typeof STEER_WHEN)[number];
+/** Whether the slot's key steers only while walking (and runs the slot's turner otherwise). */
+export const steersWhenWalking = (s: Steering): boolean => s.when === 'walking';
+/** The name the steered variant of a "walking" slot runs under in a DriveSession (the slot's own name is its turner). */
+export const steeredName = (slot: SteeredSlot): string => `${slot}:steered`;
 
 const positive = (max: number, unit: string) => v.pipe(v.number(), v.check((r) => Number.isFinite(r) && r > 0 && r <= max, `must be > 0 and at most ${max} ${unit}`));
 
@@ -44,6 +60,7 @@ export const SteeringSchema = v.pipe(v.strictObject({
   controller: v.picklist(STEERABLE),
   rate: v.optional(positive(MAX_STEER_RATE, 'rad/s')),
   lead: v.optional(positive(MAX_STEER_LEAD, 'rad')),
+  when: v.optional(v.picklist(STEER_WHEN)),
 }), v.check((s) => (s.rate === undefined) !== (s.lead === undefined), 'needs either rate (rad/s) or lead (rad), not both'));
 
 export const SteeringListSchema = v.pipe(
@@ -65,19 +82,21 @@ export const steerLead = (s: Steering): number => signed(s, s.lead);
 
 /**
  * The steered slots as driver controllers: each the steered controller's phenome (the same object,
- * so a switch between them resets nothing) with its rate. A slot whose controller is not loaded is
+ * so a switch between them resets nothing) with its rate, named by its slot, or by steeredName for
+ * a "walking" slot (whose slot name is its turner's). A slot whose controller is not loaded is
  * left out (its key does nothing, as an empty slot).
  */
 export function steeredControllers(list: readonly Steering[], controllers: ReadonlyMap<string, DriverController>): Map<string, DriverController> {
   const out = new Map<string, DriverController>();
   for (const s of list) {
     const base = controllers.get(s.controller);
-    if (base) out.set(s.slot, { phenome: base.phenome, oscillator: base.oscillator, steer: steerRate(s), lead: steerLead(s) });
+    if (base) out.set(steersWhenWalking(s) ? steeredName(s.slot) : s.slot, { phenome: base.phenome, oscillator: base.oscillator, steer: steerRate(s), lead: steerLead(s) });
   }
   return out;
 }
 
 /** "turn_left steers walk at 1 rad/s", for tables and the page. */
 export function steeringText(s: Steering): string {
-  return s.lead !== undefined ? `${s.slot} steers ${s.controller} with a held lead of ${s.lead} rad` : `${s.slot} steers ${s.controller} at ${s.rate} rad/s`;
+  const how = s.lead !== undefined ? `${s.slot} steers ${s.controller} with a held lead of ${s.lead} rad` : `${s.slot} steers ${s.controller} at ${s.rate} rad/s`;
+  return steersWhenWalking(s) ? `${how} while walking, else runs its turner` : how;
 }

@@ -1,0 +1,87 @@
+/**
+ * Steering only while walking (steering.ts `when: "walking"`, controller set version 5): the key
+ * steers the walker when the walker runs or a bridge is on its way to it, and runs the slot's
+ * turner otherwise; a steered walker switches with the walker's bridges. In real Bullet, with
+ * controllers that mark which of them ran each tick (their own joint-target value), so what ran
+ * is read back from the commands, not from the session's own bookkeeping.
+ */
+import { describe, expect, it } from 'vitest';
+import { parseControllerSet } from '../../../src/evolve/drive/controller-set.js';
+import { DriveSession } from '../../../src/evolve/drive/drive-session.js';
+import { steeredName, steeringText, validateSteering, type Steering } from '../../../src/evolve/drive/steering.js';
+import type { DriverController } from '../../../src/evolve/episode/driver.js';
+import { JOINT_SLOT } from '../../../src/sim/sensors.js';
+import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
+import { SpiderWorld } from '../../../src/sim/world.js';
+
+const when = (slot: 'turn_left' | 'turn_right'): Steering => ({ slot, controller: 'walk', rate: 1, when: 'walking' });
+
+/** A controller whose joint commands are all `mark`; it records the heading input of each tick it runs. */
+function marked(mark: number, seen: { mark: number; heading: number }[]): DriverController {
+  return { phenome: { tick: (inputs, outputs) => { outputs.fill(mark, JOINT_SLOT, JOINT_SLOT + 40); seen.push({ mark, heading: inputs[2] }); } }, oscillator: 'rhythm' };
+}
+
+async function withSession(run: (s: DriveSession, seen: { mark: number; heading: number }[], hz: number) => void): Promise<void> {
+  const world = new SpiderWorld(await loadAmmoNode());
+  try {
+    const seen: { mark: number; heading: number }[] = [];
+    const controllers = new Map([['walk', marked(0.1, seen)], ['stand', marked(0.2, seen)], ['turn_left', marked(0.3, seen)]]);
+    const transitions = [{ from: 'stand', to: 'walk', via: 'rest', seconds: 0.5 }, { from: 'walk', to: 'stand', via: 'rest', seconds: 0.25 }] as const;
+    const s = new DriveSession(world, controllers, [...transitions], [when('turn_left')]);
+    s.reset(3, 'stand');
+    while (!world.inControl) s.tick();
+    seen.length = 0;
+    run(s, seen, world.params.controlHz);
+  } finally {
+    world.dispose();
+  }
+}
+
+describe('steering only while walking', () => {
+  it('from a stand the key runs the turner; while walking it steers the walker, shown as its slot', () => withSession((s, seen, hz) => {
+    expect(s.use('turn_left')).toBe(true);
+    expect([s.running, s.active, s.requested]).toEqual(['turn_left', 'turn_left', 'turn_left']);
+    s.tick();
+    expect(seen.at(-1)!.mark).toBe(0.3);
+    // The turner's own bridges: none from turn_left to walk here, so W switches directly.
+    s.use('walk');
+    for (let k = 0; k < hz; k++) s.tick();
+    expect(s.use('turn_left')).toBe(true);
+    expect([s.running, s.active, s.requested]).toEqual([steeredName('turn_left'), 'turn_left', 'turn_left']);
+    const from = seen.length;
+    for (let k = 0; k < hz; k++) s.tick();
+    const steered = seen.slice(from);
+    expect(steered.every((t) => t.mark === 0.1)).toBe(true);
+    // The frame turns left at 1 rad/s, so the heading input (heading - frame) goes negative.
+    expect(steered.at(-1)!.heading).toBeLessThan(-0.5);
+    expect(s.use('turn_left')).toBe(false);
+    // S from the steered walker takes the walker's bridge (walk > stand via rest).
+    s.use('stand');
+    expect([s.running, s.requested]).toEqual(['rest', 'stand']);
+    for (let k = 0; k < Math.round(0.25 * hz); k++) s.tick();
+    expect(s.running).toBe('stand');
+  }));
+
+  it('pressed during a bridge on its way to the walker, the bridge goes on to the steered walker', () => withSession((s, seen, hz) => {
+    s.use('walk');
+    expect([s.running, s.requested]).toEqual(['rest', 'walk']);
+    for (let k = 0; k < 10; k++) s.tick();
+    expect(s.use('turn_left')).toBe(true);
+    expect([s.running, s.requested, s.requestedRun]).toEqual(['rest', 'turn_left', steeredName('turn_left')]);
+    for (let k = 10; k < Math.round(0.5 * hz); k++) s.tick();
+    expect(s.running).toBe(steeredName('turn_left'));
+    s.tick();
+    expect(seen.at(-1)!.mark).toBe(0.1);
+  }));
+
+  it('the set and the list: version 5, the turner named, the text says so', () => {
+    const base = { format: 'arachne-controller-set', controllers: { walk: 'w.json', turn_left: 't.json' } };
+    const list = [when('turn_left')];
+    expect(parseControllerSet(JSON.stringify({ ...base, version: 5, steering: list })).steering).toEqual(list);
+    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 4, steering: list }))).toThrow(/"when"\) needs version 5/);
+    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 5, steering: [when('turn_right')] }))).toThrow(/names its turner in controllers/);
+    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 5, steering: [{ ...when('turn_left'), when: 'always' }] }))).toThrow(/a steered slot names no file/);
+    expect(() => validateSteering([{ ...when('turn_left'), when: 'sometimes' }])).toThrow(/steering\.0\.when/);
+    expect(steeringText(when('turn_left'))).toBe('turn_left steers walk at 1 rad/s while walking, else runs its turner');
+  });
+});
