@@ -8,6 +8,7 @@
 //     [--mirror (evaluate the genomes' mirror images from now on: a left turner's population as right turners)]
 //     [--before FILE ... [--before-count LO,HI (1,2)] [--before-seconds LO,HI (1,10)]: a chain of these controllers
 //      drives before the lead, drawn per evaluation, as a person's earlier keys do (lead-config.ts LeadConfig.before)]
+//     [--rest LO,HI (the rest pose holds LO-HI s after the lead, as a set's bridge via "rest" does; lead-config.ts LeadConfig.rest)]
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -19,7 +20,7 @@ import { validateSimParams } from '../src/sim/params.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false }, before: { type: 'string', multiple: true }, 'before-count': { type: 'string', default: '1,2' }, 'before-seconds': { type: 'string', default: '1,10' } },
+  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false }, before: { type: 'string', multiple: true }, 'before-count': { type: 'string', default: '1,2' }, 'before-seconds': { type: 'string', default: '1,10' }, rest: { type: 'string' } },
 });
 const [src, dst] = positionals;
 if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.mts SRC DST --lead FILE [--lead FILE ...]');
@@ -48,7 +49,7 @@ if (values.kicks) { const [count, strength] = values.kicks.split(',').map(Number
 const before = values.before?.length
   ? { pool: values.before.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p })), count: pair(values['before-count']), seconds: pair(values['before-seconds']) }
   : undefined;
-t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}), ...(before ? { before } : {}) });
+t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}), ...(before ? { before } : {}), ...(values.rest ? { rest: pair(values.rest) } : {}) });
 t.records = [];
 t.champion = null;
 // The old scores were measured on other conditions: NEAT's stagnation counters start afresh too, or the
@@ -56,7 +57,7 @@ t.champion = null;
 // cuts the population to its two best species (it did so in session 8's first chain forks).
 resetStagnation(t.population);
 writeFileSync(dst, JSON.stringify(t));
-console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s${before ? `, after ${before.count.join('-')} of ${before.pool.length} for ${before.seconds.join('-')} s` : ''}; config`, JSON.stringify({ ...t.config, lead: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
+console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s${before ? `, after ${before.count.join('-')} of ${before.pool.length} for ${before.seconds.join('-')} s` : ''}${values.rest ? `, then the rest pose for ${values.rest} s` : ''}; config`, JSON.stringify({ ...t.config, lead: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
 
 /** Forgets the population's and its species' best fitness so far (the scores of the run before the fork). */
 function resetStagnation(p: { bestEver: unknown; gensSinceBestFitnessLastChanged: number; species: { bestFitness: number; gensNoImprovement: number }[] }): void {

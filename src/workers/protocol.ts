@@ -14,7 +14,7 @@ import { TASKS, TASK_RULES_VERSIONS } from '../evolve/episode/task-registry.js';
 import type { EvalRequest, EvalResult } from '../evolve/train/eval-context.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import type { CppnGenome } from '../evolve/genome/genome-types.js';
-import { MAX_BEFORE, MAX_LEAD_SECONDS } from '../evolve/episode/lead.js';
+import { MAX_BEFORE, MAX_LEAD_SECONDS, MAX_REST_SECONDS } from '../evolve/episode/lead.js';
 import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
 import { MATH_RULES } from '../core/det-math.js';
 
@@ -62,6 +62,7 @@ const RequestSchema = v.object({
   lead: v.optional(v.object({
     ...LeadStepShape.entries,
     before: v.optional(v.pipe(v.array(LeadStepShape), v.maxLength(MAX_BEFORE))),
+    rest: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_REST_SECONDS))),
   })),
 });
 

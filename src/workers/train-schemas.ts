@@ -15,7 +15,7 @@ import { POPULATION_FORMAT, parsePopulationJson, type PopulationJson } from '../
 import { TASKS } from '../evolve/episode/tasks.js';
 import { IO_SCHEMES } from '../evolve/episode/controller-kinds.js';
 import { AGGREGATES, robustProblems, type RobustScoring } from '../evolve/train/robust.js';
-import { MAX_LEADS, leadRangeProblems } from '../evolve/episode/lead.js';
+import { MAX_LEADS, leadRangeProblems, restRangeProblems } from '../evolve/episode/lead.js';
 import { validateSimParams } from '../sim/params.js';
 import { RECIPE_CHECKPOINT_FORMAT, RECIPE_CHECKPOINT_VERSION, parseRecipe } from '../evolve/train/recipe.js';
 
@@ -98,6 +98,8 @@ export const TrainConfigSchema = v.pipe(
         count: v.tuple([finite, finite]),
         seconds: v.tuple([finite, finite]),
       })),
+      // The rest pose after the lead (lead-config.ts LeadConfig.rest).
+      rest: v.optional(v.pipe(v.tuple([finite, finite]), problems((r) => restRangeProblems(r)))),
     })),
     robust: v.optional(v.pipe(
       v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number() }),

@@ -17,13 +17,12 @@
  *   bridges are the walker's, and it runs under steeredName(slot) but shows as its slot.
  */
 import { Rng, deriveSeed } from '../../core/rng.js';
-import { restPoseActions } from '../../sim/rest-pose.js';
 import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../../sim/params.js';
-import { JOINT_SLOT, eulerAngles } from '../../sim/sensors.js';
+import { eulerAngles } from '../../sim/sensors.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../../sim/world.js';
 import { buildPhenome } from '../hyperneat/controller.js';
 import { SpiderDriver, type DriverController } from '../episode/driver.js';
-import type { Phenome } from '../episode/control-loop.js';
+import { restPhenome } from '../episode/rest-phenome.js';
 import { controllerSpecOf, type GenomeFile } from '../files/genome-file.js';
 import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
 import type { DriveTrace } from './drive-metrics.js';
@@ -67,14 +66,6 @@ export function driveControllers(list: readonly NamedGenome[]): Map<string, Driv
   return out;
 }
 
-/**
- * The built-in "rest" controller: it holds every joint at its rest angle and leaves the other
- * outputs alone, so the walker's feedback memory survives a visit to it.
- */
-function restPhenome(targets: Float64Array): Phenome {
-  return { tick: (_inputs, outputs) => outputs.set(targets, JOINT_SLOT) };
-}
-
 export class DriveSession {
   private readonly driver: SpiderDriver;
   private readonly euler = [0, 0, 0];
@@ -94,7 +85,7 @@ export class DriveSession {
       this.steeredRuns.set(steeredName(s.slot), [s.slot, s.controller]);
       if (controllers.has(s.slot)) this.whenWalking.set(s.slot, s);
     }
-    all.set(REST, { phenome: restPhenome(restPoseActions(world.model)), oscillator: 'constant' });
+    all.set(REST, { phenome: restPhenome(world.model), oscillator: 'constant' });
     this.driver = new SpiderDriver(world, all);
   }
 

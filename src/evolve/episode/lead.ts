@@ -33,6 +33,31 @@ export interface LeadRequest extends LeadStep {
   seconds: number;
   /** Controllers that drive before the lead, in order; absent: none. */
   before?: LeadStep[];
+  /**
+   * Seconds of the built-in rest pose (every joint held at its rest angle, rest-phenome.ts) after
+   * the lead, before the candidate takes over (already drawn); absent or 0: none. What a
+   * controller set's bridge via "rest" does on the page (drive/transitions.ts), so a candidate can
+   * learn to take over from it.
+   */
+  rest?: number;
+}
+
+/** The longest rest after a lead: a controller set's longest bridge (drive/transitions.ts MAX_BRIDGE_SECONDS). */
+export const MAX_REST_SECONDS = 5;
+const REST_TAG = 0x52455354; // 'REST'
+
+/** Rest seconds of the evaluation with seed `evalSeed`: uniform in [lo, hi) (exactly lo when lo == hi), from a stream of its own. */
+export function drawRestSeconds(evalSeed: number, range: readonly [number, number]): number {
+  const [lo, hi] = range;
+  if (lo === hi) return lo;
+  return new Rng(deriveSeed(evalSeed, REST_TAG)).uniform(lo, hi);
+}
+
+/** Problems with a rest range ([] when fine). */
+export function restRangeProblems(range: unknown): string[] {
+  if (!Array.isArray(range) || range.length !== 2 || !range.every((x) => typeof x === 'number' && Number.isFinite(x))) return ['rest seconds must be a pair [lo, hi] of finite numbers'];
+  const [lo, hi] = range as number[];
+  return lo < 0 || hi > MAX_REST_SECONDS || lo > hi ? [`rest seconds must satisfy 0 <= lo <= hi <= ${MAX_REST_SECONDS} (got ${lo}, ${hi})`] : [];
 }
 
 /** The longest `before` chain (a chain of drive-test holds; each step is decoded and cached per worker). */

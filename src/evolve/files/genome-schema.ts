@@ -12,7 +12,7 @@ import { SQUASH_NAMES } from './neataptic-cppn.js';
 import { TASKS, TASK_RULES_VERSIONS } from '../episode/task-registry.js';
 import { OSCILLATORS, type Oscillator } from '../../sim/sensors.js';
 import { MATH_RULES } from '../../core/det-math.js';
-import { MAX_BEFORE } from '../episode/lead.js';
+import { MAX_BEFORE, MAX_REST_SECONDS } from '../episode/lead.js';
 
 export const GENOME_FORMAT = 'arachne-genome';
 export const GENOME_VERSION = 1;
@@ -147,6 +147,7 @@ export const ProvenanceSchema = v.strictObject({
 const TaskField = v.picklist(GENOME_TASKS as string[], `unknown task (known: ${GENOME_TASKS.join(', ')})`);
 
 const leadSeconds = v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(600));
+const restSeconds = v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(MAX_REST_SECONDS));
 
 /**
  * Optional (version 1 files without it stay valid): the controller that drove before this one in
@@ -178,6 +179,9 @@ export const LeadSchema = v.strictObject({
     path: v.optional(shortString),
     seconds: leadSeconds,
   })), v.maxLength(MAX_BEFORE))),
+  /** Optional: seconds of the rest pose after the lead in that evaluation (lead.ts LeadRequest.rest), and the training's range. */
+  rest: v.optional(restSeconds),
+  restRange: v.optional(v.tuple([restSeconds, restSeconds])),
 });
 
 export const GenomeFileSchema = v.strictObject({

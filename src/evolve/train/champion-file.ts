@@ -5,7 +5,7 @@
  */
 import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { runController, type Champion, type TrainConfig } from './trainer.js';
-import { beforeChainFor, leadAt, leadIndexFor } from './lead-config.js';
+import { beforeChainFor, leadAt, leadIndexFor, restSecondsFor } from './lead-config.js';
 import { TASK_RULES } from '../episode/tasks.js';
 import { feedbackSlotsFor } from '../episode/controller-kinds.js';
 import { drawLeadSeconds } from '../episode/lead.js';
@@ -57,6 +57,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
             ...(b.file.path !== undefined ? { path: b.file.path.slice(-200) } : {}), seconds: b.seconds,
           })),
         } : {}),
+        ...(pool!.rest ? { rest: restSecondsFor(pool!, champion.seed), restRange: pool!.rest } : {}),
       },
     } : {}),
   });

@@ -19,7 +19,9 @@ import type { SimParams } from '../../sim/params.js';
 import { SpiderWorld } from '../../sim/world.js';
 import type { CppnGenome } from '../genome/genome-types.js';
 import type { SubstrateSettings } from '../hyperneat/substrate.js';
-import { EpisodeRunner, type EpisodeOptions, type Kicks, type LeadSegment } from '../episode/episode.js';
+import { EpisodeRunner, type EpisodeOptions, type Kicks, type LeadIn, type LeadSegment } from '../episode/episode.js';
+import { restPhenome } from '../episode/rest-phenome.js';
+import type { SpiderModel } from '../../sim/model.js';
 import type { Phenome } from '../episode/control-loop.js';
 import { buildPhenome, type ControllerSpec } from '../hyperneat/controller.js';
 import type { TaskName, TaskRules } from '../episode/tasks.js';
@@ -119,6 +121,8 @@ export class EvalContext {
   private readonly runner = new EpisodeRunner();
   /** Decoded lead networks by (genome, substrate); a tick is stateless (flush first), so re-use is exact. */
   private readonly leads = new Map<string, Phenome>();
+  /** The rest pose's controller, per spider model (LeadRequest.rest). */
+  private readonly rests = new Map<SpiderModel, Phenome>();
   /**
    * Decoded candidates. Kept apart from `leads`: a lead and a candidate of the same genome must stay
    * two objects, since ControlLoop starts a new heading frame when the phenome object changes.
@@ -142,7 +146,7 @@ export class EvalContext {
       const world = this.worldFor(req.sim);
       const phenome = this.phenomes.get(req);
       const segment = (g: LeadStep): LeadSegment => ({ phenome: this.leadPhenome(g), oscillator: g.oscillator, seconds: g.seconds });
-      const lead = req.lead ? { ...segment(req.lead), ...(req.lead.before?.length ? { before: req.lead.before.map(segment) } : {}) } : undefined;
+      const lead = req.lead ? this.leadIn(req.lead, world.model, segment) : undefined;
       const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
       return {
         index: req.index,
@@ -165,6 +169,18 @@ export class EvalContext {
     for (const w of this.worlds.values()) w.dispose();
     this.worlds.clear();
     this.phenomes.clear();
+  }
+
+  /** The request's lead-in: its chain, the lead, then (LeadRequest.rest) the rest pose, which is then the segment handing over. */
+  private leadIn(lead: LeadRequest, model: SpiderModel, segment: (g: LeadStep) => LeadSegment): LeadIn {
+    const chain = [...(lead.before ?? []).map(segment), segment(lead)];
+    if (lead.rest) {
+      let rest = this.rests.get(model);
+      if (!rest) this.rests.set(model, (rest = restPhenome(model)));
+      chain.push({ phenome: rest, oscillator: 'constant', seconds: lead.rest });
+    }
+    const last = chain.pop()!;
+    return { ...last, ...(chain.length ? { before: chain } : {}) };
   }
 
   private leadPhenome(lead: LeadStep): Phenome {

@@ -8,7 +8,7 @@
 import { validateSimParams } from '../../sim/params.js';
 import type { EvalRequest } from './eval-context.js';
 import type { Kicks } from '../episode/episode.js';
-import { DEFAULT_LEAD_SECONDS, drawLeadSeconds, type LeadRequest } from '../episode/lead.js';
+import { DEFAULT_LEAD_SECONDS, drawLeadSeconds, drawRestSeconds, type LeadRequest } from '../episode/lead.js';
 import { isTaskName, type TaskName, type TaskRules } from '../episode/tasks.js';
 import { controllerSpecOf, recordedEvaluation, type GenomeFile } from '../files/genome-file.js';
 import type { MathRule } from '../../core/det-math.js';
@@ -90,5 +90,8 @@ function leadOf(file: GenomeFile, o: FileRequestOverrides, seed: number): LeadRe
   const before = o.lead === undefined && file.lead?.before?.length
     ? file.lead.before.map((b) => ({ ...controllerSpecOf(b), seconds: b.seconds }))
     : [];
-  return { ...spec, seconds, ...(before.length ? { before } : {}) };
+  // The recorded rest after the recorded lead, as recorded (with another seed: drawn from the recorded range).
+  const restRange = o.lead === undefined ? file.lead?.restRange : undefined;
+  const rest = !restRange ? 0 : o.seed === undefined ? file.lead!.rest ?? 0 : drawRestSeconds(seed, restRange);
+  return { ...spec, seconds, ...(before.length ? { before } : {}), ...(rest > 0 ? { rest } : {}) };
 }

@@ -4,7 +4,7 @@
  * request's lead (lead.ts): the pool's pick, the lead-in seconds and the chain before the lead,
  * each from the evaluation seed's own stream, so a request depends on nothing but its seed.
  */
-import { MAX_LEADS, beforeDrawProblems, drawBefore, drawLeadSeconds, leadRangeProblems, pickLead, type BeforeDraw, type LeadRequest } from '../episode/lead.js';
+import { MAX_LEADS, beforeDrawProblems, drawBefore, drawLeadSeconds, drawRestSeconds, leadRangeProblems, pickLead, restRangeProblems, type BeforeDraw, type LeadRequest } from '../episode/lead.js';
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { leadSpec } from './file-request.js';
 
@@ -27,6 +27,11 @@ export interface LeadConfig {
    * lead (e.g. stand or a turn, then 1-2 s of the walker's bridge, then the candidate).
    */
   before?: LeadBefore;
+  /**
+   * The rest pose after the lead (lead.ts LeadRequest.rest), seconds drawn per evaluation,
+   * uniform in [lo, hi): a candidate that takes over from a controller set's bridge via "rest".
+   */
+  rest?: [number, number];
 }
 
 export interface LeadBefore extends BeforeDraw {
@@ -48,7 +53,19 @@ export function checkedLead(lead: LeadConfig): LeadConfig {
     file, seconds: [lead.seconds[0], lead.seconds[1]], ...(lead.path !== undefined ? { path: lead.path } : {}),
     ...(others.length ? { others: others.map(checkedLeadFile) } : {}),
     ...(lead.before ? { before: checkedBefore(lead.before) } : {}),
+    ...(lead.rest !== undefined ? { rest: checkedRest(lead.rest) } : {}),
   };
+}
+
+function checkedRest(r: [number, number]): [number, number] {
+  const problems = restRangeProblems(r);
+  if (problems.length) throw new Error(problems.join('; '));
+  return [r[0], r[1]];
+}
+
+/** The rest seconds after the lead of the evaluation with seed `seed` (0: none). */
+export function restSecondsFor(lead: LeadConfig, seed: number): number {
+  return lead.rest ? drawRestSeconds(seed, lead.rest) : 0;
 }
 
 function checkedLeadFile(o: LeadFile): LeadFile {
@@ -81,5 +98,6 @@ export function leadIndexFor(lead: LeadConfig, seed: number): number {
 /** The lead part of the request with seed `seed`. */
 export function leadRequest(lead: LeadConfig, seed: number): LeadRequest {
   const before = beforeChainFor(lead, seed).map((s) => ({ ...leadSpec(s.file.file), seconds: s.seconds }));
-  return { ...leadSpec(leadAt(lead, leadIndexFor(lead, seed)).file), seconds: drawLeadSeconds(seed, lead.seconds), ...(before.length ? { before } : {}) };
+  const rest = restSecondsFor(lead, seed);
+  return { ...leadSpec(leadAt(lead, leadIndexFor(lead, seed)).file), seconds: drawLeadSeconds(seed, lead.seconds), ...(before.length ? { before } : {}), ...(rest > 0 ? { rest } : {}) };
 }
