@@ -7,7 +7,7 @@ import type { GenomeLibrary } from './library/store.js';
 import type { LiveClient } from './live-client.js';
 import { baseTask, isTaskName, type BaseTask } from '../evolve/episode/tasks.js';
 import type { Transition } from '../evolve/drive/transitions.js';
-import { steersWhenWalking, type Steering } from '../evolve/drive/steering.js';
+import { sharesTurner, type Steering } from '../evolve/drive/steering.js';
 
 export const SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const satisfies readonly BaseTask[];
 export type Slot = BaseTask;
@@ -68,8 +68,8 @@ export class ControllerSlots {
 
   /** A "walking" entry keeps its slot's turner for turns from a stand; with the slot cleared it steers always. */
   private steeringFor(assigned: ReadonlyMap<Slot, string>): Steering[] {
-    return this.steering.filter((s) => assigned.has(s.controller) && (steersWhenWalking(s) || !assigned.has(s.slot)))
-      .map((s) => (steersWhenWalking(s) && !assigned.has(s.slot) ? { ...s, when: 'always' as const } : s));
+    return this.steering.filter((s) => assigned.has(s.controller) && (sharesTurner(s) || !assigned.has(s.slot)))
+      .map((s) => (sharesTurner(s) && !assigned.has(s.slot) ? { ...s, when: 'always' as const } : s));
   }
 
   /** Reloads the current assignment (e.g. after switching the physics source). */

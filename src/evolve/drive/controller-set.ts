@@ -4,7 +4,7 @@
  * `arachne drive --set FILE` reads any set, so both run the same controllers. JSON:
  *
  *   format       "arachne-controller-set"
- *   version      5, 4 (the same without steering only while walking), 3 (without steering by a
+ *   version      5, 4 (the same without turns that share a turner, "when"), 3 (without steering by a
  *                held lead either), 2 (without steering) or 1
  *                (without transitions either); a newer
  *                version is refused with a message saying so, never misread
@@ -20,14 +20,15 @@
  *                a turn that steers the walker at `rate` rad/s instead of running a turner
  *                (steering.ts); or (version 4) `lead` instead of `rate`: the walker's heading input
  *                held at `lead` rad; a steered slot names no file in `controllers`, unless (version
- *                5) its entry says `"when": "walking"`: then the key steers the walker only while
- *                it walks and runs the slot's turner otherwise, which the slot must name
+ *                5) its entry says `"when": "walking"` or `"moving"`: then the key steers the walker
+ *                only while it walks (or, "moving", unless the spider stands) and runs the slot's
+ *                turner otherwise, which the slot must name
  *
  * Parsing only: reading the files the paths name is the caller's (Node or fetch).
  */
 import * as v from 'valibot';
 import { TransitionListSchema } from './transitions.js';
-import { SteeringListSchema } from './steering.js';
+import { SteeringListSchema, sharesTurner } from './steering.js';
 
 export const CONTROLLER_SET_FORMAT = 'arachne-controller-set';
 export const CONTROLLER_SET_VERSION = 5;
@@ -52,9 +53,9 @@ const ControllerSetSchema = v.pipe(v.strictObject({
 }), v.check((s) => s.version >= 2 || s.transitions.length === 0, 'transitions need version 2'),
 v.check((s) => s.version >= 3 || s.steering.length === 0, 'steering needs version 3'),
 v.check((s) => s.version >= 4 || s.steering.every((t) => t.lead === undefined), 'steering by a held lead needs version 4'),
-v.check((s) => s.version >= 5 || s.steering.every((t) => t.when === undefined), 'steering only while walking ("when") needs version 5'),
-v.check((s) => s.steering.every((t) => t.when === 'walking' || !s.controllers[t.slot]), 'a steered slot names no file in controllers (it runs the walker), unless it steers only while walking'),
-v.check((s) => s.steering.every((t) => t.when !== 'walking' || !!s.controllers[t.slot]), 'a slot that steers only while walking names its turner in controllers'));
+v.check((s) => s.version >= 5 || s.steering.every((t) => t.when === undefined), 'steering that shares a turner ("when") needs version 5'),
+v.check((s) => s.steering.every((t) => sharesTurner(t) || !s.controllers[t.slot]), 'a steered slot names no file in controllers (it runs the walker), unless it shares a turner ("when")'),
+v.check((s) => s.steering.every((t) => !sharesTurner(t) || !!s.controllers[t.slot]), 'a slot that steers only sometimes ("when") names its turner in controllers'));
 
 export type ControllerSet = v.InferOutput<typeof ControllerSetSchema>;
 

@@ -13,8 +13,9 @@
  * - a bridged switch (transitions.ts) runs its `via` controller first, for whole control ticks;
  * - a steered turn (steering.ts) runs the walker with a turning commanded heading instead of a turner;
  *   one that steers only while walking does so when the walker runs (or a bridge is on its way to
- *   it) and runs the slot's turner otherwise. A steered walker switches as the walker does: its
- *   bridges are the walker's, and it runs under steeredName(slot) but shows as its slot.
+ *   it) and runs the slot's turner otherwise; one that steers while moving runs the turner only
+ *   from a stand or the rest pose. A steered walker switches as the walker does: its bridges are
+ *   the walker's, and it runs under steeredName(slot) but shows as its slot.
  */
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../../sim/params.js';
@@ -27,9 +28,11 @@ import { controllerSpecOf, type GenomeFile } from '../files/genome-file.js';
 import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
 import type { DriveTrace } from './drive-metrics.js';
 import { findTransition, type Transition } from './transitions.js';
-import { steeredControllers, steeredName, steersWhenWalking, type Steering } from './steering.js';
+import { sharesTurner, steeredControllers, steeredName, type Steering } from './steering.js';
 
 export const REST = 'rest';
+/** The controllers under which the spider stands: a "moving" slot's key runs its turner only then (steering.ts). */
+const STANDING: ReadonlySet<string> = new Set(['stand', REST]);
 
 export interface NamedGenome {
   name: string;
@@ -71,9 +74,9 @@ export class DriveSession {
   private readonly euler = [0, 0, 0];
   /** A bridge under way: `to` takes over after `ticksLeft` more control ticks. */
   private bridge: { to: string; ticksLeft: number } | null = null;
-  /** Slots that steer only while walking, by slot name. */
-  private readonly whenWalking = new Map<string, Steering>();
-  /** Run names of steered walkers ("walking" slots) -> [their slot, the controller they steer]. */
+  /** Slots that share their key with a turner ("walking", "moving"), by slot name. */
+  private readonly withTurner = new Map<string, Steering>();
+  /** Run names of steered walkers of such slots -> [their slot, the controller they steer]. */
   private readonly steeredRuns = new Map<string, [string, string]>();
 
   constructor(readonly world: SpiderWorld, controllers: ReadonlyMap<string, DriverController>, readonly transitions: readonly Transition[] = [],
@@ -81,15 +84,15 @@ export class DriveSession {
     const all = new Map(controllers);
     for (const [name, c] of steeredControllers(steering, controllers)) all.set(name, c);
     for (const s of steering) {
-      if (!steersWhenWalking(s) || !all.has(steeredName(s.slot))) continue;
+      if (!sharesTurner(s) || !all.has(steeredName(s.slot))) continue;
       this.steeredRuns.set(steeredName(s.slot), [s.slot, s.controller]);
-      if (controllers.has(s.slot)) this.whenWalking.set(s.slot, s);
+      if (controllers.has(s.slot)) this.withTurner.set(s.slot, s);
     }
     all.set(REST, { phenome: restPhenome(world.model), oscillator: 'constant' });
     this.driver = new SpiderDriver(world, all);
   }
 
-  /** What runs now under its own name (a steered walker of a "walking" slot: steeredName(slot)). */
+  /** What runs now under its own name (a steered walker of a slot that shares its turner: steeredName(slot)). */
   get running(): string { return this.driver.current ?? REST; }
   /** The controller running now (during a bridge: its `via`), a steered walker shown as its slot. */
   get active(): string { return this.shown(this.running); }
@@ -117,24 +120,41 @@ export class DriveSession {
    * bridge's own `via` just keeps it).
    */
   use(name: string): boolean {
-    const walking = this.whenWalking.get(name);
-    if (walking && this.asSwitched(this.requestedRun) === walking.controller) return this.steer(steeredName(walking.slot));
+    const shared = this.withTurner.get(name);
+    if (shared && this.steersNow(shared)) return this.steer(shared);
     if (name === this.requested || !this.driver.names.includes(name)) return false;
-    this.bridge = null;
-    const t = findTransition(this.transitions, this.asSwitched(this.running), name);
-    if (t && this.driver.names.includes(t.via)) {
-      this.driver.use(t.via);
-      this.bridge = { to: name, ticksLeft: Math.max(1, Math.round(t.seconds * this.world.params.controlHz)) };
-    } else this.driver.use(name);
+    this.switchTo(name, this.asSwitched(this.running), name);
     return true;
   }
 
-  /** A "walking" slot's key while the walker runs: steer it (a bridge on its way to the walker goes on, to the steered walker). */
-  private steer(run: string): boolean {
+  /** Whether a shared slot's key steers the walker now (else it runs the slot's turner). */
+  private steersNow(s: Steering): boolean {
+    if (this.requestedRun === s.slot) return false; // its own turner already runs (or is on its way)
+    if (this.asSwitched(this.requestedRun) === s.controller) return true;
+    return s.when === 'moving' && !STANDING.has(this.asSwitched(this.running));
+  }
+
+  /**
+   * A shared slot's key, steering: from the walker (or a bridge on its way to it) the walker goes
+   * on, steered; from another controller (the other turner) the switch is the walker's, bridge and all.
+   */
+  private steer(s: Steering): boolean {
+    const run = steeredName(s.slot);
     if (this.requestedRun === run) return false;
-    if (this.bridge) this.bridge.to = run;
+    if (this.asSwitched(this.requestedRun) !== s.controller) this.switchTo(run, this.asSwitched(this.running), s.controller);
+    else if (this.bridge) this.bridge.to = run;
     else this.driver.use(run);
     return true;
+  }
+
+  /** Runs `run`, through the set's bridge from `from` to `to` when there is one (and its via is loaded). */
+  private switchTo(run: string, from: string, to: string): void {
+    this.bridge = null;
+    const t = findTransition(this.transitions, from, to);
+    if (t && this.driver.names.includes(t.via)) {
+      this.driver.use(t.via);
+      this.bridge = { to: run, ticksLeft: Math.max(1, Math.round(t.seconds * this.world.params.controlHz)) };
+    } else this.driver.use(run);
   }
 
   tick(): void {

@@ -36,21 +36,23 @@ export interface Steering {
   /** Or: the held heading input (rad, > 0; the slot gives the direction). Exactly one of the two (SteeringSchema). */
   lead?: number;
   /**
-   * When the key steers (version 5): "always" (absent: the slot runs nothing else), or "walking":
-   * only a key pressed while the walker runs (or is on its way) steers it; otherwise the key runs
-   * the slot's own turner, named in the set's controllers. Why: a turner turns in place several
-   * times faster than the steered walker (1.2 against 0.23 rad/s), but falls taking over from the
-   * walker mid-gait; steering keeps the walker's gait, so each key does what works from where the
-   * spider is.
+   * When the key steers (version 5): "always" (absent: the slot runs nothing else); "walking": only
+   * a key pressed while the walker runs (or is on its way) steers it, otherwise the key runs the
+   * slot's own turner, named in the set's controllers; "moving": the key runs the turner only while
+   * the spider stands (the stander or the rest pose runs) and steers the walker otherwise, after the
+   * other turner too. Why: a turner turns in place several times faster than the steered walker
+   * (1.2 against 0.23 rad/s), but falls taking over from the walker mid-gait, and (measured in
+   * session 11) from the other turner even through the rest pose; steering keeps the walker's gait,
+   * so each key does what works from where the spider is.
    */
   when?: SteerWhen;
 }
 
-export const STEER_WHEN = ['always', 'walking'] as const;
+export const STEER_WHEN = ['always', 'walking', 'moving'] as const;
 export type SteerWhen = (typeof STEER_WHEN)[number];
-/** Whether the slot's key steers only while walking (and runs the slot's turner otherwise). */
-export const steersWhenWalking = (s: Steering): boolean => s.when === 'walking';
-/** The name the steered variant of a "walking" slot runs under in a DriveSession (the slot's own name is its turner). */
+/** Whether the slot's key shares its slot with a turner ("walking" or "moving"): it steers only sometimes. */
+export const sharesTurner = (s: Steering): boolean => s.when === 'walking' || s.when === 'moving';
+/** The name the steered walker of a slot that shares its turner runs under in a DriveSession (the slot's own name is its turner). */
 export const steeredName = (slot: SteeredSlot): string => `${slot}:steered`;
 
 const positive = (max: number, unit: string) => v.pipe(v.number(), v.check((r) => Number.isFinite(r) && r > 0 && r <= max, `must be > 0 and at most ${max} ${unit}`));
@@ -83,14 +85,14 @@ export const steerLead = (s: Steering): number => signed(s, s.lead);
 /**
  * The steered slots as driver controllers: each the steered controller's phenome (the same object,
  * so a switch between them resets nothing) with its rate, named by its slot, or by steeredName for
- * a "walking" slot (whose slot name is its turner's). A slot whose controller is not loaded is
+ * a slot that shares its turner (whose slot name is the turner's). A slot whose controller is not loaded is
  * left out (its key does nothing, as an empty slot).
  */
 export function steeredControllers(list: readonly Steering[], controllers: ReadonlyMap<string, DriverController>): Map<string, DriverController> {
   const out = new Map<string, DriverController>();
   for (const s of list) {
     const base = controllers.get(s.controller);
-    if (base) out.set(steersWhenWalking(s) ? steeredName(s.slot) : s.slot, { phenome: base.phenome, oscillator: base.oscillator, steer: steerRate(s), lead: steerLead(s) });
+    if (base) out.set(sharesTurner(s) ? steeredName(s.slot) : s.slot, { phenome: base.phenome, oscillator: base.oscillator, steer: steerRate(s), lead: steerLead(s) });
   }
   return out;
 }
@@ -98,5 +100,5 @@ export function steeredControllers(list: readonly Steering[], controllers: Reado
 /** "turn_left steers walk at 1 rad/s", for tables and the page. */
 export function steeringText(s: Steering): string {
   const how = s.lead !== undefined ? `${s.slot} steers ${s.controller} with a held lead of ${s.lead} rad` : `${s.slot} steers ${s.controller} at ${s.rate} rad/s`;
-  return steersWhenWalking(s) ? `${how} while walking, else runs its turner` : how;
+  return s.when === 'walking' ? `${how} while walking, else runs its turner` : s.when === 'moving' ? `${how} unless standing, else runs its turner` : how;
 }

@@ -10,7 +10,7 @@ import { DriveSession, REST, driveControllers, drivePhysics } from '../../evolve
 import { validateGenomeFile } from '../../evolve/files/genome-file.js';
 import { FALL_CLEAR_SECONDS } from '../../evolve/drive/drive-metrics.js';
 import type { Transition } from '../../evolve/drive/transitions.js';
-import { steeredName, steersWhenWalking, type Steering } from '../../evolve/drive/steering.js';
+import { steeredName, sharesTurner, type Steering } from '../../evolve/drive/steering.js';
 import type { LiveController } from './types.js';
 
 export class LiveSim {
@@ -69,7 +69,7 @@ export class LiveSim {
     }
     this.tasks = new Map(checked.map((c) => [c.name, c.file.task]));
     // A steered turn runs its controller's genome: the task shown is that one's.
-    for (const s of steering) if (this.tasks.has(s.controller)) this.tasks.set(steersWhenWalking(s) ? steeredName(s.slot) : s.slot, this.tasks.get(s.controller)!);
+    for (const s of steering) if (this.tasks.has(s.controller)) this.tasks.set(sharesTurner(s) ? steeredName(s.slot) : s.slot, this.tasks.get(s.controller)!);
     this.transitions = transitions;
     this.steering = steering;
     this.install(next, first && (this.tasks.has(first) || first === REST) ? first : next.keys().next().value ?? REST);

@@ -1,0 +1,37 @@
+// Which handovers of a controller set fall (issue 9, session 11): short fixed key schedules, each
+// a first hold of 1-6 s (varied per seed) and then the key under test for --seconds, played with
+// the set's bridges and steering as `arachne drive` plays them (restNoise 0.01), over --seeds
+// seeds. Prints, per schedule, the sessions that fell and the mean turn rate of the last hold:
+// a minute's check of the switches the drive test's random sessions reach only now and then.
+//   npx tsx scripts/handover-check.mts --set FILE [--seeds 8] [--seconds 8] [--pairs A>D,D>A,S>A,S>D,>A,>D,A>W,D>W]
+import { parseArgs } from 'node:util';
+import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
+import { SpiderWorld } from '../src/sim/world.js';
+import { readSet } from '../src/cli/drive.js';
+import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../src/evolve/drive/drive-session.js';
+import { sessionMetrics } from '../src/evolve/drive/drive-metrics.js';
+import type { Hold } from '../src/evolve/drive/drive-schedule.js';
+
+const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '8' }, seconds: { type: 'string', default: '8' }, pairs: { type: 'string', default: 'A>D,D>A,S>A,S>D,>A,>D,A>W,D>W' } } });
+const { list, physics, transitions, steering } = readSet(values.set!);
+const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, physics), restNoise: 0.01 });
+const session = new DriveSession(world, driveControllers(list), transitions, steering);
+const seeds = Number(values.seeds);
+const seconds = Number(values.seconds);
+let total = 0;
+for (const pair of values.pairs.split(',')) {
+  const [first, key] = pair.split('>') as [Hold['key'] | '', Hold['key']];
+  let fell = 0;
+  let turn = 0;
+  for (let seed = 1; seed <= seeds; seed++) {
+    const holds: Hold[] = [...(first ? [{ key: first, seconds: 1 + ((seed * 7) % 11) / 2 }] : []), { key, seconds }];
+    const r = playSchedule(session, holds, 1000 + seed);
+    const m = sessionMetrics(r.trace);
+    if (m.falls > 0) fell++;
+    turn += key === 'A' ? m.turnLeft.radians / Math.max(m.turnLeft.seconds, 1e-9) : key === 'D' ? -m.turnRight.radians / Math.max(m.turnRight.seconds, 1e-9) : 0;
+  }
+  total += fell;
+  console.log(`${pair.padEnd(5)} fell in ${fell}/${seeds}${key === 'A' || key === 'D' ? `, turning ${(turn / seeds).toFixed(2)} rad/s` : ''}`);
+}
+console.log(`all: ${total} sessions fell`);
+world.dispose();
