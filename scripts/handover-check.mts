@@ -1,5 +1,5 @@
 // Which handovers of a controller set fall (issue 9, session 11): short fixed key schedules, each
-// a first hold of 1-6 s (varied per seed) and then the key under test for --seconds, played with
+// earlier holds of 1-6 s (varied per seed; "W>S>A": W, S, then A) and then the key under test for --seconds, played with
 // the set's bridges and steering as `arachne drive` plays them (restNoise 0.01), over --seeds
 // seeds. Prints, per schedule, the sessions that fell and the mean turn rate of the last hold:
 // a minute's check of the switches the drive test's random sessions reach only now and then.
@@ -20,11 +20,13 @@ const seeds = Number(values.seeds);
 const seconds = Number(values.seconds);
 let total = 0;
 for (const pair of values.pairs.split(',')) {
-  const [first, key] = pair.split('>') as [Hold['key'] | '', Hold['key']];
+  const keys = pair.split('>') as (Hold['key'] | '')[];
+  const key = keys.pop() as Hold['key'];
+  const before = keys.filter((k): k is Hold['key'] => k !== '');
   let fell = 0;
   let turn = 0;
   for (let seed = 1; seed <= seeds; seed++) {
-    const holds: Hold[] = [...(first ? [{ key: first, seconds: 1 + ((seed * 7) % 11) / 2 }] : []), { key, seconds }];
+    const holds: Hold[] = [...before.map((k, i) => ({ key: k, seconds: 1 + ((seed * 7 + i * 5) % 11) / 2 })), { key, seconds }];
     const r = playSchedule(session, holds, 1000 + seed);
     const m = sessionMetrics(r.trace);
     if (m.falls > 0) fell++;

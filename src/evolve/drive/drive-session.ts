@@ -103,8 +103,8 @@ export class DriveSession {
   private shown(name: string): string { return this.steeredRuns.get(name)?.[0] ?? name; }
   /** The controller `name` is for switching: a steered walker is its walker. */
   private asSwitched(name: string): string { return this.steeredRuns.get(name)?.[1] ?? name; }
-  /** The loaded controllers, "rest" left out. */
-  get names(): string[] { return this.driver.names.filter((n) => n !== REST); }
+  /** The loaded controllers, "rest" and the steered walkers of shared slots (shown as their slots) left out. */
+  get names(): string[] { return this.driver.names.filter((n) => n !== REST && !this.steeredRuns.has(n)); }
 
   /** A fresh world (its preparation runs through tick()), with `active` selected (directly, no bridge). */
   reset(seed: number, active = this.running): void {

@@ -25,6 +25,7 @@ export interface DefaultSet {
 export const SHIPPED_SETS: readonly { label: string; file: string }[] = [
   { label: 'Arachne controllers', file: 'default-set.json' },
   { label: 'Left turner, D steers', file: 'left-turner-set.json' },
+  { label: 'Turners from a stand', file: 'turners-set.json' },
   { label: "The paper's champions", file: 'paper-set.json' },
 ];
 
