@@ -122,7 +122,8 @@ export class DriveSession {
   use(name: string): boolean {
     const shared = this.withTurner.get(name);
     if (shared && this.steersNow(shared)) return this.steer(shared);
-    if (name === this.requested || !this.driver.names.includes(name)) return false;
+    // (A steered walker's run name is no key: it is reached through its slot.)
+    if (name === this.requested || !(name === REST || this.names.includes(name))) return false;
     this.switchTo(name, this.asSwitched(this.running), name);
     return true;
   }

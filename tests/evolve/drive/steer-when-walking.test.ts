@@ -62,6 +62,8 @@ describe('steering only while walking', () => {
     // The frame turns left at 1 rad/s, so the heading input (heading - frame) goes negative.
     expect(steered.at(-1)!.heading).toBeLessThan(-0.5);
     expect(s.use('turn_left')).toBe(false);
+    expect(s.use(steeredName('turn_right'))).toBe(false);
+    expect(s.names.sort()).toEqual(['stand', 'turn_left', 'turn_right', 'walk']);
     // S from the steered walker takes the walker's bridge (walk > stand via rest).
     s.use('stand');
     expect([s.running, s.requested]).toEqual(['rest', 'stand']);
