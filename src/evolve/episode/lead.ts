@@ -48,9 +48,7 @@ const REST_TAG = 0x52455354; // 'REST'
 
 /** Rest seconds of the evaluation with seed `evalSeed`: uniform in [lo, hi) (exactly lo when lo == hi), from a stream of its own. */
 export function drawRestSeconds(evalSeed: number, range: readonly [number, number]): number {
-  const [lo, hi] = range;
-  if (lo === hi) return lo;
-  return new Rng(deriveSeed(evalSeed, REST_TAG)).uniform(lo, hi);
+  return drawSeconds(evalSeed, REST_TAG, range);
 }
 
 /** Problems with a rest range ([] when fine). */
@@ -106,9 +104,12 @@ export const MAX_LEADS = 8;
 
 /** Lead-in seconds of the evaluation with seed `evalSeed`: uniform in [lo, hi) (exactly lo when lo == hi). */
 export function drawLeadSeconds(evalSeed: number, range: readonly [number, number]): number {
-  const [lo, hi] = range;
-  if (lo === hi) return lo;
-  return new Rng(deriveSeed(evalSeed, LEAD_TAG)).uniform(lo, hi);
+  return drawSeconds(evalSeed, LEAD_TAG, range);
+}
+
+/** Uniform in [lo, hi) from the evaluation seed's stream `tag` (exactly lo when lo == hi, no draw). */
+function drawSeconds(evalSeed: number, tag: number, [lo, hi]: readonly [number, number]): number {
+  return lo === hi ? lo : new Rng(deriveSeed(evalSeed, tag)).uniform(lo, hi);
 }
 
 /**
