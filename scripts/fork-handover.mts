@@ -9,18 +9,21 @@
 //     [--before FILE ... [--before-count LO,HI (1,2)] [--before-seconds LO,HI (1,10)]: a chain of these controllers
 //      drives before the lead, drawn per evaluation, as a person's earlier keys do (lead-config.ts LeadConfig.before)]
 //     [--rest LO,HI (the rest pose holds LO-HI s after the lead, as a set's bridge via "rest" does; lead-config.ts LeadConfig.rest)]
+//     [--handoff FILE ... [--handoff-seconds LO,HI (3,4)] [--handoff-weight W (0.5)] [--handoff-speed V (1)]: after each
+//      evaluation one of these controllers takes over and the fitness is scaled by how far it gets (episode/handoff.ts)]
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
 import { parseGenomeFile } from '../src/evolve/files/genome-file.js';
 import { checkedLead } from '../src/evolve/train/lead-config.js';
+import { checkedHandoff } from '../src/evolve/train/handoff-config.js';
 import { controllerKind } from '../src/evolve/episode/controller-kinds.js';
 import { isTaskName } from '../src/evolve/episode/task-registry.js';
 import { validateSimParams } from '../src/sim/params.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false }, before: { type: 'string', multiple: true }, 'before-count': { type: 'string', default: '1,2' }, 'before-seconds': { type: 'string', default: '1,10' }, rest: { type: 'string' } },
+  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false }, before: { type: 'string', multiple: true }, 'before-count': { type: 'string', default: '1,2' }, 'before-seconds': { type: 'string', default: '1,10' }, rest: { type: 'string' }, handoff: { type: 'string', multiple: true }, 'handoff-seconds': { type: 'string', default: '3,4' }, 'handoff-weight': { type: 'string', default: '0.5' }, 'handoff-speed': { type: 'string', default: '1' } },
 });
 const [src, dst] = positionals;
 if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.mts SRC DST --lead FILE [--lead FILE ...]');
@@ -50,6 +53,12 @@ const before = values.before?.length
   ? { pool: values.before.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p })), count: pair(values['before-count']), seconds: pair(values['before-seconds']) }
   : undefined;
 t.config.lead = checkedLead({ file: leads[0].file, path: leads[0].path, seconds: [lo, hi], ...(leads.length > 1 ? { others: leads.slice(1) } : {}), ...(before ? { before } : {}), ...(values.rest ? { rest: pair(values.rest) } : {}) });
+if (values.handoff?.length) {
+  t.config.handoff = checkedHandoff({
+    pool: values.handoff.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p })),
+    seconds: pair(values['handoff-seconds']), weight: Number(values['handoff-weight']), speed: Number(values['handoff-speed']),
+  });
+}
 t.records = [];
 t.champion = null;
 // The old scores were measured on other conditions: NEAT's stagnation counters start afresh too, or the
@@ -57,7 +66,7 @@ t.champion = null;
 // cuts the population to its two best species (it did so in session 8's first chain forks).
 resetStagnation(t.population);
 writeFileSync(dst, JSON.stringify(t));
-console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s${before ? `, after ${before.count.join('-')} of ${before.pool.length} for ${before.seconds.join('-')} s` : ''}${values.rest ? `, then the rest pose for ${values.rest} s` : ''}; config`, JSON.stringify({ ...t.config, lead: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
+console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s${before ? `, after ${before.count.join('-')} of ${before.pool.length} for ${before.seconds.join('-')} s` : ''}${values.rest ? `, then the rest pose for ${values.rest} s` : ''}${values.handoff?.length ? `, then ${values.handoff.length} followers for ${values['handoff-seconds']} s (weight ${values['handoff-weight']}, speed ${values['handoff-speed']})` : ''}; config`, JSON.stringify({ ...t.config, lead: undefined, handoff: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
 
 /** Forgets the population's and its species' best fitness so far (the scores of the run before the fork). */
 function resetStagnation(p: { bestEver: unknown; gensSinceBestFitnessLastChanged: number; species: { bestFitness: number; gensNoImprovement: number }[] }): void {

@@ -101,6 +101,13 @@ export const TrainConfigSchema = v.pipe(
       // The rest pose after the lead (lead-config.ts LeadConfig.rest).
       rest: v.optional(v.pipe(v.tuple([finite, finite]), problems((r) => restRangeProblems(r)))),
     })),
+    // A follower after each evaluation (handoff-config.ts HandoffConfig); checkedHandoff checks the numbers.
+    handoff: v.optional(v.object({
+      pool: v.pipe(v.array(LeadFileValue), v.minLength(1), v.maxLength(MAX_LEADS)),
+      seconds: v.tuple([finite, finite]),
+      weight: finite,
+      speed: finite,
+    })),
     robust: v.optional(v.pipe(
       v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number() }),
       problems((r) => robustProblems(r as RobustScoring)),

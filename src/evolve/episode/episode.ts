@@ -31,6 +31,10 @@
  * every joint target offset by a uniform draw in +-strength for KICK_TICKS
  * ticks, at times drawn uniformly in [1 s, seconds - 1 s) from the episode
  * seed (a stream of its own, so kicks never change the start's noise).
+ *
+ * Handoff (`handoff`, off by default; handoff.ts): after the candidate's part a follower drives
+ * for its seconds, without a reset, and scales the candidate's fitness by how far it got. The
+ * result's fall, distance and ticks stay the candidate's; the hash is the world's at the end.
  */
 import { eulerAngles, type Oscillator } from '../../sim/sensors.js';
 import { POSE_FLOATS, VELOCITY_FLOATS, upAxisY, type SpiderWorld } from '../../sim/world.js';
@@ -41,6 +45,7 @@ import { ControlLoop, type Phenome } from './control-loop.js';
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { hypot2 } from '../../core/det-math.js';
 import { JOINT_SLOT } from '../../sim/sensors.js';
+import { handoffScore } from './handoff.js';
 
 export type { Phenome } from './control-loop.js';
 
@@ -72,6 +77,12 @@ export interface LeadSegment {
   seconds: number;
 }
 
+/** The controller that takes over after the candidate (handoff.ts), with its score's weight and speed. */
+export interface HandoffSegment extends LeadSegment {
+  weight: number;
+  speed: number;
+}
+
 /** The controller that drives before the candidate, after an optional chain of earlier ones. */
 export interface LeadIn extends LeadSegment {
   /** Controllers that drive first, in order, each handing over without a reset; absent: none. */
@@ -86,6 +97,8 @@ export interface EpisodeOptions {
   seed: number;
   io: ControllerIO;
   lead?: LeadIn;
+  /** A follower after the candidate's part, scoring the handover (see the header); absent: none. */
+  handoff?: HandoffSegment;
   /** End the episode once the sternum moved < STALL_DISTANCE over this many whole seconds (0 or absent: never). */
   stallSeconds?: number;
   /** Jolts during the candidate's part (see the header); absent: none. */
@@ -210,16 +223,35 @@ export class EpisodeRunner {
     let fitness = world.nan ? tracker.finish(0, opts.seconds) : tracker.finish(alive, opts.seconds);
     if (opts.lead) fitness = makeFitness(fitness.value, { ...fitness.terms, leadSeconds: leadTicks / hz, leadFell });
     if (ring) fitness = makeFitness(fitness.value, { ...fitness.terms, stalledAt });
+    // The candidate's own outcome, before a follower moves the world on.
+    const fell = world.fell;
+    const fellAt = fell ? (world.fellAtTick - leadTicks) / hz : null;
+    const touchedAt = world.touchedAtTick >= leadTicks ? (world.touchedAtTick - leadTicks) / hz : null;
+    const ticks = world.controlTicks - leadTicks;
+    if (opts.handoff && !world.nan) fitness = this.handoff(world, opts.handoff, fitness, fell, s);
     return {
       fitness: world.nan ? { value: 0, terms: { ...fitness.terms, nan: 1 } } : fitness,
-      fell: world.fell,
-      fellAt: world.fell ? (world.fellAtTick - leadTicks) / hz : null,
-      touchedAt: world.touchedAtTick >= leadTicks ? (world.touchedAtTick - leadTicks) / hz : null,
+      fell, fellAt, touchedAt,
       distance: zAtStop - z0,
       nan: world.nan,
-      ticks: world.controlTicks - leadTicks,
+      ticks,
       hash: world.nan ? 'nan' : world.hash(),
     };
+  }
+
+  /** Runs the follower (unless the candidate fell) and scales `fitness` by its score (handoff.ts). */
+  private handoff(world: SpiderWorld, h: HandoffSegment, fitness: Fitness, fell: boolean, s: number): Fitness {
+    let distance = 0;
+    let followerFell = 0;
+    if (!fell) {
+      const x0 = world.poses[s], z0 = world.poses[s + 2];
+      const n = Math.round(h.seconds * world.params.controlHz);
+      for (let t = 0; t < n && !world.nan && !world.fell; t++) this.loop.tick(world, h.phenome, h.oscillator);
+      followerFell = world.fell ? 1 : 0;
+      distance = hypot2(world.poses[s] - x0, world.poses[s + 2] - z0);
+    }
+    const score = handoffScore(distance, h.seconds, h.speed, fell || followerFell === 1);
+    return makeFitness(fitness.value * (1 - h.weight + h.weight * score), { ...fitness.terms, handoffSeconds: h.seconds, handoffDistance: distance, handoffFell: followerFell, handoffScore: score });
   }
 
   /**

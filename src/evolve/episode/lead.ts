@@ -108,7 +108,7 @@ export function drawLeadSeconds(evalSeed: number, range: readonly [number, numbe
 }
 
 /** Uniform in [lo, hi) from the evaluation seed's stream `tag` (exactly lo when lo == hi, no draw). */
-function drawSeconds(evalSeed: number, tag: number, [lo, hi]: readonly [number, number]): number {
+export function drawSeconds(evalSeed: number, tag: number, [lo, hi]: readonly [number, number]): number {
   return lo === hi ? lo : new Rng(deriveSeed(evalSeed, tag)).uniform(lo, hi);
 }
 

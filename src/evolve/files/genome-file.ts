@@ -21,6 +21,9 @@
  *               `fitness` (genome, substrate, controller, its provenance, the lead-in seconds
  *               and the range they were drawn from; optionally `before`, the chain of controllers
  *               that drove before it), so a replay can reproduce the fitness
+ *   handoff     optional: the follower that took over after it in that evaluation (genome,
+ *               substrate, controller, its seconds and their range, the score's weight and speed;
+ *               episode/handoff.ts), likewise
  *
  * Loading never evaluates anything from the file, rejects `__proto__` / `constructor` /
  * `prototype` keys anywhere, and reports the first problem with the path of the field.
@@ -156,11 +159,18 @@ function checkSemantics(file: GenomeFile): void {
       if (p.length > 0) throw new GenomeFileError(`lead.before[${i}].genome`, p.slice(0, 5).join('; '));
     });
   }
+  if (file.handoff) {
+    const p = genomeProblems(file.handoff.genome as CppnGenome);
+    if (p.length > 0) throw new GenomeFileError('handoff.genome', p.slice(0, 5).join('; '));
+    const [lo, hi] = file.handoff.secondsRange;
+    if (lo > hi) throw new GenomeFileError('handoff.secondsRange', `lo ${lo} > hi ${hi}`);
+  }
   // The IO scheme decides which slots feed back (sensors.ts observe); the field records it, and must agree.
   const controllers: [string, GenomeFile['controller']][] = [
     ['controller', file.controller],
     ...(file.lead ? [['lead.controller', file.lead.controller] as [string, GenomeFile['controller']]] : []),
     ...(file.lead?.before ?? []).map((b, i) => [`lead.before[${i}].controller`, b.controller] as [string, GenomeFile['controller']]),
+    ...(file.handoff ? [['handoff.controller', file.handoff.controller] as [string, GenomeFile['controller']]] : []),
   ];
   for (const [path, c] of controllers) {
     const want = feedbackSlotsFor(c.oscillator);

@@ -13,6 +13,7 @@ import { TASKS, TASK_RULES_VERSIONS } from '../episode/task-registry.js';
 import { OSCILLATORS, type Oscillator } from '../../sim/sensors.js';
 import { MATH_RULES } from '../../core/det-math.js';
 import { MAX_BEFORE, MAX_REST_SECONDS } from '../episode/lead.js';
+import { MAX_HANDOFF_SECONDS, MAX_HANDOFF_SPEED } from '../episode/handoff.js';
 
 export const GENOME_FORMAT = 'arachne-genome';
 export const GENOME_VERSION = 1;
@@ -184,6 +185,25 @@ export const LeadSchema = v.strictObject({
   restRange: v.optional(v.tuple([restSeconds, restSeconds])),
 });
 
+const handoffSeconds = v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(MAX_HANDOFF_SECONDS));
+
+/**
+ * Optional: the follower that took over after this controller in the evaluation that measured
+ * `fitness` (EvalRequest.handoff, episode/handoff.ts), so a replay can reproduce it.
+ */
+export const HandoffSchema = v.strictObject({
+  task: TaskField,
+  genome: CppnGenomeSchema,
+  substrate: SubstrateSchema,
+  controller: ControllerSchema,
+  path: v.optional(shortString),
+  /** Follower seconds of that evaluation, and the range training drew them from. */
+  seconds: handoffSeconds,
+  secondsRange: v.tuple([handoffSeconds, handoffSeconds]),
+  weight: v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(1)),
+  speed: v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(MAX_HANDOFF_SPEED)),
+});
+
 export const GenomeFileSchema = v.strictObject({
   format: v.literal(GENOME_FORMAT),
   version: v.literal(GENOME_VERSION),
@@ -202,4 +222,5 @@ export const GenomeFileSchema = v.strictObject({
   }),
   provenance: ProvenanceSchema,
   lead: v.optional(LeadSchema),
+  handoff: v.optional(HandoffSchema),
 });

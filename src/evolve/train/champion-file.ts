@@ -6,6 +6,8 @@
 import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { runController, type Champion, type TrainConfig } from './trainer.js';
 import { beforeChainFor, leadAt, leadIndexFor, restSecondsFor } from './lead-config.js';
+import { followerFor } from './handoff-config.js';
+import { drawHandoffSeconds } from '../episode/handoff.js';
 import { TASK_RULES } from '../episode/tasks.js';
 import { feedbackSlotsFor } from '../episode/controller-kinds.js';
 import { drawLeadSeconds } from '../episode/lead.js';
@@ -19,6 +21,8 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
   const pool = config.lead;
   const lead = pool ? leadAt(pool, champion.leadIndex ?? leadIndexFor(pool, champion.seed)) : undefined;
   const before = pool ? beforeChainFor(pool, champion.seed) : [];
+  // The follower that took over in that evaluation (episode/handoff.ts).
+  const follower = config.handoff ? followerFor(config.handoff, champion.seed) : undefined;
   return createGenomeFile({
     task: config.task,
     genome: champion.genome,
@@ -58,6 +62,14 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
           })),
         } : {}),
         ...(pool!.rest ? { rest: restSecondsFor(pool!, champion.seed), restRange: pool!.rest } : {}),
+      },
+    } : {}),
+    ...(follower ? {
+      handoff: {
+        task: follower.file.task, genome: follower.file.cppn.genome, substrate: follower.file.substrate, controller: follower.file.controller,
+        ...(follower.path !== undefined ? { path: follower.path.slice(-200) } : {}),
+        seconds: drawHandoffSeconds(champion.seed, config.handoff!.seconds), secondsRange: config.handoff!.seconds,
+        weight: config.handoff!.weight, speed: config.handoff!.speed,
       },
     } : {}),
   });

@@ -26,6 +26,7 @@ import type { Phenome } from '../episode/control-loop.js';
 import { buildPhenome, type ControllerSpec } from '../hyperneat/controller.js';
 import type { TaskName, TaskRules } from '../episode/tasks.js';
 import { MAX_LEADS, type LeadRequest, type LeadStep } from '../episode/lead.js';
+import type { HandoffRequest } from '../episode/handoff.js';
 import { MATH_RULE, mathRule, withMath, type MathRule } from '../../core/det-math.js';
 
 export interface EvalRequest {
@@ -51,6 +52,8 @@ export interface EvalRequest {
   kicks?: Kicks;
   /** Another controller that drives for lead.seconds first; the candidate takes over without a reset. */
   lead?: LeadRequest;
+  /** A follower that takes over after the candidate and scales its fitness (handoff.ts); absent: none. */
+  handoff?: HandoffRequest;
 }
 
 /** Called after every control tick of the candidate, with the world and the tick's outputs. */
@@ -147,7 +150,8 @@ export class EvalContext {
       const phenome = this.phenomes.get(req);
       const segment = (g: LeadStep): LeadSegment => ({ phenome: this.leadPhenome(g), oscillator: g.oscillator, seconds: g.seconds });
       const lead = req.lead ? this.leadIn(req.lead, world.model, segment) : undefined;
-      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}), ...(onTick ? { onTick } : {}) });
+      const handoff = req.handoff ? { phenome: this.leadPhenome(req.handoff, 'handoff'), oscillator: req.handoff.oscillator, seconds: req.handoff.seconds, weight: req.handoff.weight, speed: req.handoff.speed } : undefined;
+      const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}), ...(handoff ? { handoff } : {}), ...(onTick ? { onTick } : {}) });
       return {
         index: req.index,
         fitness: r.nan ? 0 : r.fitness.value,
@@ -183,7 +187,7 @@ export class EvalContext {
     return { ...last, ...(chain.length ? { before: chain } : {}) };
   }
 
-  private leadPhenome(lead: LeadStep): Phenome {
+  private leadPhenome(lead: LeadStep, role = 'lead'): Phenome {
     // The decoded weights depend on the math rule in force (evaluate's).
     const key = JSON.stringify([lead.genome, lead.substrate, lead.oscillator, lead.mirror === true, mathRule()]);
     let p = this.leads.get(key);
@@ -191,10 +195,10 @@ export class EvalContext {
       try {
         p = buildPhenome(lead);
       } catch (err) {
-        throw new Error(`lead: ${err instanceof Error ? err.message : String(err)}`);
+        throw new Error(`${role}: ${err instanceof Error ? err.message : String(err)}`);
       }
-      // A lead and its `before` chain draw from a pool of at most MAX_LEADS controllers each.
-      if (this.leads.size >= 2 * MAX_LEADS) this.leads.clear();
+      // A lead, its `before` chain and a handoff draw from a pool of at most MAX_LEADS controllers each.
+      if (this.leads.size >= 3 * MAX_LEADS) this.leads.clear();
       this.leads.set(key, p);
     }
     return p;

@@ -9,6 +9,7 @@ import { validateSimParams } from '../../sim/params.js';
 import type { EvalRequest } from './eval-context.js';
 import type { Kicks } from '../episode/episode.js';
 import { DEFAULT_LEAD_SECONDS, drawLeadSeconds, drawRestSeconds, type LeadRequest } from '../episode/lead.js';
+import { drawHandoffSeconds } from '../episode/handoff.js';
 import { isTaskName, type TaskName, type TaskRules } from '../episode/tasks.js';
 import { controllerSpecOf, recordedEvaluation, type GenomeFile } from '../files/genome-file.js';
 import type { MathRule } from '../../core/det-math.js';
@@ -30,6 +31,8 @@ export interface FileRequestOverrides {
   physics?: Readonly<Record<string, unknown>>;
   /** Physics overrides on top of the file's (or `physics`), e.g. `{ restNoise: 0.05 }`. */
   sim?: Readonly<Record<string, unknown>>;
+  /** null: no follower after the candidate (its fitness without the handoff); absent: the recorded one, if any (episode/handoff.ts). */
+  handoff?: null;
   /** Another controller to drive first (its genome file); null: none; absent: the recorded lead, if any. */
   lead?: GenomeFile | null;
   /**
@@ -56,6 +59,9 @@ export function fileRequest(file: GenomeFile, overrides: FileRequestOverrides = 
   const stallSeconds = o.stallSeconds ?? recorded.stallSeconds;
   const kicks = o.kicks === null ? undefined : o.kicks ?? recorded.kicks;
   const lead = leadOf(file, o, seed);
+  // The recorded follower, for its recorded seconds (another seed: drawn from the recorded range).
+  const h = o.handoff === null ? undefined : file.handoff;
+  const handoff = h ? { ...controllerSpecOf(h), seconds: o.seed === undefined ? h.seconds : drawHandoffSeconds(seed, h.secondsRange), weight: h.weight, speed: h.speed } : undefined;
   return {
     index: o.index ?? 0,
     ...controllerSpecOf({ genome: file.cppn.genome, substrate: file.substrate, controller: file.controller }),
@@ -67,6 +73,7 @@ export function fileRequest(file: GenomeFile, overrides: FileRequestOverrides = 
     ...(stallSeconds ? { stallSeconds } : {}),
     ...(kicks ? { kicks } : {}),
     ...(lead ? { lead } : {}),
+    ...(handoff ? { handoff } : {}),
   };
 }
 

@@ -22,6 +22,7 @@ import type { SubstrateSettings } from '../hyperneat/substrate.js';
 import { controllerKind, oscillatorForTask, type IoScheme } from '../episode/controller-kinds.js';
 import { baseTask, type TaskName } from '../episode/tasks.js';
 import { checkedLead, leadIndexFor, leadRequest, type LeadConfig } from './lead-config.js';
+import { checkedHandoff, handoffRequest, type HandoffConfig } from './handoff-config.js';
 import { medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
 import type { Kicks } from '../episode/episode.js';
 
@@ -41,6 +42,8 @@ export interface TrainConfig {
   substrate: SubstrateSettings;
   /** A lead-in before every evaluation; absent: the candidate starts from the prepared pose. */
   lead?: LeadConfig;
+  /** A follower after every evaluation that scores the handover (episode/handoff.ts); absent: none. */
+  handoff?: HandoffConfig;
   /** Score each genome over several draws (robust.ts); absent: one draw per genome. */
   robust?: RobustScoring;
   /** Disturbances in every evaluation (episode.ts); absent: none. */
@@ -125,6 +128,7 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     substrate: rest.substrate ?? kind.substrate(),
     ...(rest.stallSeconds ? { stallSeconds: checkedStallSeconds(task, rest.stallSeconds, rest.seconds ?? 10) } : {}),
     ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
+    ...(rest.handoff ? { handoff: checkedHandoff(rest.handoff) } : {}),
     ...(rest.robust ? { robust: checkedRobust(rest.robust) } : {}),
     ...(rest.kicks ? { kicks: rest.kicks } : {}),
     ...(rest.io ? { io: rest.io } : {}),
@@ -166,7 +170,8 @@ export class Trainer {
   static fromCheckpoint(json: TrainerCheckpoint): Trainer {
     if (!json || json.format !== CHECKPOINT_FORMAT) throw new Error('not an Arachne training checkpoint');
     if (json.version > CHECKPOINT_VERSION) throw new Error(`checkpoint version ${json.version} is newer than this Arachne supports (${CHECKPOINT_VERSION})`);
-    const config = json.config.lead ? { ...json.config, lead: checkedLead(json.config.lead) } : json.config;
+    let config = json.config.lead ? { ...json.config, lead: checkedLead(json.config.lead) } : json.config;
+    if (config.handoff) config = { ...config, handoff: checkedHandoff(config.handoff) };
     if (config.stallSeconds !== undefined) checkedStallSeconds(config.task, config.stallSeconds, config.seconds);
     if (config.robust) checkedRobust(config.robust);
     return new Trainer(config, Population.fromJSON(json.population), [...json.records], json.champion);
@@ -193,6 +198,7 @@ export class Trainer {
       ...(c.stallSeconds ? { stallSeconds: c.stallSeconds } : {}),
       ...(c.kicks ? { kicks: c.kicks } : {}),
       ...(c.lead ? { lead: leadRequest(c.lead, seed) } : {}),
+      ...(c.handoff ? { handoff: handoffRequest(c.handoff, seed) } : {}),
     };
   }
 
@@ -225,7 +231,7 @@ export class Trainer {
 
   private episodesIgnoreSeed(): boolean {
     const c = this.config;
-    return !c.robust && !c.kicks && !c.lead && !((c.sim.restNoise ?? 0) > 0);
+    return !c.robust && !c.kicks && !c.lead && !c.handoff && !((c.sim.restNoise ?? 0) > 0);
   }
 
   /** Per genome: a result to reuse ('told' repeats of the generation before, when at hand), a placeholder for siblings, or null. */
