@@ -61,6 +61,7 @@ options:
   --lead-seconds S      lead-in seconds, 0-${MAX_LEAD_SECONDS} (default: the recorded one, else drawn from the seed
                         in ${DEFAULT_LEAD_SECONDS.join('-')} s)
   --no-lead             run the candidate alone from the prepared pose
+  --no-handoff          leave out the recorded follower after the candidate (its own fitness)
   --no-kicks            leave out the disturbances the file records
   --trace OUT.csv       the sternum at every control tick: t, x, y (height), z (forward), upright, fell
   --json                one line of JSON (with distance_per_10s: forward distance per whole 10 s)
@@ -112,6 +113,7 @@ function parseReplayArgs(argv: string[]): ReplayArgs {
       'stall-stop': { type: 'string' },
       sim: { type: 'string' },
       'no-kicks': { type: 'boolean', default: false },
+      'no-handoff': { type: 'boolean', default: false },
     },
   });
   const path = positionals[0];
@@ -143,6 +145,7 @@ function parseReplayArgs(argv: string[]): ReplayArgs {
       task, sim, seconds, seed, rules, math, stallSeconds, leadSeconds,
       ...(values['no-lead'] ? { lead: null } : leadFile ? { lead: leadFile } : {}),
       ...(values['no-kicks'] ? { kicks: null } : {}),
+      ...(values['no-handoff'] ? { handoff: null } : {}),
     });
   } catch (err) {
     throw new Error(`${path}: ${(err as Error).message}`);
@@ -195,6 +198,7 @@ function report(args: ReplayArgs, { result: r, trace, wallSeconds }: Replayed) {
     seconds: req.seconds,
     seed: req.seed,
     ...(req.lead ? { lead: args.leadPath ?? 'recorded', lead_seconds: r.terms.leadSeconds, lead_fell: r.terms.leadFell === 1 } : {}),
+    ...(req.handoff ? { handoff_seconds: r.terms.handoffSeconds, handoff_distance: r.terms.handoffDistance, handoff_fell: r.terms.handoffFell === 1 } : {}),
     // A recorded chain before the lead (lead.before) runs as recorded; lead_seconds covers it too.
     ...(req.lead?.before?.length ? { lead_before: req.lead.before.length } : {}),
     nan: r.nan,

@@ -7,6 +7,7 @@ import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
 import { TASKS, isTaskName, type TaskName } from '../evolve/episode/tasks.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEADS, beforeDrawProblems, leadRangeProblems } from '../evolve/episode/lead.js';
+import { DEFAULT_HANDOFF_SECONDS, DEFAULT_HANDOFF_SPEED, DEFAULT_HANDOFF_WEIGHT, MAX_FOLLOWERS, handoffProblems } from '../evolve/episode/handoff.js';
 import { IO_SCHEMES, type IoScheme } from '../evolve/episode/controller-kinds.js';
 import { AGGREGATES, type Aggregate, type RobustScoring } from '../evolve/train/robust.js';
 import type { Kicks } from '../evolve/episode/episode.js';
@@ -42,6 +43,8 @@ export interface NewRunArgs {
   seconds: number;
   populationSize: number;
   stallSeconds?: number;
+  /** --handoff FILE (repeated: a pool) with its seconds, weight and speed (episode/handoff.ts). */
+  handoff?: { paths: string[]; seconds: [number, number]; weight: number; speed: number };
   /** --lead FILE (repeated: a handover pool) with its lead-in range. */
   lead?: { paths: string[]; seconds: [number, number]; before?: { paths: string[]; count: [number, number]; seconds: [number, number] } };
   io?: IoScheme;
@@ -74,6 +77,11 @@ function parseFlags(argv: string[]) {
       before: { type: 'string', multiple: true },
       'before-count': { type: 'string' },
       'before-seconds': { type: 'string' },
+      /** Followers after the candidate (episode/handoff.ts). */
+      handoff: { type: 'string', multiple: true },
+      'handoff-seconds': { type: 'string' },
+      'handoff-weight': { type: 'string' },
+      'handoff-speed': { type: 'string' },
       /** End an evaluation once the spider has stalled (moved < 0.1 units) for S whole seconds: cheap long episodes. */
       'stall-stop': { type: 'string' },
       /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
@@ -110,7 +118,7 @@ function resumeArgs(values: FlagValues, generationsGiven: boolean): ResumeArgs {
   return {
     kind: 'resume',
     ...(generationsGiven ? { generations: intArg('generations', values.generations, 1, 1e6) } : {}),
-    ignoredLead: values.lead !== undefined || values['lead-seconds'] !== undefined || values.before !== undefined,
+    ignoredLead: values.lead !== undefined || values['lead-seconds'] !== undefined || values.before !== undefined || values.handoff !== undefined,
     ignoredStallStop: values['stall-stop'] !== undefined,
   };
 }
@@ -131,10 +139,12 @@ function newRunArgs(values: FlagValues): NewRunArgs {
     populationSize: intArg('population', values.population, 4, 10000),
     ...(values['stall-stop'] !== undefined ? { stallSeconds: intArg('stall-stop', values['stall-stop'], 1, 3600) } : {}),
     ...(leadPaths.length > 0 ? { lead: { paths: leadPaths, seconds: leadSecondsArg(values['lead-seconds']), ...(values.before ? { before: beforeArg(values) } : {}) } } : {}),
+    ...(values.handoff !== undefined ? { handoff: handoffArg(values) } : {}),
     ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
     ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
     ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
   };
+  if (values.handoff === undefined && (values['handoff-seconds'] ?? values['handoff-weight'] ?? values['handoff-speed']) !== undefined) throw new Error('--handoff-seconds / --handoff-weight / --handoff-speed need --handoff FILE');
   if (values.draws === undefined && (values.aggregate !== undefined || values['no-racing'])) throw new Error('--aggregate / --no-racing need --draws K');
   if (values.sim !== undefined) args.sim = simOverridesArg(values.sim);
   if (values.init !== undefined) args.init = values.init;
@@ -167,6 +177,22 @@ function beforeArg(values: FlagValues): { paths: string[]; count: [number, numbe
   const problems = beforeDrawProblems({ count, seconds }, paths.length);
   if (problems.length) throw new Error(`--before: ${problems.join('; ')}`);
   return { paths, count, seconds };
+}
+
+/** --handoff FILE (repeated), --handoff-seconds LO,HI (default 3,4), --handoff-weight W (0.5), --handoff-speed V (1). */
+function handoffArg(values: FlagValues): NonNullable<NewRunArgs['handoff']> {
+  const paths = values.handoff ?? [];
+  if (paths.length > MAX_FOLLOWERS) throw new Error(`--handoff: at most ${MAX_FOLLOWERS} files`);
+  const parts = (values['handoff-seconds'] ?? DEFAULT_HANDOFF_SECONDS.join(',')).split(',').map((p) => Number(p.trim()));
+  const h = {
+    paths,
+    seconds: [parts[0], parts[1] ?? parts[0]] as [number, number],
+    weight: values['handoff-weight'] === undefined ? DEFAULT_HANDOFF_WEIGHT : Number(values['handoff-weight']),
+    speed: values['handoff-speed'] === undefined ? DEFAULT_HANDOFF_SPEED : Number(values['handoff-speed']),
+  };
+  const problems = parts.length > 2 ? ['handoff seconds: expected lo,hi'] : handoffProblems(h);
+  if (problems.length) throw new Error(`--handoff: ${problems.join('; ')}`);
+  return h;
 }
 
 /** "lo,hi" or one number (a fixed lead-in). */

@@ -26,7 +26,7 @@ export function resumeTrainer(out: string, args: ResumeArgs, log: Log): TrainSta
   const trainer = Trainer.fromCheckpoint(JSON.parse(readFileSync(path, 'utf8')) as TrainerCheckpoint);
   const timed = readTimedRecords(out, trainer.records.length);
   if (args.generations !== undefined && args.generations !== trainer.config.generations) trainer.config.generations = args.generations;
-  if (args.ignoredLead) log('--resume: ignoring --lead / --lead-seconds; the checkpoint records its lead');
+  if (args.ignoredLead) log('--resume: ignoring --lead / --lead-seconds / --handoff; the checkpoint records them');
   if (args.ignoredStallStop) log('--resume: ignoring --stall-stop; the checkpoint records its own');
   log(`resuming ${trainer.config.task} from generation ${trainer.generation} of ${trainer.config.generations}`);
   return { trainer, timed };
@@ -57,6 +57,9 @@ function newRunConfig(args: NewRunArgs, log: Log): TrainConfig {
           before: { pool: args.lead.before.paths.map((path) => ({ file: readGenomeFile(path), path })), count: args.lead.before.count, seconds: args.lead.before.seconds },
         } : {}),
       },
+    } : {}),
+    ...(args.handoff ? {
+      handoff: { pool: args.handoff.paths.map((path) => ({ file: readGenomeFile(path), path })), seconds: args.handoff.seconds, weight: args.handoff.weight, speed: args.handoff.speed },
     } : {}),
     ...(args.io !== undefined ? { io: args.io } : {}),
     ...(args.robust !== undefined ? { robust: args.robust } : {}),

@@ -84,6 +84,12 @@ options:
   --before FILE         a chain of controllers drives before the lead, as a person's earlier keys do:
                         per evaluation --before-count LO,HI steps (default 1,2), each a file of the
                         --before pool (repeat it) for --before-seconds LO,HI (default 1,10)
+  --handoff FILE        after every episode FILE's controller takes over without a reset for
+                        --handoff-seconds LO,HI (default 3,4), and the fitness is scaled by
+                        1 - W + W x min(1, its distance / (V x seconds)), 0 if it falls
+                        (--handoff-weight W, default 0.5; --handoff-speed V units/s, default 1):
+                        a controller that hands over well. Repeat it for a pool (a mirrored file
+                        runs mirrored)
   --stall-stop S        walking tasks: end an episode once the sternum moved < 0.1 units over the last
                         S whole seconds (cheap long episodes); replay applies it too
   --sim K=V[,K=V...]    physics overrides, e.g. restNoise=0.05 (perturbed starts)

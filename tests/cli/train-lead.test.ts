@@ -1,7 +1,8 @@
 /**
  * `arachne train --lead` end to end: a tiny stand_after_walk run behind the
  * fixture walker resumes from its checkpoint exactly, and `arachne replay` of
- * its champion (which embeds the lead) reproduces the recorded fitness.
+ * its champion (which embeds the lead) reproduces the recorded fitness; likewise --before and
+ * --handoff.
  */
 import { mkdtempSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -73,5 +74,29 @@ describe('arachne train --lead', () => {
     expect(replay.lead_before).toBe(champion.lead.before.length);
     await expect(trainRun(['--task', 'walk', '--before', LEAD, '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/--before needs --lead/);
     await expect(trainRun(['--task', 'walk', '--lead', LEAD, '--before', LEAD, '--before-count', '0,9', '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/before.count/);
+  });
+
+  it('--handoff scores the handover to a follower, resumes exactly, and replay reproduces it (--no-handoff: without)', async () => {
+    const straight = join(dir, 'handoff');
+    const split = join(dir, 'handoff-split');
+    const handoffArgs = (out: string, generations: number) => ['--task', 'stand', '--handoff', LEAD, '--handoff', 'public/genomes/original-stander.json',
+      '--handoff-seconds', '0.25,0.5', '--handoff-weight', '0.75', '--population', '4', '--generations', String(generations), '--seconds', '0.25',
+      '--seed', '5', '--sim', 'restNoise=0.01', '--workers', '1', '--out', out, '--quiet'];
+    expect((await quiet(() => trainRun(handoffArgs(straight, 2)))).code).toBe(0);
+    expect((await quiet(() => trainRun(handoffArgs(split, 1)))).code).toBe(0);
+    expect((await quiet(() => trainRun(['--resume', '--generations', '2', '--out', split, '--workers', '1', '--quiet']))).code).toBe(0);
+    const cp = JSON.parse(readFileSync(join(straight, 'checkpoint.json'), 'utf8'));
+    expect(JSON.parse(readFileSync(join(split, 'checkpoint.json'), 'utf8'))).toEqual(cp);
+    expect([cp.config.handoff.seconds, cp.config.handoff.weight, cp.config.handoff.speed]).toEqual([[0.25, 0.5], 0.75, 1]);
+    const champion = JSON.parse(readFileSync(join(straight, 'champion.json'), 'utf8'));
+    expect(champion.handoff.secondsRange).toEqual([0.25, 0.5]);
+    const replay = JSON.parse((await quiet(() => replayRun([join(straight, 'champion.json'), '--json']))).out);
+    expect(replay.fitness).toBe(champion.fitness.value);
+    expect(replay.handoff_seconds).toBe(champion.handoff.seconds);
+    const alone = JSON.parse((await quiet(() => replayRun([join(straight, 'champion.json'), '--no-handoff', '--json']))).out);
+    expect(alone.terms.handoffScore).toBeUndefined();
+    expect(alone.fitness).toBeGreaterThanOrEqual(replay.fitness);
+    await expect(trainRun(['--task', 'stand', '--handoff-weight', '0.5', '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/need --handoff FILE/);
+    await expect(trainRun(['--task', 'stand', '--handoff', LEAD, '--handoff-speed', '0', '--out', join(dir, 'bad'), '--quiet'])).rejects.toThrow(/handoff speed/);
   });
 });
