@@ -53,6 +53,8 @@ export function mirroredFile(file: GenomeFile, from: string): GenomeFile {
         ...(file.lead.before ? { before: file.lead.before.map((b) => ({ ...b, task: swapTask(b.task), controller: flip(b.controller) })) } : {}),
       },
     } : {}),
+    // And the follower that took over after it (episode/handoff.ts).
+    ...(file.handoff ? { handoff: { ...file.handoff, task: swapTask(file.handoff.task), controller: flip(file.handoff.controller) } } : {}),
   });
 }
 

@@ -45,6 +45,16 @@ describe('arachne mirror', () => {
     expect(mirroredFile(m, 'm').lead!.before).toEqual(chained.lead!.before);
   });
 
+  it('mirrors a recorded handoff follower with it, and twice gives it back', () => {
+    const left = parseGenomeFile(readFileSync(IN, 'utf8'));
+    const handoff = { task: 'walk', genome: left.cppn.genome, substrate: left.substrate, controller: left.controller, seconds: 3, secondsRange: [3, 4], weight: 0.5, speed: 1 };
+    const handed = parseGenomeFile(JSON.stringify({ ...left, handoff }));
+    const m = mirroredFile(handed, IN);
+    expect(m.handoff!.controller.mirror).toBe(true);
+    expect(m.handoff!.task).toBe('walk');
+    expect(mirroredFile(m, 'm').handoff).toEqual(handed.handoff);
+  });
+
   it('refuses what it cannot do, clearly', async () => {
     await expect(run([])).rejects.toThrow(/give one genome file/);
     await expect(run([IN])).rejects.toThrow(/--out OUT is required/);
