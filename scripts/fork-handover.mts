@@ -10,7 +10,8 @@
 //      drives before the lead, drawn per evaluation, as a person's earlier keys do (lead-config.ts LeadConfig.before)]
 //     [--rest LO,HI (the rest pose holds LO-HI s after the lead, as a set's bridge via "rest" does; lead-config.ts LeadConfig.rest)]
 //     [--handoff FILE ... [--handoff-seconds LO,HI (3,4)] [--handoff-weight W (0.5)] [--handoff-speed V (1)]: after each
-//      evaluation one of these controllers takes over and the fitness is scaled by how far it gets (episode/handoff.ts)]
+//      evaluation one of these controllers takes over and the fitness is scaled by how far it gets (episode/handoff.ts);
+//      --handoff-at LO,HI: it takes over that many seconds into the candidate's part, drawn per evaluation]
 // SRC may be a plain or a recipe checkpoint; then `scripts/train-long.sh TASK SEED DST` resumes DST.
 import { readFileSync, writeFileSync } from 'node:fs';
 import { parseArgs } from 'node:util';
@@ -23,7 +24,7 @@ import { validateSimParams } from '../src/sim/params.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
-  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false }, before: { type: 'string', multiple: true }, 'before-count': { type: 'string', default: '1,2' }, 'before-seconds': { type: 'string', default: '1,10' }, rest: { type: 'string' }, handoff: { type: 'string', multiple: true }, 'handoff-seconds': { type: 'string', default: '3,4' }, 'handoff-weight': { type: 'string', default: '0.5' }, 'handoff-speed': { type: 'string', default: '1' } },
+  options: { lead: { type: 'string', multiple: true }, 'lead-seconds': { type: 'string', default: '1,15' }, draws: { type: 'string' }, seconds: { type: 'string' }, kicks: { type: 'string' }, task: { type: 'string' }, sim: { type: 'string' }, mirror: { type: 'boolean', default: false }, before: { type: 'string', multiple: true }, 'before-count': { type: 'string', default: '1,2' }, 'before-seconds': { type: 'string', default: '1,10' }, rest: { type: 'string' }, handoff: { type: 'string', multiple: true }, 'handoff-seconds': { type: 'string', default: '3,4' }, 'handoff-weight': { type: 'string', default: '0.5' }, 'handoff-speed': { type: 'string', default: '1' }, 'handoff-at': { type: 'string' } },
 });
 const [src, dst] = positionals;
 if (!src || !dst || !values.lead?.length) throw new Error('usage: fork-handover.mts SRC DST --lead FILE [--lead FILE ...]');
@@ -57,7 +58,8 @@ if (values.handoff?.length) {
   t.config.handoff = checkedHandoff({
     pool: values.handoff.map((p) => ({ file: parseGenomeFile(readFileSync(p, 'utf8')), path: p })),
     seconds: pair(values['handoff-seconds']), weight: Number(values['handoff-weight']), speed: Number(values['handoff-speed']),
-  });
+    ...(values['handoff-at'] ? { at: pair(values['handoff-at']) } : {}),
+  }, t.config.seconds);
 }
 t.records = [];
 t.champion = null;

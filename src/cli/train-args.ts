@@ -44,7 +44,7 @@ export interface NewRunArgs {
   populationSize: number;
   stallSeconds?: number;
   /** --handoff FILE (repeated: a pool) with its seconds, weight and speed (episode/handoff.ts). */
-  handoff?: { paths: string[]; seconds: [number, number]; weight: number; speed: number };
+  handoff?: { paths: string[]; seconds: [number, number]; weight: number; speed: number; at?: [number, number] };
   /** --lead FILE (repeated: a handover pool) with its lead-in range. */
   lead?: { paths: string[]; seconds: [number, number]; before?: { paths: string[]; count: [number, number]; seconds: [number, number] } };
   io?: IoScheme;
@@ -82,6 +82,7 @@ function parseFlags(argv: string[]) {
       'handoff-seconds': { type: 'string' },
       'handoff-weight': { type: 'string' },
       'handoff-speed': { type: 'string' },
+      'handoff-at': { type: 'string' },
       /** End an evaluation once the spider has stalled (moved < 0.1 units) for S whole seconds: cheap long episodes. */
       'stall-stop': { type: 'string' },
       /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
@@ -144,7 +145,7 @@ function newRunArgs(values: FlagValues): NewRunArgs {
     ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
     ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
   };
-  if (values.handoff === undefined && (values['handoff-seconds'] ?? values['handoff-weight'] ?? values['handoff-speed']) !== undefined) throw new Error('--handoff-seconds / --handoff-weight / --handoff-speed need --handoff FILE');
+  if (values.handoff === undefined && (values['handoff-seconds'] ?? values['handoff-weight'] ?? values['handoff-speed'] ?? values['handoff-at']) !== undefined) throw new Error('--handoff-seconds / --handoff-weight / --handoff-speed / --handoff-at need --handoff FILE');
   if (values.draws === undefined && (values.aggregate !== undefined || values['no-racing'])) throw new Error('--aggregate / --no-racing need --draws K');
   if (values.sim !== undefined) args.sim = simOverridesArg(values.sim);
   if (values.init !== undefined) args.init = values.init;
@@ -189,10 +190,17 @@ function handoffArg(values: FlagValues): NonNullable<NewRunArgs['handoff']> {
     seconds: [parts[0], parts[1] ?? parts[0]] as [number, number],
     weight: values['handoff-weight'] === undefined ? DEFAULT_HANDOFF_WEIGHT : Number(values['handoff-weight']),
     speed: values['handoff-speed'] === undefined ? DEFAULT_HANDOFF_SPEED : Number(values['handoff-speed']),
+    ...(values['handoff-at'] !== undefined ? { at: pairArg(values['handoff-at']) } : {}),
   };
-  const problems = parts.length > 2 ? ['handoff seconds: expected lo,hi'] : handoffProblems(h);
+  const problems = parts.length > 2 ? ['handoff seconds: expected lo,hi'] : handoffProblems(h, Number(values.seconds));
   if (problems.length) throw new Error(`--handoff: ${problems.join('; ')}`);
   return h;
+}
+
+/** "lo,hi" or one number (lo = hi). */
+function pairArg(s: string): [number, number] {
+  const [lo, hi] = s.split(',').map((p) => Number(p.trim()));
+  return [lo, hi ?? lo];
 }
 
 /** "lo,hi" or one number (a fixed lead-in). */

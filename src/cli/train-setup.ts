@@ -59,7 +59,7 @@ function newRunConfig(args: NewRunArgs, log: Log): TrainConfig {
       },
     } : {}),
     ...(args.handoff ? {
-      handoff: { pool: args.handoff.paths.map((path) => ({ file: readGenomeFile(path), path })), seconds: args.handoff.seconds, weight: args.handoff.weight, speed: args.handoff.speed },
+      handoff: { pool: args.handoff.paths.map((path) => ({ file: readGenomeFile(path), path })), seconds: args.handoff.seconds, weight: args.handoff.weight, speed: args.handoff.speed, ...(args.handoff.at ? { at: args.handoff.at } : {}) },
     } : {}),
     ...(args.io !== undefined ? { io: args.io } : {}),
     ...(args.robust !== undefined ? { robust: args.robust } : {}),

@@ -89,7 +89,9 @@ options:
                         1 - W + W x min(1, its distance / (V x seconds)), 0 if it falls
                         (--handoff-weight W, default 0.5; --handoff-speed V units/s, default 1):
                         a controller that hands over well. Repeat it for a pool (a mirrored file
-                        runs mirrored)
+                        runs mirrored). --handoff-at LO,HI: the follower takes over that many seconds
+                        into the episode, drawn per evaluation (as a person's key holds vary), the
+                        candidate then scored per second of its part
   --stall-stop S        walking tasks: end an episode once the sternum moved < 0.1 units over the last
                         S whole seconds (cheap long episodes); replay applies it too
   --sim K=V[,K=V...]    physics overrides, e.g. restNoise=0.05 (perturbed starts)

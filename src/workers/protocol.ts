@@ -15,7 +15,7 @@ import type { EvalRequest, EvalResult } from '../evolve/train/eval-context.js';
 import { genomeProblems } from '../evolve/neat/genome-ops.js';
 import type { CppnGenome } from '../evolve/genome/genome-types.js';
 import { MAX_BEFORE, MAX_LEAD_SECONDS, MAX_REST_SECONDS } from '../evolve/episode/lead.js';
-import { MAX_HANDOFF_SECONDS, MAX_HANDOFF_SPEED } from '../evolve/episode/handoff.js';
+import { MAX_HANDOFF_SECONDS, MAX_HANDOFF_SPEED, MIN_HANDOFF_AT } from '../evolve/episode/handoff.js';
 import { OSCILLATORS, type Oscillator } from '../sim/sensors.js';
 import { MATH_RULES } from '../core/det-math.js';
 
@@ -70,6 +70,7 @@ const RequestSchema = v.object({
     seconds: v.pipe(finite, v.gtValue(0), v.maxValue(MAX_HANDOFF_SECONDS)),
     weight: v.pipe(finite, v.minValue(0), v.maxValue(1)),
     speed: v.pipe(finite, v.gtValue(0), v.maxValue(MAX_HANDOFF_SPEED)),
+    at: v.optional(v.pipe(finite, v.minValue(MIN_HANDOFF_AT), v.maxValue(MAX_LEAD_SECONDS))),
   })),
 });
 

@@ -107,6 +107,7 @@ export const TrainConfigSchema = v.pipe(
       seconds: v.tuple([finite, finite]),
       weight: finite,
       speed: finite,
+      at: v.optional(v.tuple([finite, finite])),
     })),
     robust: v.optional(v.pipe(
       v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number() }),

@@ -35,6 +35,9 @@
  * Handoff (`handoff`, off by default; handoff.ts): after the candidate's part a follower drives
  * for its seconds, without a reset, and scales the candidate's fitness by how far it got. The
  * result's fall, distance and ticks stay the candidate's; the hash is the world's at the end.
+ * With `handoff.at` the candidate's part ends at that time instead (a person's key held for a
+ * while, not the whole episode): it is scored as an episode of `at` seconds, scaled by seconds / at,
+ * so that draws of different lengths score on one scale (what a tracker accumulates, per second).
  */
 import { eulerAngles, type Oscillator } from '../../sim/sensors.js';
 import { POSE_FLOATS, VELOCITY_FLOATS, upAxisY, type SpiderWorld } from '../../sim/world.js';
@@ -45,7 +48,7 @@ import { ControlLoop, type Phenome } from './control-loop.js';
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { hypot2 } from '../../core/det-math.js';
 import { JOINT_SLOT } from '../../sim/sensors.js';
-import { handoffScore } from './handoff.js';
+import { MIN_HANDOFF_AT, handoffScore } from './handoff.js';
 
 export type { Phenome } from './control-loop.js';
 
@@ -81,6 +84,8 @@ export interface LeadSegment {
 export interface HandoffSegment extends LeadSegment {
   weight: number;
   speed: number;
+  /** Seconds into the candidate's part at which the follower takes over (<= the episode's seconds); absent: at its end. */
+  at?: number;
 }
 
 /** The controller that drives before the candidate, after an optional chain of earlier ones. */
@@ -159,8 +164,11 @@ export class EpisodeRunner {
       leadTicks = Math.max(0, leadFallTick - Math.round(LEAD_FALL_MARGIN * hz));
       this.start(world, opts, segments, leadTicks);
     }
-    const tracker = createTracker(opts.task, hz, opts.rules, opts.seed, opts.seconds);
-    const total = Math.round(opts.seconds * hz);
+    // A handoff at a drawn time ends the candidate's part there (handoff.ts); its score is then a rate.
+    const own = opts.handoff?.at ?? opts.seconds;
+    if (!(own >= MIN_HANDOFF_AT || own === opts.seconds) || own > opts.seconds) throw new RangeError(`handoff at must be in [${MIN_HANDOFF_AT}, ${opts.seconds}] s (got ${own})`);
+    const tracker = createTracker(opts.task, hz, opts.rules, opts.seed, own);
+    const total = Math.round(own * hz);
     const s = world.model.sternum * POSE_FLOATS;
     const view: TickView = { x: 0, y: 0, z: 0, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 };
     const z0 = world.poses[s + 2];
@@ -220,7 +228,8 @@ export class EpisodeRunner {
       }
     }
     const alive = aliveTicks / hz;
-    let fitness = world.nan ? tracker.finish(0, opts.seconds) : tracker.finish(alive, opts.seconds);
+    let fitness = world.nan ? tracker.finish(0, own) : tracker.finish(alive, own);
+    if (own !== opts.seconds) fitness = makeFitness(fitness.value * (opts.seconds / own), { ...fitness.terms, handoffAt: own });
     if (opts.lead) fitness = makeFitness(fitness.value, { ...fitness.terms, leadSeconds: leadTicks / hz, leadFell });
     if (ring) fitness = makeFitness(fitness.value, { ...fitness.terms, stalledAt });
     // The candidate's own outcome, before a follower moves the world on.

@@ -13,7 +13,7 @@ import { TASKS, TASK_RULES_VERSIONS } from '../episode/task-registry.js';
 import { OSCILLATORS, type Oscillator } from '../../sim/sensors.js';
 import { MATH_RULES } from '../../core/det-math.js';
 import { MAX_BEFORE, MAX_REST_SECONDS } from '../episode/lead.js';
-import { MAX_HANDOFF_SECONDS, MAX_HANDOFF_SPEED } from '../episode/handoff.js';
+import { MAX_HANDOFF_SECONDS, MAX_HANDOFF_SPEED, MIN_HANDOFF_AT } from '../episode/handoff.js';
 
 export const GENOME_FORMAT = 'arachne-genome';
 export const GENOME_VERSION = 1;
@@ -186,6 +186,7 @@ export const LeadSchema = v.strictObject({
 });
 
 const handoffSeconds = v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(MAX_HANDOFF_SECONDS));
+const handoffAt = v.pipe(v.number(), v.finite(), v.minValue(MIN_HANDOFF_AT), v.maxValue(3600));
 
 /**
  * Optional: the follower that took over after this controller in the evaluation that measured
@@ -202,6 +203,9 @@ export const HandoffSchema = v.strictObject({
   secondsRange: v.tuple([handoffSeconds, handoffSeconds]),
   weight: v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(1)),
   speed: v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(MAX_HANDOFF_SPEED)),
+  /** Optional: when the follower took over, seconds into the controller's part, and the training's range. */
+  at: v.optional(handoffAt),
+  atRange: v.optional(v.tuple([handoffAt, handoffAt])),
 });
 
 export const GenomeFileSchema = v.strictObject({

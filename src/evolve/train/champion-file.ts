@@ -7,7 +7,7 @@ import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { runController, type Champion, type TrainConfig } from './trainer.js';
 import { beforeChainFor, leadAt, leadIndexFor, restSecondsFor } from './lead-config.js';
 import { followerFor } from './handoff-config.js';
-import { drawHandoffSeconds } from '../episode/handoff.js';
+import { drawHandoffAt, drawHandoffSeconds } from '../episode/handoff.js';
 import { TASK_RULES } from '../episode/tasks.js';
 import { feedbackSlotsFor } from '../episode/controller-kinds.js';
 import { drawLeadSeconds } from '../episode/lead.js';
@@ -70,6 +70,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
         ...(follower.path !== undefined ? { path: follower.path.slice(-200) } : {}),
         seconds: drawHandoffSeconds(champion.seed, config.handoff!.seconds), secondsRange: config.handoff!.seconds,
         weight: config.handoff!.weight, speed: config.handoff!.speed,
+        ...(config.handoff!.at ? { at: drawHandoffAt(champion.seed, config.handoff!.at), atRange: config.handoff!.at } : {}),
       },
     } : {}),
   });

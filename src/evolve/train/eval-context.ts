@@ -150,7 +150,7 @@ export class EvalContext {
       const phenome = this.phenomes.get(req);
       const segment = (g: LeadStep): LeadSegment => ({ phenome: this.leadPhenome(g), oscillator: g.oscillator, seconds: g.seconds });
       const lead = req.lead ? this.leadIn(req.lead, world.model, segment) : undefined;
-      const handoff = req.handoff ? { phenome: this.leadPhenome(req.handoff, 'handoff'), oscillator: req.handoff.oscillator, seconds: req.handoff.seconds, weight: req.handoff.weight, speed: req.handoff.speed } : undefined;
+      const handoff = req.handoff ? { phenome: this.leadPhenome(req.handoff, 'handoff'), oscillator: req.handoff.oscillator, seconds: req.handoff.seconds, weight: req.handoff.weight, speed: req.handoff.speed, ...(req.handoff.at !== undefined ? { at: req.handoff.at } : {}) } : undefined;
       const r = this.runner.run(world, phenome, { task: req.task, ...(req.rules !== undefined ? { rules: req.rules } : {}), ...(req.stallSeconds ? { stallSeconds: req.stallSeconds } : {}), ...(req.kicks ? { kicks: req.kicks } : {}), seconds: req.seconds, seed: req.seed, io: req, ...(lead ? { lead } : {}), ...(handoff ? { handoff } : {}), ...(onTick ? { onTick } : {}) });
       return {
         index: req.index,

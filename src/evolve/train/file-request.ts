@@ -9,7 +9,7 @@ import { validateSimParams } from '../../sim/params.js';
 import type { EvalRequest } from './eval-context.js';
 import type { Kicks } from '../episode/episode.js';
 import { DEFAULT_LEAD_SECONDS, drawLeadSeconds, drawRestSeconds, type LeadRequest } from '../episode/lead.js';
-import { drawHandoffSeconds } from '../episode/handoff.js';
+import { drawHandoffAt, drawHandoffSeconds } from '../episode/handoff.js';
 import { isTaskName, type TaskName, type TaskRules } from '../episode/tasks.js';
 import { controllerSpecOf, recordedEvaluation, type GenomeFile } from '../files/genome-file.js';
 import type { MathRule } from '../../core/det-math.js';
@@ -61,7 +61,12 @@ export function fileRequest(file: GenomeFile, overrides: FileRequestOverrides = 
   const lead = leadOf(file, o, seed);
   // The recorded follower, for its recorded seconds (another seed: drawn from the recorded range).
   const h = o.handoff === null ? undefined : file.handoff;
-  const handoff = h ? { ...controllerSpecOf(h), seconds: o.seed === undefined ? h.seconds : drawHandoffSeconds(seed, h.secondsRange), weight: h.weight, speed: h.speed } : undefined;
+  const recordedSeed = o.seed === undefined;
+  const at = !h?.atRange ? undefined : recordedSeed ? h.at : drawHandoffAt(seed, h.atRange);
+  const handoff = h ? {
+    ...controllerSpecOf(h), seconds: recordedSeed ? h.seconds : drawHandoffSeconds(seed, h.secondsRange), weight: h.weight, speed: h.speed,
+    ...(at !== undefined ? { at } : {}),
+  } : undefined;
   return {
     index: o.index ?? 0,
     ...controllerSpecOf({ genome: file.cppn.genome, substrate: file.substrate, controller: file.controller }),

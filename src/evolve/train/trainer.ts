@@ -128,7 +128,7 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     substrate: rest.substrate ?? kind.substrate(),
     ...(rest.stallSeconds ? { stallSeconds: checkedStallSeconds(task, rest.stallSeconds, rest.seconds ?? 10) } : {}),
     ...(rest.lead ? { lead: checkedLead(rest.lead) } : {}),
-    ...(rest.handoff ? { handoff: checkedHandoff(rest.handoff) } : {}),
+    ...(rest.handoff ? { handoff: checkedHandoff(rest.handoff, rest.seconds ?? 10) } : {}),
     ...(rest.robust ? { robust: checkedRobust(rest.robust) } : {}),
     ...(rest.kicks ? { kicks: rest.kicks } : {}),
     ...(rest.io ? { io: rest.io } : {}),
@@ -171,7 +171,7 @@ export class Trainer {
     if (!json || json.format !== CHECKPOINT_FORMAT) throw new Error('not an Arachne training checkpoint');
     if (json.version > CHECKPOINT_VERSION) throw new Error(`checkpoint version ${json.version} is newer than this Arachne supports (${CHECKPOINT_VERSION})`);
     let config = json.config.lead ? { ...json.config, lead: checkedLead(json.config.lead) } : json.config;
-    if (config.handoff) config = { ...config, handoff: checkedHandoff(config.handoff) };
+    if (config.handoff) config = { ...config, handoff: checkedHandoff(config.handoff, config.seconds) };
     if (config.stallSeconds !== undefined) checkedStallSeconds(config.task, config.stallSeconds, config.seconds);
     if (config.robust) checkedRobust(config.robust);
     return new Trainer(config, Population.fromJSON(json.population), [...json.records], json.champion);

@@ -16,7 +16,7 @@ import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
 import { Trainer, defaultTrainConfig } from '../../../src/evolve/train/trainer.js';
 import { championFile } from '../../../src/evolve/train/champion-file.js';
 import { fileRequest } from '../../../src/evolve/train/file-request.js';
-import { MAX_HANDOFF_SECONDS, drawHandoffSeconds, handoffScore } from '../../../src/evolve/episode/handoff.js';
+import { MAX_HANDOFF_SECONDS, drawHandoffAt, drawHandoffSeconds, handoffScore } from '../../../src/evolve/episode/handoff.js';
 import type { HandoffConfig } from '../../../src/evolve/train/handoff-config.js';
 import { parseToWorker } from '../../../src/workers/protocol.js';
 import { CheckpointSchema } from '../../../src/workers/train-schemas.js';
@@ -109,6 +109,32 @@ describe('the handoff after the candidate', () => {
     const [bare] = await serial.evaluate([fileRequest(file, { handoff: null })]);
     expect(bare.terms.handoffScore).toBeUndefined();
     expect(bare.hash).not.toBe(again.hash);
+  });
+
+  it('with `at`, the follower takes over at a drawn time and the candidate is scored per second of its part', async () => {
+    const at: [number, number] = [0.5, 0.75];
+    const cfg = defaultTrainConfig('stand', { populationSize: 6, seconds: 1, seed: 4, generations: 1, initialGenome: stander.cppn.genome, sim: { restNoise: 0.01 }, handoff: handoff({ at }) });
+    const requests = Trainer.create(cfg).requests();
+    const plain = Trainer.create({ ...cfg, handoff: handoff() }).requests();
+    for (const [i, r] of requests.entries()) {
+      expect(r.handoff!.at).toBe(drawHandoffAt(r.seed, at));
+      expect({ ...r.handoff, at: undefined }).toEqual({ ...plain[i].handoff, at: undefined }); // its own stream
+    }
+    const req = requests[0];
+    const [r] = await serial.evaluate([req]);
+    // The same candidate part as an episode of `at` seconds with the follower after it, scaled to the episode's seconds.
+    const [short] = await serial.evaluate([{ ...req, seconds: req.handoff!.at!, handoff: { ...req.handoff!, at: undefined } }]);
+    expect(r.hash).toBe(short.hash);
+    expect(r.terms.handoffAt).toBe(req.handoff!.at);
+    expect(r.fitness).toBeCloseTo(short.fitness * (1 / req.handoff!.at!), 12);
+    const trainer = Trainer.create(cfg);
+    await trainer.runGeneration(serial);
+    const file = parseGenomeFile(serializeGenomeFile(championFile(cfg, trainer.champion!, '2026-12-21T00:00:00.000Z')));
+    expect(file.handoff!.atRange).toEqual(at);
+    expect((await serial.evaluate([fileRequest(file)]))[0].fitness).toBe(file.fitness.value);
+    expect(() => defaultTrainConfig('stand', { seconds: 1, handoff: handoff({ at: [0.5, 2] }) })).toThrow(/handoff at must be/);
+    const [late] = await serial.evaluate([{ ...req, handoff: { ...req.handoff!, at: 2 } }]);
+    expect(late.error).toMatch(/handoff at must be in/);
   });
 
   it('refuses a bad handoff at every boundary: the config, the worker message, the genome file', () => {
