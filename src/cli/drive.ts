@@ -49,7 +49,8 @@ options:
                     falls_after_switch (within 2 s of a switch), stalls_after (the controller
                     the walk took over from) and transitions (the bridges in force)
   --events          after the table, every fall and stall: session, time, the controller running,
-                    seconds since it took over, and the one before it
+                    seconds since it took over, and the one before it (with what really ran
+                    last, e.g. a steered walker, and how long that key was in force)
   -h, --help        this text
 
 Times and turn rates follow the keys: a bridged switch is timed from the key press, and a held
@@ -169,7 +170,8 @@ function eventList(rows: readonly { label: string; m: SessionMetrics }[]): strin
   const lines = ['session  time (s)  event  controller   since switch (s)  after'];
   for (const r of rows) {
     for (const e of r.m.events) {
-      lines.push(`${r.label.padStart(7)}  ${e.at.toFixed(1).padStart(8)}  ${e.kind.padEnd(5)}  ${e.controller.padEnd(11)}  ${e.sinceSwitch.toFixed(2).padStart(16)}  ${e.from || '(start)'}`);
+      const after = !e.from ? '(start)' : `${e.fromRan && e.fromRan !== e.from ? `${e.from} (ran ${e.fromRan})` : e.from}${e.fromSeconds !== undefined ? `, held ${e.fromSeconds.toFixed(1)} s` : ''}`;
+      lines.push(`${r.label.padStart(7)}  ${e.at.toFixed(1).padStart(8)}  ${e.kind.padEnd(5)}  ${e.controller.padEnd(11)}  ${e.sinceSwitch.toFixed(2).padStart(16)}  ${after}`);
     }
   }
   return lines.length > 1 ? lines.join('\n') + '\n' : 'no falls and no stalls\n';

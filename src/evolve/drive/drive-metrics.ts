@@ -83,6 +83,14 @@ export interface DriveEvent {
   sinceSwitch: number;
   /** The controller before it ('' when it ran from the start of the trace). */
   from: string;
+  /**
+   * What really ran last before the switch (trace.running: a steered walker under its slot's
+   * name, e.g. 'turn_left:steered', or a bridge's 'rest') and how long the key before had been in
+   * force (s); absent when the period did not begin with a switch (fromSeconds: or began the trace). A handover can depend on both:
+   * session 12 found the walker stalling after the left turner only after turns of 8-30 s.
+   */
+  fromRan?: string;
+  fromSeconds?: number;
 }
 
 /** A fall this soon after a switch counts as the switch's (summarize's falls_after_switch). */
@@ -129,7 +137,11 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
     turnLeft: { radians: 0, seconds: 0 }, turnRight: { radians: 0, seconds: 0 }, walkTicks: 0, walkSpeedSum: 0, events: [],
   };
   const all = periods(t);
-  const context = (p: Period) => ({ controller: p.name, from: p.switched ? p.from : '' });
+  const context = (p: Period) => {
+    if (!p.switched) return { controller: p.name, from: '' };
+    const prev = all[all.indexOf(p) - 1];
+    return { controller: p.name, from: p.from, fromRan: t.running?.[p.start - 1] ?? p.from, ...(prev ? { fromSeconds: (prev.end - prev.start) / t.hz } : {}) };
+  };
   for (const p of all) {
     if (p.name === 'stand' && p.switched) m.stops.push(response(t, p, (s) => s < STOP_BELOW));
     if (p.name === 'walk') {

@@ -66,13 +66,22 @@ describe('drive metrics', () => {
     // the first fall at tick 50 under stand, 1 s after its switch at tick 40 (from walk); the
     // second at tick 90 under turn_right, 0.5 s after its switch at tick 85 (from turn_left).
     expect(m.events).toEqual([
-      { kind: 'stall', at: 2.4, controller: 'walk', sinceSwitch: 2.4, from: 'rest' },
-      { kind: 'fall', at: 5, controller: 'stand', sinceSwitch: 1, from: 'walk' },
-      { kind: 'fall', at: 9, controller: 'turn_right', sinceSwitch: 0.5, from: 'turn_left' },
+      { kind: 'stall', at: 2.4, controller: 'walk', sinceSwitch: 2.4, from: 'rest', fromRan: 'rest' },
+      { kind: 'fall', at: 5, controller: 'stand', sinceSwitch: 1, from: 'walk', fromRan: 'walk', fromSeconds: 4 },
+      { kind: 'fall', at: 9, controller: 'turn_right', sinceSwitch: 0.5, from: 'turn_left', fromRan: 'turn_left', fromSeconds: 1 },
     ]);
     expect(s.falls_by_controller).toEqual({ stand: 1, turn_right: 1 });
     expect(s.falls_after_switch).toBe(2); // both within SWITCH_FALL_SECONDS of their switch
     expect(s.stalls_after).toEqual({ rest: 1 });
+  });
+
+  it('an event names what really ran before the switch and how long that key was in force', () => {
+    // Stand 1 s, then A for 2.5 s (a steered walker under turn_left, after 0.5 s of the rest pose),
+    // then W: slow from 2 s on, a stall.
+    const t = trace('stand', [['stand', 10, () => 0], ['turn_left', 25, () => 1], ['walk', 40, (i) => (i < 20 ? 1 : 0.1)]]);
+    t.running = [...t.active.slice(0, 10), ...new Array(5).fill('rest'), ...new Array(20).fill('turn_left:steered'), ...t.active.slice(35)];
+    const [stall] = sessionMetrics(t).events;
+    expect(stall).toEqual({ kind: 'stall', at: 5.5, controller: 'walk', sinceSwitch: 2, from: 'turn_left', fromRan: 'turn_left:steered', fromSeconds: 2.5 });
   });
 
   it('a fall under the controller that ran from the start of the trace has no switch to blame', () => {
