@@ -1,10 +1,10 @@
 // Which handovers of a controller set fall (issue 9, session 11): short fixed key schedules, each
-// earlier holds of 1-6 s (varied per seed; "W>S>A": W, S, then A) and then the key under test for --seconds, played with
+// earlier holds of 1-6 s (--holds LO,HI; varied per seed; "W>S>A": W, S, then A) and then the key under test for --seconds, played with
 // the set's bridges and steering as `arachne drive` plays them (restNoise 0.01), over --seeds
 // seeds. Prints, per schedule, the sessions that fell or stalled (drive-metrics.ts), the mean turn
 // rate of the last hold, and for a last W the median seconds from the press to speed 1.5:
 // a minute's check of the switches the drive test's random sessions reach only now and then.
-//   npx tsx scripts/handover-check.mts --set FILE [--seeds 8] [--seconds 8] [--pairs A>D,D>A,S>A,S>D,>A,>D,A>W,D>W]
+//   npx tsx scripts/handover-check.mts --set FILE [--seeds 8] [--seconds 8] [--holds 1,6] [--pairs A>D,D>A,S>A,S>D,>A,>D,A>W,D>W]
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
@@ -13,12 +13,13 @@ import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../s
 import { START_ABOVE, sessionMetrics } from '../src/evolve/drive/drive-metrics.js';
 import type { Hold } from '../src/evolve/drive/drive-schedule.js';
 
-const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '8' }, seconds: { type: 'string', default: '8' }, pairs: { type: 'string', default: 'A>D,D>A,S>A,S>D,>A,>D,A>W,D>W' } } });
+const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '8' }, seconds: { type: 'string', default: '8' }, holds: { type: 'string', default: '1,6' }, pairs: { type: 'string', default: 'A>D,D>A,S>A,S>D,>A,>D,A>W,D>W' } } });
 const { list, physics, transitions, steering } = readSet(values.set!);
 const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, physics), restNoise: 0.01 });
 const session = new DriveSession(world, driveControllers(list), transitions, steering);
 const seeds = Number(values.seeds);
 const seconds = Number(values.seconds);
+const [holdLo, holdHi] = values.holds.split(',').map(Number);
 let total = 0;
 let totalStalled = 0;
 
@@ -42,7 +43,7 @@ for (const pair of values.pairs.split(',')) {
   let turn = 0;
   const starts: number[] = [];
   for (let seed = 1; seed <= seeds; seed++) {
-    const holds: Hold[] = [...before.map((k, i) => ({ key: k, seconds: 1 + ((seed * 7 + i * 5) % 11) / 2 })), { key, seconds }];
+    const holds: Hold[] = [...before.map((k, i) => ({ key: k, seconds: holdLo + (((seed * 7 + i * 5) % 11) / 10) * (holdHi - holdLo) })), { key, seconds }];
     const r = playSchedule(session, holds, 1000 + seed);
     const m = sessionMetrics(r.trace);
     if (m.falls > 0) fell++;
