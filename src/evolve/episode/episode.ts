@@ -257,7 +257,8 @@ export class EpisodeRunner {
       const n = Math.round(h.seconds * world.params.controlHz);
       for (let t = 0; t < n && !world.nan && !world.fell; t++) this.loop.tick(world, h.phenome, h.oscillator);
       followerFell = world.fell ? 1 : 0;
-      distance = hypot2(world.poses[s] - x0, world.poses[s + 2] - z0);
+      // A follower that breaks the physics voids the episode (fitness 0, as any NaN); its terms stay finite.
+      distance = world.nan ? 0 : hypot2(world.poses[s] - x0, world.poses[s + 2] - z0);
     }
     const score = handoffScore(distance, h.seconds, h.speed, fell || followerFell === 1);
     return makeFitness(fitness.value * (1 - h.weight + h.weight * score), { ...fitness.terms, handoffSeconds: h.seconds, handoffDistance: distance, handoffFell: followerFell, handoffScore: score });
