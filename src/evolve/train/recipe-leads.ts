@@ -54,7 +54,7 @@ export function leadKindProblem(task: TaskName, kinds: readonly ControllerKindNa
 }
 
 /** Index of the one stage named `name` before stage `k`, or a problem. */
-function earlierStage(recipe: Recipe, k: number, name: string): number | string {
+export function earlierStage(recipe: Recipe, k: number, name: string): number | string {
   const at = recipe.stages.flatMap((s, j) => (s.name === name ? [j] : []));
   if (at.length === 0) return `no stage is named ${name}`;
   if (at.length > 1) return `${at.length} stages are named ${name}`;
@@ -105,12 +105,12 @@ export const DEFAULT_BEFORE_SECONDS: readonly [number, number] = [1, 10];
 
 /** Every lead file the recipe names, once each, in order of appearance. */
 export function recipeLeadPaths(recipe: Recipe): string[] {
-  return [...new Set(recipe.stages.flatMap((s) => [...(s.lead?.files ?? []), ...(s.lead?.before?.files ?? [])]))];
+  return [...new Set(recipe.stages.flatMap((s) => [...(s.lead?.files ?? []), ...(s.lead?.before?.files ?? []), ...(s.handoff?.files ?? [])]))];
 }
 
 /** The names of the stages whose champions a later stage's lead names. */
 export function leadStageNames(recipe: Recipe): Set<string> {
-  return new Set(recipe.stages.flatMap((s) => [...(s.lead?.stages ?? []), ...(s.lead?.before?.stages ?? [])]));
+  return new Set(recipe.stages.flatMap((s) => [...(s.lead?.stages ?? []), ...(s.lead?.before?.stages ?? []), ...(s.handoff?.stages ?? [])]));
 }
 
 /**
@@ -122,7 +122,7 @@ export function leadStageNames(recipe: Recipe): Set<string> {
 export function checkedLeadFiles(recipe: Recipe, read: Readonly<Record<string, unknown>>, taskOf: (k: number) => TaskName, kindOfStage: (j: number) => ControllerKindName): Record<string, GenomeFile> {
   const files: Record<string, GenomeFile> = {};
   recipe.stages.forEach((s, k) => {
-    const named: [string, string[]][] = [['lead.files', s.lead?.files ?? []], ['lead.before.files', s.lead?.before?.files ?? []]];
+    const named: [string, string[]][] = [['lead.files', s.lead?.files ?? []], ['lead.before.files', s.lead?.before?.files ?? []], ['handoff.files', s.handoff?.files ?? []]];
     for (const [field, paths] of named) {
       paths.forEach((path, i) => {
         if (files[path]) return;
@@ -166,8 +166,8 @@ export function stageLead(recipe: Recipe, k: number, sources: LeadSources): Lead
   };
 }
 
-/** The genome files a lead (or its chain) names: its files, then the named stages' champions. */
-function leadPool(recipe: Recipe, k: number, names: { files?: string[]; stages?: string[] }, sources: LeadSources): LeadFile[] {
+/** The genome files a lead (or its chain, or a handoff) names: its files, then the named stages' champions. */
+export function leadPool(recipe: Recipe, k: number, names: { files?: string[]; stages?: string[] }, sources: LeadSources): LeadFile[] {
   return [
     ...(names.files ?? []).map((path) => {
       const file = sources.files[path];

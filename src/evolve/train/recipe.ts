@@ -20,6 +20,7 @@
  *              kicks?: { count, strength },
  *              lead?: { files?: [PATH under public/], stages?: [NAME of an earlier stage], seconds?: [lo, hi],
  *                       before?: { files?, stages?, count?: [lo, hi], seconds?: [lo, hi] } },
+ *              handoff?: { files?, stages?, seconds?, weight?, speed?, at? } (recipe-handoff.ts),
  *              advance: { fitness?, minGenerations?, maxGenerations } }]
  *
  * A stage's `task` (default: its population's) may change what the population learns, within one
@@ -54,6 +55,7 @@ import { championFile } from './champion-file.js';
 import {
   LEAD_CREATED_AT, LEAD_PATH, checkedLeadFiles, leadStageNames, stageLead, stageLeadProblems, type LeadSources,
 } from './recipe-leads.js';
+import { stageHandoff, stageHandoffProblems } from './recipe-handoff.js';
 
 export const RECIPE_FORMAT = 'arachne-recipe';
 export const RECIPE_VERSION = 2;
@@ -90,6 +92,14 @@ const StageSchema = v.strictObject({
       count: v.optional(v.tuple([count(0, MAX_BEFORE), count(0, MAX_BEFORE)])),
       seconds: v.optional(v.tuple([real(0, MAX_LEAD_SECONDS), real(0, MAX_LEAD_SECONDS)])),
     })),
+  })),
+  handoff: v.optional(v.strictObject({
+    files: v.optional(v.pipe(v.array(leadPath), v.maxLength(MAX_LEADS))),
+    stages: v.optional(v.pipe(v.array(stageName), v.maxLength(MAX_LEADS))),
+    seconds: v.optional(v.tuple([real(0, 3600), real(0, 3600)])),
+    weight: v.optional(real(0, 1)),
+    speed: v.optional(real(0, 1e3)),
+    at: v.optional(v.tuple([real(0, 3600), real(0, 3600)])),
   })),
   advance: v.strictObject({ fitness: v.optional(real(0, 1e9)), minGenerations: v.optional(count(1, 1e6)), maxGenerations: count(1, 1e6) }),
 });
@@ -142,6 +152,7 @@ export function parseRecipe(input: unknown): Recipe {
     recipe.stages.forEach((s, k) => {
       if (s.population !== undefined) fail(`stages.${k}.population: needs version 2 of the recipe format`);
       if (s.lead) fail(`stages.${k}.lead: needs version 2 of the recipe format`);
+      if (s.handoff) fail(`stages.${k}.handoff: needs version 2 of the recipe format`);
       if (s.task && baseTask(s.task) !== s.task) fail(`stages.${k}.task: ${s.task} needs version 2 of the recipe format (and a lead)`);
     });
   }
@@ -174,7 +185,7 @@ export function parseRecipe(input: unknown): Recipe {
     if (controllerKind(task) !== controllerKind(pop.task)) fail(`stages.${k}.task: ${task} trains a ${controllerKind(task).name}, ${what} a ${controllerKind(pop.task).name} (one population, one substrate)`);
     if (s.stallSeconds !== undefined && baseTask(task) !== 'walk') fail(`stages.${k}.stallSeconds: a stall stop is for walking stages`);
     if (s.stallSeconds !== undefined && s.stallSeconds >= s.seconds) fail(`stages.${k}.stallSeconds must be shorter than its episode`);
-    const problems = stageLeadProblems(recipe, k, task, kindOfStage(recipe));
+    const problems = [...stageLeadProblems(recipe, k, task, kindOfStage(recipe)), ...stageHandoffProblems(recipe, k)];
     if (problems.length) fail(problems[0]);
   });
   return recipe;
@@ -220,6 +231,7 @@ const NO_SOURCES: LeadSources = { files: {}, champions: {} };
 export function stageConfig(recipe: Recipe, k: number, seed: number, generation: number, sources: LeadSources = NO_SOURCES): TrainConfig {
   const s = recipe.stages[k];
   const lead = stageLead(recipe, k, sources);
+  const handoff = stageHandoff(recipe, k, sources);
   return defaultTrainConfig(stageTask(recipe, k), {
     seed: populationSeed(seed, stagePopulation(recipe, k)),
     populationSize: recipe.population,
@@ -231,6 +243,7 @@ export function stageConfig(recipe: Recipe, k: number, seed: number, generation:
     ...(s.draws && s.draws > 1 ? { robust: { draws: s.draws, aggregate: s.aggregate ?? 'lowerHalfMean', racing: s.racing ?? true, keep: 0.5 } } : {}),
     ...(s.kicks && s.kicks.count > 0 ? { kicks: { ...s.kicks } } : {}),
     ...(lead ? { lead } : {}),
+    ...(handoff ? { handoff } : {}),
   });
 }
 
