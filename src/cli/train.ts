@@ -86,8 +86,8 @@ options:
                         --before pool (repeat it) for --before-seconds LO,HI (default 1,10)
   --handoff FILE        after every episode FILE's controller takes over without a reset for
                         --handoff-seconds LO,HI (default 3,4), and the fitness is scaled by
-                        1 - W + W x min(1, its distance / (V x seconds)), 0 if it falls
-                        (--handoff-weight W, default 0.5; --handoff-speed V units/s, default 1):
+                        1 - W + W x min(1, its distance / (V x seconds)), the min term 0 if it
+                        falls (--handoff-weight W, default 0.5; --handoff-speed V units/s, default 1):
                         a controller that hands over well. Repeat it for a pool (a mirrored file
                         runs mirrored). --handoff-at LO,HI: the follower takes over that many seconds
                         into the episode, drawn per evaluation (as a person's key holds vary), the
