@@ -10,7 +10,7 @@ import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
 import { readSet } from '../src/cli/drive.js';
 import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../src/evolve/drive/drive-session.js';
-import { START_ABOVE, sessionMetrics } from '../src/evolve/drive/drive-metrics.js';
+import { START_ABOVE, percentile, sessionMetrics } from '../src/evolve/drive/drive-metrics.js';
 import type { Hold } from '../src/evolve/drive/drive-schedule.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '8' }, seconds: { type: 'string', default: '8' }, holds: { type: 'string', default: '1,6' }, pairs: { type: 'string', default: 'A>D,D>A,S>A,S>D,>A,>D,A>W,D>W' } } });
@@ -27,11 +27,6 @@ let totalStalled = 0;
 function startSeconds(speed: number[], from: number, hz: number): number {
   for (let k = from; k < speed.length; k++) if (speed[k] > START_ABOVE) return (k + 1 - from) / hz;
   return Infinity;
-}
-
-function median(xs: number[]): number {
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.floor((s.length - 1) / 2)];
 }
 
 for (const pair of values.pairs.split(',')) {
@@ -54,7 +49,7 @@ for (const pair of values.pairs.split(',')) {
   total += fell;
   totalStalled += stalled;
   const turning = key === 'A' || key === 'D' ? `, turning ${(turn / seeds).toFixed(2)} rad/s` : '';
-  const start = starts.length ? `, start p50 ${median(starts).toFixed(2)} s` : '';
+  const start = starts.length ? `, start p50 ${percentile(starts.map((seconds) => ({ at: 0, seconds, reached: Number.isFinite(seconds) })), 0.5)!.seconds.toFixed(2)} s` : '';
   console.log(`${pair.padEnd(9)} fell in ${fell}/${seeds}, stalled in ${stalled}/${seeds}${turning}${start}`);
 }
 console.log(`all: ${total} sessions fell, ${totalStalled} stalled`);

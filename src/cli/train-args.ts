@@ -184,23 +184,23 @@ function beforeArg(values: FlagValues): { paths: string[]; count: [number, numbe
 function handoffArg(values: FlagValues): NonNullable<NewRunArgs['handoff']> {
   const paths = values.handoff ?? [];
   if (paths.length > MAX_FOLLOWERS) throw new Error(`--handoff: at most ${MAX_FOLLOWERS} files`);
-  const parts = (values['handoff-seconds'] ?? DEFAULT_HANDOFF_SECONDS.join(',')).split(',').map((p) => Number(p.trim()));
   const h = {
     paths,
-    seconds: [parts[0], parts[1] ?? parts[0]] as [number, number],
+    seconds: pairArg(values['handoff-seconds'] ?? DEFAULT_HANDOFF_SECONDS.join(',')),
     weight: values['handoff-weight'] === undefined ? DEFAULT_HANDOFF_WEIGHT : Number(values['handoff-weight']),
     speed: values['handoff-speed'] === undefined ? DEFAULT_HANDOFF_SPEED : Number(values['handoff-speed']),
     ...(values['handoff-at'] !== undefined ? { at: pairArg(values['handoff-at']) } : {}),
   };
-  const problems = parts.length > 2 ? ['handoff seconds: expected lo,hi'] : handoffProblems(h, Number(values.seconds));
+  const problems = handoffProblems(h, Number(values.seconds));
   if (problems.length) throw new Error(`--handoff: ${problems.join('; ')}`);
   return h;
 }
 
-/** "lo,hi" or one number (lo = hi). */
+/** "lo,hi" or one number (lo = hi); more parts are refused. */
 function pairArg(s: string): [number, number] {
-  const [lo, hi] = s.split(',').map((p) => Number(p.trim()));
-  return [lo, hi ?? lo];
+  const parts = s.split(',').map((p) => Number(p.trim()));
+  if (parts.length > 2) throw new Error(`--handoff: expected lo,hi (got ${s})`);
+  return [parts[0], parts[1] ?? parts[0]];
 }
 
 /** "lo,hi" or one number (a fixed lead-in). */

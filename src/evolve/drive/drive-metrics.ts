@@ -137,12 +137,13 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
     turnLeft: { radians: 0, seconds: 0 }, turnRight: { radians: 0, seconds: 0 }, walkTicks: 0, walkSpeedSum: 0, events: [],
   };
   const all = periods(t);
-  const context = (p: Period) => {
+  const context = (i: number) => {
+    const p = all[i];
     if (!p.switched) return { controller: p.name, from: '' };
-    const prev = all[all.indexOf(p) - 1];
+    const prev = all[i - 1];
     return { controller: p.name, from: p.from, fromRan: t.running?.[p.start - 1] ?? p.from, ...(prev ? { fromSeconds: (prev.end - prev.start) / t.hz } : {}) };
   };
-  for (const p of all) {
+  for (const [pIndex, p] of all.entries()) {
     if (p.name === 'stand' && p.switched) m.stops.push(response(t, p, (s) => s < STOP_BELOW));
     if (p.name === 'walk') {
       if (p.switched && STARTS_FROM.includes(p.from)) m.starts.push(response(t, p, (s) => s > START_ABOVE));
@@ -151,7 +152,7 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
         const s = stallTick(t, p, sums);
         if (s >= 0) {
           m.stalls++;
-          m.events.push({ kind: 'stall', at: s / t.hz, sinceSwitch: (s - p.start) / t.hz, ...context(p) });
+          m.events.push({ kind: 'stall', at: s / t.hz, sinceSwitch: (s - p.start) / t.hz, ...context(pIndex) });
         }
       }
       m.walkTicks += p.end - p.start;
@@ -171,7 +172,7 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
       if (upTicks >= clear) {
         m.falls++;
         while (all[pi].end <= i) pi++;
-        const ctx = context(all[pi]);
+        const ctx = context(pi);
         m.events.push({ kind: 'fall', at: i / t.hz, sinceSwitch: (i - all[pi].start) / t.hz, ...ctx, controller: t.running?.[i] ?? ctx.controller });
       }
       upTicks = 0;

@@ -6,8 +6,7 @@
 import { createGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { runController, type Champion, type TrainConfig } from './trainer.js';
 import { beforeChainFor, leadAt, leadIndexFor, restSecondsFor } from './lead-config.js';
-import { followerFor } from './handoff-config.js';
-import { drawHandoffAt, drawHandoffSeconds } from '../episode/handoff.js';
+import { followerFor, handoffRequest } from './handoff-config.js';
 import { TASK_RULES } from '../episode/tasks.js';
 import { feedbackSlotsFor } from '../episode/controller-kinds.js';
 import { drawLeadSeconds } from '../episode/lead.js';
@@ -23,6 +22,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
   const before = pool ? beforeChainFor(pool, champion.seed) : [];
   // The follower that took over in that evaluation (episode/handoff.ts).
   const follower = config.handoff ? followerFor(config.handoff, champion.seed) : undefined;
+  const handed = config.handoff ? handoffRequest(config.handoff, champion.seed) : undefined;
   return createGenomeFile({
     task: config.task,
     genome: champion.genome,
@@ -68,9 +68,8 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
       handoff: {
         task: follower.file.task, genome: follower.file.cppn.genome, substrate: follower.file.substrate, controller: follower.file.controller,
         ...(follower.path !== undefined ? { path: follower.path.slice(-200) } : {}),
-        seconds: drawHandoffSeconds(champion.seed, config.handoff!.seconds), secondsRange: config.handoff!.seconds,
-        weight: config.handoff!.weight, speed: config.handoff!.speed,
-        ...(config.handoff!.at ? { at: drawHandoffAt(champion.seed, config.handoff!.at), atRange: config.handoff!.at } : {}),
+        seconds: handed!.seconds, secondsRange: config.handoff!.seconds, weight: handed!.weight, speed: handed!.speed,
+        ...(handed!.at !== undefined ? { at: handed!.at, atRange: config.handoff!.at! } : {}),
       },
     } : {}),
   });
