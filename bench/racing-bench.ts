@@ -1,6 +1,6 @@
 /**
  * `arachne bench --racing [--json] [--checkpoint FILE] [--genomes N] [--recipe NAME|FILE] [--stage K]
- *   [--seed S]`: robust evaluations (genomes scored over K draws) per CPU-second, scored every draw
+ *   [--seed S] [--keep Q,Q...]`: robust evaluations (genomes scored over K draws) per CPU-second, scored every draw
  * against raced and stopped early, and whether the cheaper scoring selects the same genomes.
  *
  * One population (the first N genomes of a training checkpoint, or of NEAT's minimal seed's mutated
@@ -12,6 +12,10 @@
  *                  the kernel: the truth the others are judged by (before scores the same, to the bit);
  *   raced          successive halving (robust.ts): rungs of 1, 2, 4, ... K draws, the better half on;
  *   raced + stall  the same with the stage's stall stop (an episode ends once the spider stopped).
+ * With --keep, racing at each other keep fraction Q as well, replayed from the every-draw run: the
+ * same race (robust.ts) run on the recorded draws, its cost the sum of the CPU time each of its
+ * episodes took there (measured per episode). The raced row shows that sum beside its own CPU-s,
+ * so the replay's cost can be checked against a real run of the same episodes.
  * Draw k of genome i has the same seed in all three, so a raced draw is the very episode of the
  * every-draw run (checked: the same fitness to the bit), and racing changes only which draws run.
  *
@@ -44,7 +48,7 @@ const WAYS: readonly Way[] = [
   { key: 'stall', label: 'raced + stall stop', racing: true, stall: true, fast: true },
 ];
 
-interface WayRun { episodes: number; ticks: number; cpuSeconds: number; scores: number[]; fitness: number[][] }
+interface WayRun { key: string; label: string; episodes: number; ticks: number; cpuSeconds: number; scores: number[]; fitness: number[][]; pairs: [number, number][] }
 
 export async function run(argv: string[]): Promise<number> {
   const { values } = parseArgs({
@@ -56,10 +60,13 @@ export async function run(argv: string[]): Promise<number> {
       recipe: { type: 'string', default: 'walker' },
       stage: { type: 'string', default: '3' },
       seed: { type: 'string', default: '1' },
+      keep: { type: 'string', default: '' },
     },
   });
   const log = (s: string): void => void process.stderr.write(s + '\n');
   const count = intArg('genomes', values.genomes, 10, 10000);
+  const keeps = values.keep ? values.keep.split(',').map(Number) : [];
+  for (const q of keeps) if (!(q > 0 && q <= 1)) throw new Error(`--keep: each fraction must be in (0, 1] (got ${values.keep})`);
   const seed = intArg('seed', values.seed, 0, 0xffffffff);
   const recipe = recipeForRun(readRecipe(values.recipe), count);
   const stage = intArg('stage', values.stage, 1, recipe.stages.length) - 1;
@@ -79,22 +86,39 @@ export async function run(argv: string[]): Promise<number> {
     `aggregate ${robust.aggregate}, keep ${robust.keep}, stall stop ${config.stallSeconds ?? 0} s`);
 
   const runs = {} as Record<Way['key'], WayRun>;
+  // The every-draw run's cost of each episode (genome i, draw k): CPU-s and physics ticks.
+  const cost: { cpu: number; ticks: number }[][] = genomes.map(() => []);
   for (const way of WAYS) {
     useDenseKernel(way.fast);
     const ctx = new EvalContext(ammo, way.fast ? {} : { phenomeCache: 0 });
     let episodes = 0, ticks = 0;
+    const ran: [number, number][] = [];
     const c0 = process.cpuUsage();
     const outcome = await race(genomes.length, { ...robust, racing: way.racing }, async (pairs) => pairs.map(([i, k]) => {
+      const e0 = way.key === 'every' ? process.cpuUsage() : null;
       const r = ctx.evaluate(request(i, k, way.stall));
+      if (e0) { const e = process.cpuUsage(e0); cost[i][k] = { cpu: (e.user + e.system) / 1e6, ticks: r.ticks ?? 0 }; }
       episodes++;
       ticks += r.ticks ?? 0;
+      ran.push([i, k]);
       return r.fitness;
     }));
     const c = process.cpuUsage(c0);
     ctx.dispose();
-    runs[way.key] = { episodes, ticks, cpuSeconds: (c.user + c.system) / 1e6, ...outcome };
+    runs[way.key] = { key: way.key, label: way.label, episodes, ticks, cpuSeconds: (c.user + c.system) / 1e6, ...outcome, pairs: ran };
     log(`${way.label}: ${episodes} episodes, ${ticks} ticks, ${runs[way.key].cpuSeconds.toFixed(1)} CPU-s`);
   }
+  const replayed = await Promise.all(keeps.map(async (q): Promise<WayRun> => {
+    const ran: [number, number][] = [];
+    const outcome = await race(genomes.length, { ...robust, racing: true, keep: q }, async (pairs) => {
+      ran.push(...pairs);
+      return pairs.map(([i, k]) => runs.every.fitness[i][k]);
+    });
+    return {
+      key: `keep ${q}`, label: `raced, keep ${q} (replayed)`, episodes: ran.length, ticks: ran.reduce((a, [i, k]) => a + cost[i][k].ticks, 0),
+      cpuSeconds: episodeCpu(cost, ran), ...outcome, pairs: ran,
+    };
+  }));
   useDenseKernel(true);
 
   const truth = runs.every.fitness.map((f) => aggregate(f, robust.aggregate));
@@ -108,22 +132,24 @@ export async function run(argv: string[]): Promise<number> {
     && runs.before.fitness.every((f, i) => f.every((x, k) => Object.is(x, runs.every.fitness[i][k])));
   const base = genomes.length / runs.before.cpuSeconds;
   const every = genomes.length / runs.every.cpuSeconds;
-  const rows = WAYS.map((w) => {
-    const r = runs[w.key];
+  const rows = [...WAYS.map((w) => runs[w.key]), ...replayed].map((r) => {
     const champ = order(r.scores)[0];
     const top = order(r.scores).slice(0, tenth).filter((g) => trueTop.has(g)).length;
     return {
-      way: w.key, label: w.label, episodes: r.episodes, ticks: r.ticks, cpu_seconds: round(r.cpuSeconds),
+      way: r.key, label: r.label, episodes: r.episodes, ticks: r.ticks, cpu_seconds: round(r.cpuSeconds),
       genomes_per_cpu_s: round(genomes.length / r.cpuSeconds), ratio: round(genomes.length / r.cpuSeconds / base),
       ratio_every: round(genomes.length / r.cpuSeconds / every),
       ticks_per_cpu_s: Math.round(r.ticks / r.cpuSeconds), champion: champ, champion_true: round(truth[champ]),
       champion_true_rank: trueRank.get(champ)!, top_tenth_kept: top,
+      // What the every-draw run spent on this way's episodes (the replay's cost rule, checkable on 'raced').
+      episode_cpu_seconds: r.key === 'before' || r.key === 'stall' ? null : round(episodeCpu(cost, r.pairs)),
     };
   });
   process.stdout.write([
     `robust evaluations per core: ${source}, ${robust.draws} draws of ${config.seconds} s, in this thread`,
-    formatTable([['', 'episodes', 'physics ticks', 'CPU-s', 'genomes / CPU-s', 'x before', 'x every draw', 'champion', 'its true score', 'true rank', `true top ${tenth} kept`],
-      ...rows.map((r) => [r.label, String(r.episodes), String(r.ticks), r.cpu_seconds.toFixed(1), r.genomes_per_cpu_s.toFixed(3), r.ratio.toFixed(2), r.ratio_every.toFixed(2),
+    formatTable([['', 'episodes', 'physics ticks', 'CPU-s', 'in every-draw run', 'genomes / CPU-s', 'x before', 'x every draw', 'champion', 'its true score', 'true rank', `true top ${tenth} kept`],
+      ...rows.map((r) => [r.label, String(r.episodes), String(r.ticks), r.cpu_seconds.toFixed(1), r.episode_cpu_seconds === null ? '-' : r.episode_cpu_seconds.toFixed(1),
+        r.genomes_per_cpu_s.toFixed(3), r.ratio.toFixed(2), r.ratio_every.toFixed(2),
         `#${r.champion}`, r.champion_true.toFixed(3), String(r.champion_true_rank), `${r.top_tenth_kept} of ${tenth}`])]),
     `true best score ${truth[trueOrder[0]].toFixed(3)} (#${trueOrder[0]}); raced and before draws equal the every-draw run's to the bit: ${sameDraws ? 'yes' : 'NO'}`,
     `${availableParallelism()} cores (${cpus()[0]?.model ?? 'unknown'}); 1-min load ${load0.toFixed(2)} -> ${loadavg()[0].toFixed(2)}`,
@@ -138,6 +164,11 @@ export async function run(argv: string[]): Promise<number> {
 }
 
 const round = (v: number): number => Math.round(v * 1000) / 1000;
+
+/** CPU-s the every-draw run spent on these (genome, draw) episodes. */
+function episodeCpu(cost: { cpu: number }[][], pairs: [number, number][]): number {
+  return pairs.reduce((a, [i, k]) => a + cost[i][k].cpu, 0);
+}
 
 /** Mutated copies of NEAT's minimal seed, as a recipe's first generation is. */
 function seedCopies(neat: Parameters<typeof Population.create>[0], n: number, seed: number): CppnGenome[] {

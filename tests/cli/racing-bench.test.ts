@@ -7,7 +7,10 @@ import { describe, expect, it } from 'vitest';
 import { run as benchRun } from '../../src/cli/bench.js';
 import { captured } from './capture.js';
 
-interface WayRow { way: string; episodes: number; ratio: number; champion: number; champion_true_rank: number; top_tenth_kept: number }
+interface WayRow {
+  way: string; episodes: number; ticks: number; ratio: number; champion: number; champion_true_rank: number; top_tenth_kept: number;
+  cpu_seconds: number; episode_cpu_seconds: number | null;
+}
 
 describe('arachne bench --racing', () => {
   it('compares every-draw, raced and raced + stall scoring on one population', async () => {
@@ -24,6 +27,25 @@ describe('arachne bench --racing', () => {
     expect(raced.episodes).toBe(j.genomes + j.genomes / 2);
     for (const w of j.ways) expect(w.champion_true_rank).toBeGreaterThanOrEqual(1);
     expect(out).toMatch(/raced and before draws equal the every-draw run's to the bit: yes/);
+  });
+
+  it('replays other keep fractions from the every-draw run, the recipe\'s own one exactly as raced', async () => {
+    const out = await captured(() => benchRun(['--racing', '--recipe', 'tests/fixtures/recipes/tiny.json', '--stage', '2', '--genomes', '12', '--keep', '0.5,0.25', '--json']));
+    const j = JSON.parse(out.trim().split('\n').pop()!) as { ways: WayRow[]; genomes: number };
+    const by = new Map(j.ways.map((w) => [w.way, w]));
+    const raced = by.get('raced')!, half = by.get('keep 0.5')!, quarter = by.get('keep 0.25')!;
+    // keep 0.5 is the tiny stage's own fraction: the replay runs the very episodes the real race ran.
+    expect([half.episodes, half.ticks, half.champion]).toEqual([raced.episodes, raced.ticks, raced.champion]);
+    expect(half.episode_cpu_seconds).toBe(raced.episode_cpu_seconds);
+    // 12 genomes, 2 draws, keep 1/4: 12 first draws, then 3 second ones.
+    expect(quarter.episodes).toBe(12 + 3);
+    expect(quarter.cpu_seconds).toBe(quarter.episode_cpu_seconds);
+    expect(quarter.cpu_seconds).toBeLessThan(by.get('every')!.episode_cpu_seconds!);
+    expect(by.get('before')!.episode_cpu_seconds).toBeNull();
+  });
+
+  it('refuses a keep fraction outside (0, 1]', async () => {
+    await expect(benchRun(['--racing', '--recipe', 'tests/fixtures/recipes/tiny.json', '--stage', '2', '--genomes', '10', '--keep', '0.5,1.5'])).rejects.toThrow(/--keep/);
   });
 
   it('refuses a stage with one draw', async () => {
