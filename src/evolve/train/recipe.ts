@@ -17,6 +17,7 @@
  *   population  genomes per population (NEAT's population size)
  *   stages   [{ name, population? (which one this stage trains: required with `populations`), task?,
  *              seconds, stallSeconds?, sim? (over TRAINING_SIM_PARAMS), draws?, aggregate?, racing?,
+ *              keep? (the fraction racing keeps after each rung, robust.ts; default 0.5),
  *              kicks?: { count, strength },
  *              lead?: { files?: [PATH under public/], stages?: [NAME of an earlier stage], seconds?: [lo, hi],
  *                       before?: { files?, stages?, count?: [lo, hi], seconds?: [lo, hi] } },
@@ -81,6 +82,7 @@ const StageSchema = v.strictObject({
   draws: v.optional(count(1, 64)),
   aggregate: v.optional(v.picklist(AGGREGATES as Aggregate[])),
   racing: v.optional(v.boolean()),
+  keep: v.optional(real(0.05, 1)),
   kicks: v.optional(v.strictObject({ count: count(0, 1000), strength: real(0, 2) })),
   lead: v.optional(v.strictObject({
     files: v.optional(v.pipe(v.array(leadPath), v.maxLength(MAX_LEADS))),
@@ -240,7 +242,7 @@ export function stageConfig(recipe: Recipe, k: number, seed: number, generation:
     io: recipe.io,
     ...(s.sim ? { sim: s.sim as TrainConfig['sim'] } : {}),
     ...(s.stallSeconds ? { stallSeconds: s.stallSeconds } : {}),
-    ...(s.draws && s.draws > 1 ? { robust: { draws: s.draws, aggregate: s.aggregate ?? 'lowerHalfMean', racing: s.racing ?? true, keep: 0.5 } } : {}),
+    ...(s.draws && s.draws > 1 ? { robust: { draws: s.draws, aggregate: s.aggregate ?? 'lowerHalfMean', racing: s.racing ?? true, keep: s.keep ?? 0.5 } } : {}),
     ...(s.kicks && s.kicks.count > 0 ? { kicks: { ...s.kicks } } : {}),
     ...(lead ? { lead } : {}),
     ...(handoff ? { handoff } : {}),

@@ -52,12 +52,21 @@ describe('training recipes', () => {
     expect(resumed.toCheckpoint()).toEqual(straight.toCheckpoint());
   }, 180_000);
 
+  it('takes a stage\'s racing keep fraction, 0.5 when it says none', () => {
+    const r = structuredClone(tiny);
+    r.stages[1].keep = 0.4;
+    expect(stageConfig(parseRecipe(r), 1, 1, 0).robust?.keep).toBe(0.4);
+    expect(stageConfig(tiny, 1, 1, 0).robust?.keep).toBe(0.5);
+  });
+
   it('refuses malformed recipes, naming the field', () => {
     const bad = (patch: (r: Recipe) => void): (() => void) => () => { const r = structuredClone(tiny); patch(r); parseRecipe(r); };
     expect(bad((r) => { r.stages = []; })).toThrow(/stages/);
     expect(bad((r) => { (r as { version: number }).version = 3; })).toThrow(/version/);
     expect(bad((r) => { r.stages[0].advance.maxGenerations = 0; })).toThrow(/maxGenerations/);
     expect(bad((r) => { r.stages[1].sim = { restNoise: 5 }; })).toThrow(/stages\.1\.sim.*restNoise/);
+    expect(bad((r) => { r.stages[1].keep = 0; })).toThrow(/stages\.1\.keep/);
+    expect(bad((r) => { r.stages[1].keep = 1.5; })).toThrow(/stages\.1\.keep/);
     expect(bad((r) => { r.task = 'stand'; })).toThrow(/stall stop is for walking/);
     expect(bad((r) => { (r.stages[0] as Record<string, unknown>).extra = 1; })).toThrow(/extra|Invalid key/);
     expect(bad((r) => { r.stages[2].task = 'stand'; })).toThrow(/stages\.2\.task: stand trains a stander, the recipe a mover/);
