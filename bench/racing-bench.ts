@@ -12,10 +12,10 @@
  *                  the kernel: the truth the others are judged by (before scores the same, to the bit);
  *   raced          successive halving (robust.ts): rungs of 1, 2, 4, ... K draws, the better half on;
  *   raced + stall  the same with the stage's stall stop (an episode ends once the spider stopped).
- * With --keep, racing at each other keep fraction Q as well, replayed from the every-draw run: the
- * same race (robust.ts) run on the recorded draws, its cost the sum of the CPU time each of its
- * episodes took there (measured per episode). The raced row shows that sum beside its own CPU-s,
- * so the replay's cost can be checked against a real run of the same episodes.
+ *   raced, keep Q  (--keep Q,...) racing that keeps the fraction Q after each rung instead of the stage's.
+ * Each raced row also shows what the every-draw run spent on the same episodes (per-episode CPU
+ * time): racing pays a little more per episode than that (a genome's draws are no longer run back
+ * to back), so the figure to quote is the row's own CPU-s.
  * Draw k of genome i has the same seed in all three, so a raced draw is the very episode of the
  * every-draw run (checked: the same fitness to the bit), and racing changes only which draws run.
  *
@@ -40,7 +40,7 @@ import { intArg } from '../src/cli/args.js';
 import { useDenseKernel } from '../src/evolve/hyperneat/dense-kernel.js';
 import type { CppnGenome } from '../src/evolve/genome/genome-types.js';
 
-interface Way { key: 'before' | 'every' | 'raced' | 'stall'; label: string; racing: boolean; stall: boolean; fast: boolean }
+interface Way { key: string; label: string; racing: boolean; stall: boolean; fast: boolean; keep?: number }
 const WAYS: readonly Way[] = [
   { key: 'before', label: 'every draw, before (no cache, JS network)', racing: false, stall: false, fast: false },
   { key: 'every', label: 'every draw', racing: false, stall: false, fast: true },
@@ -85,16 +85,17 @@ export async function run(argv: string[]): Promise<number> {
   log(`racing: ${source}, recipe ${recipe.name} stage ${stage + 1} (${recipe.stages[stage].name}): ${config.seconds} s, ${robust.draws} draws, ` +
     `aggregate ${robust.aggregate}, keep ${robust.keep}, stall stop ${config.stallSeconds ?? 0} s`);
 
-  const runs = {} as Record<Way['key'], WayRun>;
+  const ways: Way[] = [...WAYS, ...keeps.map((q) => ({ key: `keep ${q}`, label: `raced, keep ${q}`, racing: true, stall: false, fast: true, keep: q }))];
+  const runs: Record<string, WayRun> = {};
   // The every-draw run's cost of each episode (genome i, draw k): CPU-s and physics ticks.
   const cost: { cpu: number; ticks: number }[][] = genomes.map(() => []);
-  for (const way of WAYS) {
+  for (const way of ways) {
     useDenseKernel(way.fast);
     const ctx = new EvalContext(ammo, way.fast ? {} : { phenomeCache: 0 });
     let episodes = 0, ticks = 0;
     const ran: [number, number][] = [];
     const c0 = process.cpuUsage();
-    const outcome = await race(genomes.length, { ...robust, racing: way.racing }, async (pairs) => pairs.map(([i, k]) => {
+    const outcome = await race(genomes.length, { ...robust, racing: way.racing, keep: way.keep ?? robust.keep }, async (pairs) => pairs.map(([i, k]) => {
       const e0 = way.key === 'every' ? process.cpuUsage() : null;
       const r = ctx.evaluate(request(i, k, way.stall));
       if (e0) { const e = process.cpuUsage(e0); cost[i][k] = { cpu: (e.user + e.system) / 1e6, ticks: r.ticks ?? 0 }; }
@@ -108,17 +109,6 @@ export async function run(argv: string[]): Promise<number> {
     runs[way.key] = { key: way.key, label: way.label, episodes, ticks, cpuSeconds: (c.user + c.system) / 1e6, ...outcome, pairs: ran };
     log(`${way.label}: ${episodes} episodes, ${ticks} ticks, ${runs[way.key].cpuSeconds.toFixed(1)} CPU-s`);
   }
-  const replayed = await Promise.all(keeps.map(async (q): Promise<WayRun> => {
-    const ran: [number, number][] = [];
-    const outcome = await race(genomes.length, { ...robust, racing: true, keep: q }, async (pairs) => {
-      ran.push(...pairs);
-      return pairs.map(([i, k]) => runs.every.fitness[i][k]);
-    });
-    return {
-      key: `keep ${q}`, label: `raced, keep ${q} (replayed)`, episodes: ran.length, ticks: ran.reduce((a, [i, k]) => a + cost[i][k].ticks, 0),
-      cpuSeconds: episodeCpu(cost, ran), ...outcome, pairs: ran,
-    };
-  }));
   useDenseKernel(true);
 
   const truth = runs.every.fitness.map((f) => aggregate(f, robust.aggregate));
@@ -132,7 +122,7 @@ export async function run(argv: string[]): Promise<number> {
     && runs.before.fitness.every((f, i) => f.every((x, k) => Object.is(x, runs.every.fitness[i][k])));
   const base = genomes.length / runs.before.cpuSeconds;
   const every = genomes.length / runs.every.cpuSeconds;
-  const rows = [...WAYS.map((w) => runs[w.key]), ...replayed].map((r) => {
+  const rows = ways.map((w) => runs[w.key]).map((r) => {
     const champ = order(r.scores)[0];
     const top = order(r.scores).slice(0, tenth).filter((g) => trueTop.has(g)).length;
     return {

@@ -29,18 +29,17 @@ describe('arachne bench --racing', () => {
     expect(out).toMatch(/raced and before draws equal the every-draw run's to the bit: yes/);
   });
 
-  it('replays other keep fractions from the every-draw run, the recipe\'s own one exactly as raced', async () => {
+  it('races other keep fractions too, the stage\'s own one running exactly the raced episodes', async () => {
     const out = await captured(() => benchRun(['--racing', '--recipe', 'tests/fixtures/recipes/tiny.json', '--stage', '2', '--genomes', '12', '--keep', '0.5,0.25', '--json']));
     const j = JSON.parse(out.trim().split('\n').pop()!) as { ways: WayRow[]; genomes: number };
     const by = new Map(j.ways.map((w) => [w.way, w]));
     const raced = by.get('raced')!, half = by.get('keep 0.5')!, quarter = by.get('keep 0.25')!;
-    // keep 0.5 is the tiny stage's own fraction: the replay runs the very episodes the real race ran.
+    // keep 0.5 is the tiny stage's own fraction: the very episodes the raced way ran.
     expect([half.episodes, half.ticks, half.champion]).toEqual([raced.episodes, raced.ticks, raced.champion]);
     expect(half.episode_cpu_seconds).toBe(raced.episode_cpu_seconds);
     // 12 genomes, 2 draws, keep 1/4: 12 first draws, then 3 second ones.
     expect(quarter.episodes).toBe(12 + 3);
-    expect(quarter.cpu_seconds).toBe(quarter.episode_cpu_seconds);
-    expect(quarter.cpu_seconds).toBeLessThan(by.get('every')!.episode_cpu_seconds!);
+    expect(quarter.episode_cpu_seconds).toBeLessThan(half.episode_cpu_seconds!);
     expect(by.get('before')!.episode_cpu_seconds).toBeNull();
   });
 
