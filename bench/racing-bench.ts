@@ -5,18 +5,20 @@
  *
  * One population (the first N genomes of a training checkpoint, or of NEAT's minimal seed's mutated
  * copies without one) is scored on a recipe stage's settings (default: the walker recipe's stage 3,
- * 30 s, 8 draws, 2 kicks) four ways, in this thread (one core), each with a fresh EvalContext:
+ * 30 s, 8 draws, 2 kicks), in this thread (one core), each way with a fresh EvalContext:
  *   before         every draw as robust scoring ran when issue 10 was filed: a decode per request
  *                  (no phenome cache) and the JS network loops (no wasm kernel);
  *   every draw     K draws per genome, to the episode's end or a fall, with the phenome cache and
  *                  the kernel: the truth the others are judged by (before scores the same, to the bit);
  *   raced          successive halving (robust.ts): rungs of 1, 2, 4, ... K draws, the better half on;
- *   raced + stall  the same with the stage's stall stop (an episode ends once the spider stopped).
+ *   raced + stall  the same with the stage's stall stop (an episode ends once the spider stopped);
  *   raced, keep Q  (--keep Q,...) racing that keeps the fraction Q after each rung instead of the stage's.
- * Each raced row also shows what the every-draw run spent on the same episodes (per-episode CPU
- * time): racing pays a little more per episode than that (a genome's draws are no longer run back
- * to back), so the figure to quote is the row's own CPU-s.
- * Draw k of genome i has the same seed in all three, so a raced draw is the very episode of the
+ * Before and every draw run paired, each episode both ways back to back (which first alternates),
+ * with each episode's CPU time kept: this machine's CPU-s per tick drifts by 15-40% between runs
+ * minutes apart, so ratios of separate runs are not to be trusted. A raced way is then run on its
+ * own (its CPU-s), and its paired CPU-s is what every draw spent on the same episodes: the paired
+ * ratio (before's CPU-s over that) is the figure drift does not move.
+ * Draw k of genome i has the same seed in every way, so a raced draw is the very episode of the
  * every-draw run (checked: the same fitness to the bit), and racing changes only which draws run.
  *
  * Selection quality, against the every-draw aggregates (the truth): each way's champion (its best
@@ -87,18 +89,45 @@ export async function run(argv: string[]): Promise<number> {
 
   const ways: Way[] = [...WAYS, ...keeps.map((q) => ({ key: `keep ${q}`, label: `raced, keep ${q}`, racing: true, stall: false, fast: true, keep: q }))];
   const runs: Record<string, WayRun> = {};
-  // The every-draw run's cost of each episode (genome i, draw k): CPU-s and physics ticks.
-  const cost: { cpu: number; ticks: number }[][] = genomes.map(() => []);
-  for (const way of ways) {
-    useDenseKernel(way.fast);
-    const ctx = new EvalContext(ammo, way.fast ? {} : { phenomeCache: 0 });
+  // Before and every draw, paired: each episode is run both ways back to back (which one first
+  // alternates), so that the machine's drift over a run's minutes (CPU-s per tick moved by 15-40%
+  // between runs here) falls on both alike. Each episode's cost, CPU-s and physics ticks, is kept.
+  const cost: { cpu: number; before: number; ticks: number }[][] = genomes.map(() => []);
+  const contexts = { before: new EvalContext(ammo, { phenomeCache: 0 }), every: new EvalContext(ammo, {}) };
+  const timed = (way: 'before' | 'every', i: number, k: number): { fitness: number; ticks: number; cpu: number } => {
+    useDenseKernel(way === 'every');
+    const e0 = process.cpuUsage();
+    const r = contexts[way].evaluate(request(i, k, false));
+    const e = process.cpuUsage(e0);
+    return { fitness: r.fitness, ticks: r.ticks ?? 0, cpu: (e.user + e.system) / 1e6 };
+  };
+  const paired: Record<'before' | 'every', number[][]> = { before: genomes.map(() => []), every: genomes.map(() => []) };
+  for (let i = 0; i < genomes.length; i++) {
+    for (let k = 0; k < robust.draws; k++) {
+      const [b, f] = (i + k) % 2 ? [timed('before', i, k), timed('every', i, k)] : [timed('every', i, k), timed('before', i, k)].reverse();
+      cost[i][k] = { cpu: f.cpu, before: b.cpu, ticks: f.ticks };
+      paired.before[i].push(b.fitness);
+      paired.every[i].push(f.fitness);
+    }
+  }
+  contexts.before.dispose();
+  contexts.every.dispose();
+  for (const key of ['before', 'every'] as const) {
+    const way = WAYS.find((w) => w.key === key)!;
+    const ran: [number, number][] = genomes.flatMap((_, i) => Array.from({ length: robust.draws }, (_, k): [number, number] => [i, k]));
+    const outcome = await race(genomes.length, { ...robust, racing: false }, async (pairs) => pairs.map(([i, k]) => paired[key][i][k]));
+    const cpu = ran.reduce((a, [i, k]) => a + (key === 'before' ? cost[i][k].before : cost[i][k].cpu), 0);
+    runs[key] = { key, label: way.label, episodes: ran.length, ticks: ran.reduce((a, [i, k]) => a + cost[i][k].ticks, 0), cpuSeconds: cpu, ...outcome, pairs: ran };
+    log(`${way.label} (paired): ${ran.length} episodes, ${runs[key].ticks} ticks, ${cpu.toFixed(1)} CPU-s`);
+  }
+  for (const way of ways.filter((w) => w.racing)) {
+    useDenseKernel(true);
+    const ctx = new EvalContext(ammo, {});
     let episodes = 0, ticks = 0;
     const ran: [number, number][] = [];
     const c0 = process.cpuUsage();
-    const outcome = await race(genomes.length, { ...robust, racing: way.racing, keep: way.keep ?? robust.keep }, async (pairs) => pairs.map(([i, k]) => {
-      const e0 = way.key === 'every' ? process.cpuUsage() : null;
+    const outcome = await race(genomes.length, { ...robust, racing: true, keep: way.keep ?? robust.keep }, async (pairs) => pairs.map(([i, k]) => {
       const r = ctx.evaluate(request(i, k, way.stall));
-      if (e0) { const e = process.cpuUsage(e0); cost[i][k] = { cpu: (e.user + e.system) / 1e6, ticks: r.ticks ?? 0 }; }
       episodes++;
       ticks += r.ticks ?? 0;
       ran.push([i, k]);
@@ -131,17 +160,20 @@ export async function run(argv: string[]): Promise<number> {
       ratio_every: round(genomes.length / r.cpuSeconds / every),
       ticks_per_cpu_s: Math.round(r.ticks / r.cpuSeconds), champion: champ, champion_true: round(truth[champ]),
       champion_true_rank: trueRank.get(champ)!, top_tenth_kept: top,
-      // What the every-draw run spent on this way's episodes (the replay's cost rule, checkable on 'raced').
-      episode_cpu_seconds: r.key === 'before' || r.key === 'stall' ? null : round(episodeCpu(cost, r.pairs)),
+      // The paired pass's cost of this way's episodes (the stall stop runs episodes of its own), and that against before.
+      episode_cpu_seconds: r.key === 'stall' ? null : round(r.key === 'before' ? r.cpuSeconds : episodeCpu(cost, r.pairs)),
+      ratio_paired: r.key === 'stall' ? null : round(runs.before.cpuSeconds / (r.key === 'before' ? r.cpuSeconds : episodeCpu(cost, r.pairs))),
     };
   });
   process.stdout.write([
     `robust evaluations per core: ${source}, ${robust.draws} draws of ${config.seconds} s, in this thread`,
-    formatTable([['', 'episodes', 'physics ticks', 'CPU-s', 'in every-draw run', 'genomes / CPU-s', 'x before', 'x every draw', 'champion', 'its true score', 'true rank', `true top ${tenth} kept`],
-      ...rows.map((r) => [r.label, String(r.episodes), String(r.ticks), r.cpu_seconds.toFixed(1), r.episode_cpu_seconds === null ? '-' : r.episode_cpu_seconds.toFixed(1),
-        r.genomes_per_cpu_s.toFixed(3), r.ratio.toFixed(2), r.ratio_every.toFixed(2),
+    formatTable([['', 'episodes', 'physics ticks', 'CPU-s', 'genomes / CPU-s', 'x before', 'x every draw', 'paired CPU-s', 'x before, paired', 'champion', 'its true score', 'true rank', `true top ${tenth} kept`],
+      ...rows.map((r) => [r.label, String(r.episodes), String(r.ticks), r.cpu_seconds.toFixed(1), r.genomes_per_cpu_s.toFixed(3), r.ratio.toFixed(2), r.ratio_every.toFixed(2),
+        r.episode_cpu_seconds === null ? '-' : r.episode_cpu_seconds.toFixed(1), r.ratio_paired === null ? '-' : r.ratio_paired.toFixed(2),
         `#${r.champion}`, r.champion_true.toFixed(3), String(r.champion_true_rank), `${r.top_tenth_kept} of ${tenth}`])]),
     `true best score ${truth[trueOrder[0]].toFixed(3)} (#${trueOrder[0]}); raced and before draws equal the every-draw run's to the bit: ${sameDraws ? 'yes' : 'NO'}`,
+    'paired: before and every draw ran each episode back to back; a raced way\'s paired CPU-s is what every draw spent on its episodes,',
+    'the figure that the machine\'s drift between runs does not move (CPU-s: the way run on its own, after the paired pass)',
     `${availableParallelism()} cores (${cpus()[0]?.model ?? 'unknown'}); 1-min load ${load0.toFixed(2)} -> ${loadavg()[0].toFixed(2)}`,
   ].join('\n') + '\n');
   if (values.json) {
@@ -155,7 +187,7 @@ export async function run(argv: string[]): Promise<number> {
 
 const round = (v: number): number => Math.round(v * 1000) / 1000;
 
-/** CPU-s the every-draw run spent on these (genome, draw) episodes. */
+/** CPU-s every draw (the paired pass) spent on these (genome, draw) episodes. */
 function episodeCpu(cost: { cpu: number }[][], pairs: [number, number][]): number {
   return pairs.reduce((a, [i, k]) => a + cost[i][k].cpu, 0);
 }
