@@ -9,7 +9,7 @@ import { captured } from './capture.js';
 
 interface WayRow {
   way: string; episodes: number; ticks: number; ratio: number; champion: number; champion_true_rank: number; top_tenth_kept: number;
-  cpu_seconds: number; episode_cpu_seconds: number | null;
+  cpu_seconds: number; episode_cpu_seconds: number | null; ratio_paired: number | null;
 }
 
 describe('arachne bench --racing', () => {
@@ -40,7 +40,10 @@ describe('arachne bench --racing', () => {
     // 12 genomes, 2 draws, keep 1/4: 12 first draws, then 3 second ones.
     expect(quarter.episodes).toBe(12 + 3);
     expect(quarter.episode_cpu_seconds).toBeLessThan(half.episode_cpu_seconds!);
-    expect(by.get('before')!.episode_cpu_seconds).toBeNull();
+    // Before and every draw are one paired pass: each its own sum, before's paired ratio 1; the stall stop has none.
+    expect(by.get('before')!.ratio_paired).toBe(1);
+    expect(by.get('every')!.episode_cpu_seconds).toBe(by.get('every')!.cpu_seconds);
+    expect(by.get('stall')!.ratio_paired).toBeNull();
   });
 
   it('refuses a keep fraction outside (0, 1]', async () => {
