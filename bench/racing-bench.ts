@@ -42,15 +42,19 @@ import { intArg } from '../src/cli/args.js';
 import { useDenseKernel } from '../src/evolve/hyperneat/dense-kernel.js';
 import type { CppnGenome } from '../src/evolve/genome/genome-types.js';
 
-interface Way { key: string; label: string; racing: boolean; stall: boolean; fast: boolean; keep?: number }
+interface Way { key: string; label: string; racing: boolean; stall: boolean; keep?: number }
 const WAYS: readonly Way[] = [
-  { key: 'before', label: 'every draw, before (no cache, JS network)', racing: false, stall: false, fast: false },
-  { key: 'every', label: 'every draw', racing: false, stall: false, fast: true },
-  { key: 'raced', label: 'raced', racing: true, stall: false, fast: true },
-  { key: 'stall', label: 'raced + stall stop', racing: true, stall: true, fast: true },
+  { key: 'before', label: 'every draw, before (no cache, JS network)', racing: false, stall: false },
+  { key: 'every', label: 'every draw', racing: false, stall: false },
+  { key: 'raced', label: 'raced', racing: true, stall: false },
+  { key: 'stall', label: 'raced + stall stop', racing: true, stall: true },
 ];
 
-interface WayRun { key: string; label: string; episodes: number; ticks: number; cpuSeconds: number; scores: number[]; fitness: number[][]; pairs: [number, number][] }
+interface WayRun {
+  key: string; label: string; episodes: number; ticks: number; cpuSeconds: number; scores: number[]; fitness: number[][];
+  /** What the paired pass spent on this way's episodes (null: the stall stop runs episodes of its own). */
+  pairedCpu: number | null;
+}
 
 export async function run(argv: string[]): Promise<number> {
   const { values } = parseArgs({
@@ -87,7 +91,7 @@ export async function run(argv: string[]): Promise<number> {
   log(`racing: ${source}, recipe ${recipe.name} stage ${stage + 1} (${recipe.stages[stage].name}): ${config.seconds} s, ${robust.draws} draws, ` +
     `aggregate ${robust.aggregate}, keep ${robust.keep}, stall stop ${config.stallSeconds ?? 0} s`);
 
-  const ways: Way[] = [...WAYS, ...keeps.map((q) => ({ key: `keep ${q}`, label: `raced, keep ${q}`, racing: true, stall: false, fast: true, keep: q }))];
+  const ways: Way[] = [...WAYS, ...keeps.map((q) => ({ key: `keep ${q}`, label: `raced, keep ${q}`, racing: true, stall: false, keep: q }))];
   const runs: Record<string, WayRun> = {};
   // Before and every draw, paired: each episode is run both ways back to back (which one first
   // alternates), so that the machine's drift over a run's minutes (CPU-s per tick moved by 15-40%
@@ -104,21 +108,22 @@ export async function run(argv: string[]): Promise<number> {
   const paired: Record<'before' | 'every', number[][]> = { before: genomes.map(() => []), every: genomes.map(() => []) };
   for (let i = 0; i < genomes.length; i++) {
     for (let k = 0; k < robust.draws; k++) {
-      const [b, f] = (i + k) % 2 ? [timed('before', i, k), timed('every', i, k)] : [timed('every', i, k), timed('before', i, k)].reverse();
-      cost[i][k] = { cpu: f.cpu, before: b.cpu, ticks: f.ticks };
-      paired.before[i].push(b.fitness);
-      paired.every[i].push(f.fitness);
+      const got: Partial<Record<'before' | 'every', ReturnType<typeof timed>>> = {};
+      for (const way of (i + k) % 2 ? ['before', 'every'] as const : ['every', 'before'] as const) got[way] = timed(way, i, k);
+      cost[i][k] = { cpu: got.every!.cpu, before: got.before!.cpu, ticks: got.every!.ticks };
+      paired.before[i].push(got.before!.fitness);
+      paired.every[i].push(got.every!.fitness);
     }
   }
   contexts.before.dispose();
   contexts.every.dispose();
+  const all = cost.flat();
+  const totalTicks = all.reduce((a, c) => a + c.ticks, 0);
   for (const key of ['before', 'every'] as const) {
-    const way = WAYS.find((w) => w.key === key)!;
-    const ran: [number, number][] = genomes.flatMap((_, i) => Array.from({ length: robust.draws }, (_, k): [number, number] => [i, k]));
-    const outcome = await race(genomes.length, { ...robust, racing: false }, async (pairs) => pairs.map(([i, k]) => paired[key][i][k]));
-    const cpu = ran.reduce((a, [i, k]) => a + (key === 'before' ? cost[i][k].before : cost[i][k].cpu), 0);
-    runs[key] = { key, label: way.label, episodes: ran.length, ticks: ran.reduce((a, [i, k]) => a + cost[i][k].ticks, 0), cpuSeconds: cpu, ...outcome, pairs: ran };
-    log(`${way.label} (paired): ${ran.length} episodes, ${runs[key].ticks} ticks, ${cpu.toFixed(1)} CPU-s`);
+    const cpu = all.reduce((a, c) => a + (key === 'before' ? c.before : c.cpu), 0);
+    const scores = paired[key].map((f) => aggregate(f, robust.aggregate));
+    runs[key] = { key, label: WAYS.find((w) => w.key === key)!.label, episodes: all.length, ticks: totalTicks, cpuSeconds: cpu, scores, fitness: paired[key], pairedCpu: cpu };
+    log(`${runs[key].label} (paired): ${all.length} episodes, ${totalTicks} ticks, ${cpu.toFixed(1)} CPU-s`);
   }
   for (const way of ways.filter((w) => w.racing)) {
     useDenseKernel(true);
@@ -135,7 +140,8 @@ export async function run(argv: string[]): Promise<number> {
     }));
     const c = process.cpuUsage(c0);
     ctx.dispose();
-    runs[way.key] = { key: way.key, label: way.label, episodes, ticks, cpuSeconds: (c.user + c.system) / 1e6, ...outcome, pairs: ran };
+    const pairedCpu = way.stall ? null : ran.reduce((a, [i, k]) => a + cost[i][k].cpu, 0);
+    runs[way.key] = { key: way.key, label: way.label, episodes, ticks, cpuSeconds: (c.user + c.system) / 1e6, ...outcome, pairedCpu };
     log(`${way.label}: ${episodes} episodes, ${ticks} ticks, ${runs[way.key].cpuSeconds.toFixed(1)} CPU-s`);
   }
   useDenseKernel(true);
@@ -160,9 +166,8 @@ export async function run(argv: string[]): Promise<number> {
       ratio_every: round(genomes.length / r.cpuSeconds / every),
       ticks_per_cpu_s: Math.round(r.ticks / r.cpuSeconds), champion: champ, champion_true: round(truth[champ]),
       champion_true_rank: trueRank.get(champ)!, top_tenth_kept: top,
-      // The paired pass's cost of this way's episodes (the stall stop runs episodes of its own), and that against before.
-      episode_cpu_seconds: r.key === 'stall' ? null : round(r.key === 'before' ? r.cpuSeconds : episodeCpu(cost, r.pairs)),
-      ratio_paired: r.key === 'stall' ? null : round(runs.before.cpuSeconds / (r.key === 'before' ? r.cpuSeconds : episodeCpu(cost, r.pairs))),
+      episode_cpu_seconds: r.pairedCpu === null ? null : round(r.pairedCpu),
+      ratio_paired: r.pairedCpu === null ? null : round(runs.before.cpuSeconds / r.pairedCpu),
     };
   });
   process.stdout.write([
@@ -186,11 +191,6 @@ export async function run(argv: string[]): Promise<number> {
 }
 
 const round = (v: number): number => Math.round(v * 1000) / 1000;
-
-/** CPU-s every draw (the paired pass) spent on these (genome, draw) episodes. */
-function episodeCpu(cost: { cpu: number }[][], pairs: [number, number][]): number {
-  return pairs.reduce((a, [i, k]) => a + cost[i][k].cpu, 0);
-}
 
 /** Mutated copies of NEAT's minimal seed, as a recipe's first generation is. */
 function seedCopies(neat: Parameters<typeof Population.create>[0], n: number, seed: number): CppnGenome[] {
