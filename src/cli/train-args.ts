@@ -3,6 +3,7 @@
  * help text). Only the flags are read here: the genome files they name are read when the run is
  * set up (train-setup.ts).
  */
+import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
 import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
 import { TASKS, isTaskName, type TaskName } from '../evolve/episode/tasks.js';
@@ -48,6 +49,8 @@ export interface NewRunArgs {
   /** --lead FILE (repeated: a handover pool) with its lead-in range. */
   lead?: { paths: string[]; seconds: [number, number]; before?: { paths: string[]; count: [number, number]; seconds: [number, number] } };
   io?: IoScheme;
+  /** --soft-start S: the controllers' commands are blended in over S seconds when they take over (hyperneat/soft-start.ts). */
+  softStart?: number;
   robust?: RobustScoring;
   kicks?: Kicks;
   /** --sim overrides on top of the training physics (checked against SimParams at set-up). */
@@ -88,6 +91,7 @@ function parseFlags(argv: string[]) {
       /** Sim parameter overrides, key=value[,key=value...], on top of TRAINING_SIM_PARAMS (e.g. maxMotorVelocity=0,fallUpright=-1 for session 1's physics). */
       sim: { type: 'string' },
       io: { type: 'string' },
+      'soft-start': { type: 'string' },
       draws: { type: 'string' },
       aggregate: { type: 'string' },
       'no-racing': { type: 'boolean', default: false },
@@ -142,6 +146,7 @@ function newRunArgs(values: FlagValues): NewRunArgs {
     ...(leadPaths.length > 0 ? { lead: { paths: leadPaths, seconds: leadSecondsArg(values['lead-seconds']), ...(values.before ? { before: beforeArg(values) } : {}) } } : {}),
     ...(values.handoff !== undefined ? { handoff: handoffArg(values) } : {}),
     ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
+    ...(values['soft-start'] !== undefined ? { softStart: numArg('soft-start', values['soft-start'], 0, MAX_SOFT_START) } : {}),
     ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
     ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
   };

@@ -62,6 +62,7 @@ function newRunConfig(args: NewRunArgs, log: Log): TrainConfig {
       handoff: { pool: args.handoff.paths.map((path) => ({ file: readGenomeFile(path), path })), seconds: args.handoff.seconds, weight: args.handoff.weight, speed: args.handoff.speed, ...(args.handoff.at ? { at: args.handoff.at } : {}) },
     } : {}),
     ...(args.io !== undefined ? { io: args.io } : {}),
+    ...(args.softStart ? { softStart: args.softStart } : {}),
     ...(args.robust !== undefined ? { robust: args.robust } : {}),
     ...(args.kicks !== undefined ? { kicks: args.kicks } : {}),
   });

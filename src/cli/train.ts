@@ -96,6 +96,9 @@ options:
                         S whole seconds (cheap long episodes); replay applies it too
   --sim K=V[,K=V...]    physics overrides, e.g. restNoise=0.05 (perturbed starts)
   --io SCHEME           controller I/O: ${IO_SCHEMES.join(' or ')} (default paper: the original's)
+  --soft-start S        blend the controllers' joint commands in over S seconds (0-5) when they
+                        take over: from the rest pose at a start, from the previous controller's
+                        at a switch (default 0: none); written into the champion files
   --draws K             score each genome over K derived-seed draws (robust scoring, 1-64)
   --aggregate A         with --draws: ${AGGREGATES.join(' or ')} (default lowerHalfMean)
   --no-racing           with --draws: run every draw (no successive-halving racing)

@@ -9,6 +9,7 @@
  *                   { v: 1, type: 'result', job, result }
  *                   { v: 1, type: 'error', job, message }   (job -1: the worker itself failed)
  */
+import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
 import * as v from 'valibot';
 import { TASKS, TASK_RULES_VERSIONS } from '../evolve/episode/task-registry.js';
 import type { EvalRequest, EvalResult } from '../evolve/train/eval-context.js';
@@ -40,6 +41,7 @@ const LeadStepShape = v.object({
   substrate: SubstrateShape,
   oscillator: OscillatorShape,
   mirror: v.optional(v.boolean()),
+  softStart: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START))),
   seconds: v.pipe(finite, v.minValue(0), v.maxValue(MAX_LEAD_SECONDS)),
 });
 
@@ -49,6 +51,7 @@ const RequestSchema = v.object({
   substrate: SubstrateShape,
   oscillator: OscillatorShape,
   mirror: v.optional(v.boolean()),
+  softStart: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START))),
   task: v.picklist(TASKS),
   rules: v.optional(v.picklist(TASK_RULES_VERSIONS)),
   math: v.optional(v.picklist(MATH_RULES)),

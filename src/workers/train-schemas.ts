@@ -4,6 +4,7 @@
  * messages and IndexedDB records from them. Each module's own validator (genome files, NEAT params,
  * physics, recipes, the population) does the deep checks, reported as schema issues.
  */
+import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
 import * as v from 'valibot';
 import { CHECKPOINT_FORMAT, CHECKPOINT_VERSION, checkedStallSeconds } from '../evolve/train/trainer.js';
 import { validateGenomeFile } from '../evolve/files/genome-file.js';
@@ -117,6 +118,7 @@ export const TrainConfigSchema = v.pipe(
     io: v.optional(v.picklist(IO_SCHEMES)),
     initialGenome: v.optional(Genome),
     mirror: v.optional(v.boolean()),
+    softStart: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START))),
   }),
   problems((c) => (c.stallSeconds === undefined ? [] : thrown(() => checkedStallSeconds(c.task, c.stallSeconds!, c.seconds)))),
 );

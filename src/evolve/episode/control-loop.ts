@@ -21,6 +21,10 @@
  * A held lead (`lead`, rad, + left; drive/steering.ts, walk_steer rules 5) instead sets the heading
  * input itself to -lead each tick, beyond the +-HEADING_RANGE a real error shows: a distinct "turn"
  * command. A change of lead, like one of steering, starts the frame afresh.
+ *
+ * A controller with a soft start (hyperneat/soft-start.ts) has its commands blended in when it
+ * takes over: from the commands in force then (the rest pose after a reset or `holdStill`, else the
+ * last tick's) to its own, linearly over its softStart seconds.
  */
 import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../../sim/sensors.js';
 import type { SpiderWorld } from '../../sim/world.js';
@@ -35,13 +39,20 @@ export class ControlLoop {
   private readonly inputs = new Float64Array(GRID_SIZE);
   /** The last tick's 56 outputs (zeros after reset). */
   readonly outputs = new Float64Array(GRID_SIZE);
-  private readonly actions = new Float64Array(ACTUATED_JOINTS);
+  /** The last tick's 40 joint commands, as sent to the world (after the soft start and any kick). */
+  readonly actions = new Float64Array(ACTUATED_JOINTS);
   /** The rest pose's commands, per model (restPoseActions, computed once). */
   private rest: { model: SpiderWorld['model']; actions: Float64Array } | null = null;
   private readonly headingFrame: HeadingFrame = { ref: 0, set: false };
   private lastPhenome: Phenome | null = null;
   private lastSteer = 0;
   private lastLead = 0;
+  /** The soft start in progress: the commands it blends from, and its tick / length in ticks. */
+  private readonly blendFrom = new Float64Array(ACTUATED_JOINTS);
+  private blendTick = 0;
+  private blendTicks = 0;
+  /** No controller has commanded since the last reset or holdStill: the rest pose is in force. */
+  private atRest = true;
 
   /** A fresh episode: no previous outputs. */
   reset(): void {
@@ -50,11 +61,13 @@ export class ControlLoop {
     this.lastPhenome = null;
     this.lastSteer = 0;
     this.lastLead = 0;
+    this.blendTicks = 0;
+    this.atRest = true;
   }
 
   /** One control tick of `phenome` on `world` (which must be past its preparation). */
   tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null, steer = 0, lead = 0): void {
-    if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; }
+    if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; this.startBlend(world, phenome); }
     if (steer !== this.lastSteer) { this.headingFrame.set = false; this.lastSteer = steer; }
     if (lead !== this.lastLead) { this.headingFrame.set = false; this.lastLead = lead; }
     if (steer !== 0 && this.headingFrame.set) this.headingFrame.ref += steer / world.params.controlHz;
@@ -66,6 +79,11 @@ export class ControlLoop {
       // A phenome that emits NaN gets a neutral command instead of poisoning Bullet.
       this.actions[j] = Number.isFinite(o) ? o : 0;
     }
+    if (this.blendTick < this.blendTicks) {
+      const a = ++this.blendTick / this.blendTicks;
+      for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] = this.blendFrom[j] + (this.actions[j] - this.blendFrom[j]) * a;
+    }
+    this.atRest = false;
     // A disturbance (episode.ts): offsets on the joint targets for a few ticks, as a shove would jolt them.
     if (kick) for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] += kick[j];
     world.step(this.actions);
@@ -76,8 +94,22 @@ export class ControlLoop {
     this.lastPhenome = null;
     this.lastSteer = 0;
     this.lastLead = 0;
-    if (this.rest?.model !== world.model) this.rest = { model: world.model, actions: restPoseActions(world.model) };
-    this.actions.set(this.rest.actions);
+    this.blendTicks = 0;
+    this.actions.set(this.restActions(world));
+    this.atRest = true;
     world.step(this.actions);
+  }
+
+  private restActions(world: SpiderWorld): Float64Array {
+    if (this.rest?.model !== world.model) this.rest = { model: world.model, actions: restPoseActions(world.model) };
+    return this.rest.actions;
+  }
+
+  /** A controller takes over: its soft start, if it has one, blends from the commands in force. */
+  private startBlend(world: SpiderWorld, phenome: Phenome): void {
+    const s = phenome.softStart ?? 0;
+    this.blendTick = 0;
+    this.blendTicks = s > 0 ? Math.max(1, Math.round(s * world.params.controlHz)) : 0;
+    if (this.blendTicks) this.blendFrom.set(this.atRest ? this.restActions(world) : this.actions);
   }
 }

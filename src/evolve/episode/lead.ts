@@ -17,6 +17,8 @@ export interface LeadStep {
   oscillator: Oscillator;
   /** The lead runs mirrored (hyperneat/mirror.ts); absent: false. */
   mirror?: boolean;
+  /** Its commands are blended in over this many seconds when it takes over (hyperneat/soft-start.ts); absent: 0. */
+  softStart?: number;
   /** Seconds it drives (already drawn). */
   seconds: number;
 }

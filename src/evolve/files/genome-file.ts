@@ -10,7 +10,9 @@
  *   substrate   decoder settings (max weight, activations, link flags, passes per tick)
  *   controller  { feedbackSlots: input slots fed the previous output, as the oscillator (the IO scheme) implies:
  *               checked, controller-kinds.ts; oscillator; mirror (optional, absent false: the
- *               controller runs mirrored, left and right legs swapped, hyperneat/mirror.ts) }
+ *               controller runs mirrored, left and right legs swapped, hyperneat/mirror.ts);
+ *               softStart (optional, seconds, absent 0: its commands are blended in when it
+ *               takes over, hyperneat/soft-start.ts) }
  *   params      { sim, neat }: the parameter trees used (validated strictly by their own modules)
  *   fitness     { value (finite, >= 0, maximised), rules (optional: the task-rules version that
  *               measured it, tasks.ts; absent means 2), math (optional: the math rule that measured
@@ -43,9 +45,12 @@ import { MATH_RULE_WHEN_ABSENT, type MathRule } from '../../core/det-math.js';
 export type GenomeFile = v.InferOutput<typeof GenomeFileSchema>;
 export type GenomeTask = GenomeFile['task'];
 
-/** What runs a file's controller (or its lead's): genome, substrate, IO scheme, and mirror only when set. */
+/** What runs a file's controller (or its lead's): genome, substrate, IO scheme, and mirror and soft start only when set. */
 export function controllerSpecOf(c: { genome: CppnGenome; substrate: GenomeFile['substrate']; controller: GenomeFile['controller'] }): ControllerSpec {
-  return { genome: c.genome, substrate: c.substrate, oscillator: c.controller.oscillator, ...(c.controller.mirror ? { mirror: true } : {}) };
+  return {
+    genome: c.genome, substrate: c.substrate, oscillator: c.controller.oscillator,
+    ...(c.controller.mirror ? { mirror: true } : {}), ...(c.controller.softStart ? { softStart: c.controller.softStart } : {}),
+  };
 }
 
 /** The task rules that measured a file's fitness: a replay scores with them to reproduce it. */

@@ -6,6 +6,7 @@
  * Every object is strict (unknown keys are errors: a typo must not pass silently), every number
  * finite, every list and string bounded, so a hostile or corrupt file costs little to reject.
  */
+import { MAX_SOFT_START } from '../hyperneat/soft-start.js';
 import * as v from 'valibot';
 import { ACTIVATION_NAMES } from '../genome/activations.js';
 import { SQUASH_NAMES } from './neataptic-cppn.js';
@@ -106,6 +107,8 @@ export const ControllerSchema = v.strictObject({
   oscillator: v.picklist(OSCILLATORS as Oscillator[], `unknown IO scheme (known: ${OSCILLATORS.join(', ')})`),
   /** Optional: run the controller's mirror image (src/evolve/hyperneat/mirror.ts); absent: false. */
   mirror: v.optional(v.boolean()),
+  /** Optional: seconds over which its commands are blended in when it takes over (src/evolve/hyperneat/soft-start.ts); absent: 0. */
+  softStart: v.optional(v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(MAX_SOFT_START))),
 });
 
 /** A parameter value: number, boolean, short string, or one level of named numbers (e.g. activation weights). */

@@ -11,6 +11,7 @@ import type { SubstrateSettings } from './substrate.js';
 import type { Phenome } from './phenome.js';
 import type { Oscillator } from '../../sim/sensors.js';
 import { MirroredPhenome } from './mirror.js';
+import { SoftStartPhenome } from './soft-start.js';
 
 export interface ControllerSpec {
   genome: CppnGenome;
@@ -18,11 +19,14 @@ export interface ControllerSpec {
   oscillator: Oscillator;
   /** Run the controller's mirror image (mirror.ts: left and right legs swapped): a left turner turns right. */
   mirror?: boolean;
+  /** Blend its commands in over this many seconds after it takes over (soft-start.ts); absent: 0. */
+  softStart?: number;
 }
 
 export function buildPhenome(spec: ControllerSpec): Phenome {
   const p = plainPhenome(spec);
-  return spec.mirror ? new MirroredPhenome(p) : p;
+  const q = spec.mirror ? new MirroredPhenome(p) : p;
+  return spec.softStart ? new SoftStartPhenome(q, spec.softStart) : q;
 }
 
 function plainPhenome(spec: ControllerSpec): Phenome {

@@ -8,4 +8,6 @@
 export interface Phenome {
   /** One control tick: reads inputs[0..55], writes outputs[0..55]. */
   tick(inputs: Float64Array, outputs: Float64Array): void;
+  /** Seconds over which its commands are blended in after it takes over (soft-start.ts); absent: 0. */
+  readonly softStart?: number;
 }

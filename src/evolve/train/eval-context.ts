@@ -37,6 +37,8 @@ export interface EvalRequest {
   oscillator: Oscillator;
   /** Run the genome's mirror image (hyperneat/mirror.ts); absent: false. */
   mirror?: boolean;
+  /** Blend its commands in over this many seconds when it takes over (hyperneat/soft-start.ts); absent: 0. */
+  softStart?: number;
   task: TaskName;
   /** Task rules version; absent: the current one (training always uses it). */
   rules?: TaskRules;
@@ -95,7 +97,7 @@ export class PhenomeCache {
 
   get(spec: ControllerSpec): Phenome {
     if (this.size <= 0) { this.misses++; return buildPhenome(spec); }
-    const key = JSON.stringify([spec.genome, spec.substrate, spec.oscillator, spec.mirror === true, mathRule()]);
+    const key = JSON.stringify([spec.genome, spec.substrate, spec.oscillator, spec.mirror === true, spec.softStart ?? 0, mathRule()]);
     const hit = this.map.get(key);
     if (hit) {
       this.hits++;
@@ -189,7 +191,7 @@ export class EvalContext {
 
   private leadPhenome(lead: LeadStep, role = 'lead'): Phenome {
     // The decoded weights depend on the math rule in force (evaluate's).
-    const key = JSON.stringify([lead.genome, lead.substrate, lead.oscillator, lead.mirror === true, mathRule()]);
+    const key = JSON.stringify([lead.genome, lead.substrate, lead.oscillator, lead.mirror === true, lead.softStart ?? 0, mathRule()]);
     let p = this.leads.get(key);
     if (!p) {
       try {

@@ -14,6 +14,8 @@
  *            a controller set (each its own task: walk, stand, turn_left, turn_right), e.g. tandem.json's
  *            walker and stander that are trained for each other
  *   io       the IO scheme (controller.ts): paper | rhythm
+ *   softStart  optional: seconds over which the controllers' commands are blended in when they
+ *            take over (hyperneat/soft-start.ts); absent: none
  *   population  genomes per population (NEAT's population size)
  *   stages   [{ name, population? (which one this stage trains: required with `populations`), task?,
  *              seconds, stallSeconds?, sim? (over TRAINING_SIM_PARAMS), draws?, aggregate?, racing?,
@@ -50,6 +52,7 @@ import { TASKS, baseTask, type BaseTask, type TaskName } from '../episode/task-r
 import { MAX_BEFORE, MAX_LEADS, MAX_LEAD_SECONDS } from '../episode/lead.js';
 import { AGGREGATES, type Aggregate } from './robust.js';
 import { validateSimParams } from '../../sim/params.js';
+import { MAX_SOFT_START } from '../hyperneat/soft-start.js';
 import { deriveSeed } from '../../core/rng.js';
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { championFile } from './champion-file.js';
@@ -114,6 +117,7 @@ const RecipeSchema = v.strictObject({
   task: v.optional(v.picklist(BASE_TASKS)),
   populations: v.optional(v.pipe(v.array(v.strictObject({ name: populationName, task: v.picklist(BASE_TASKS) })), v.minLength(2), v.maxLength(4))),
   io: v.picklist(IO_SCHEMES as IoScheme[]),
+  softStart: v.optional(real(0, MAX_SOFT_START)),
   population: count(4, 10000),
   stages: v.pipe(v.array(StageSchema), v.minLength(1), v.maxLength(20)),
 });
@@ -240,6 +244,7 @@ export function stageConfig(recipe: Recipe, k: number, seed: number, generation:
     generations: generation + s.advance.maxGenerations,
     seconds: s.seconds,
     io: recipe.io,
+    ...(recipe.softStart ? { softStart: recipe.softStart } : {}),
     ...(s.sim ? { sim: s.sim as TrainConfig['sim'] } : {}),
     ...(s.stallSeconds ? { stallSeconds: s.stallSeconds } : {}),
     ...(s.draws && s.draws > 1 ? { robust: { draws: s.draws, aggregate: s.aggregate ?? 'lowerHalfMean', racing: s.racing ?? true, keep: s.keep ?? 0.5 } } : {}),

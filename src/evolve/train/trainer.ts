@@ -12,6 +12,7 @@
  * evaluation seed, so it is part of the request and the checkpoint, and the
  * champion records the one its fitness was measured with.
  */
+import { MAX_SOFT_START } from '../hyperneat/soft-start.js';
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { TRAINING_SIM_PARAMS, type SimParams } from '../../sim/params.js';
 import { Population, type PopulationJson, type NeatParams, makeNeatParams } from '../neat/index.js';
@@ -57,6 +58,8 @@ export interface TrainConfig {
    * go on from a left turner's population as right turners; absent: false.
    */
   mirror?: boolean;
+  /** The controllers' soft start in seconds (hyperneat/soft-start.ts), written into champion files; absent: none. */
+  softStart?: number;
 }
 
 /** Deterministic per-generation statistics (no timing: the caller adds that). */
@@ -132,8 +135,14 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     ...(rest.robust ? { robust: checkedRobust(rest.robust) } : {}),
     ...(rest.kicks ? { kicks: rest.kicks } : {}),
     ...(rest.io ? { io: rest.io } : {}),
+    ...(rest.softStart ? { softStart: checkedSoftStart(rest.softStart) } : {}),
     ...(rest.initialGenome ? { initialGenome: rest.initialGenome } : {}),
   };
+}
+
+export function checkedSoftStart(s: number): number {
+  if (!(Number.isFinite(s) && s >= 0 && s <= MAX_SOFT_START)) throw new Error(`soft start must be in [0, ${MAX_SOFT_START}] s (got ${s})`);
+  return s;
 }
 
 export function checkedRobust(r: RobustScoring): RobustScoring {
@@ -149,9 +158,12 @@ export function checkedStallSeconds(task: TaskName, s: number, episodeSeconds: n
   return s;
 }
 
-/** How a run's genomes run: its task, substrate, IO scheme and mirror (what every request and champion file of the run says). */
-export function runController(c: TrainConfig): Pick<EvalRequest, 'task' | 'substrate' | 'oscillator' | 'mirror'> {
-  return { task: c.task, substrate: c.substrate, oscillator: oscillatorForTask(c.task, c.io), ...(c.mirror ? { mirror: true } : {}) };
+/** How a run's genomes run: its task, substrate, IO scheme, mirror and soft start (what every request and champion file of the run says). */
+export function runController(c: TrainConfig): Pick<EvalRequest, 'task' | 'substrate' | 'oscillator' | 'mirror' | 'softStart'> {
+  return {
+    task: c.task, substrate: c.substrate, oscillator: oscillatorForTask(c.task, c.io),
+    ...(c.mirror ? { mirror: true } : {}), ...(c.softStart ? { softStart: c.softStart } : {}),
+  };
 }
 
 export class Trainer {

@@ -59,6 +59,14 @@ describe('training recipes', () => {
     expect(stageConfig(tiny, 1, 1, 0).robust?.keep).toBe(0.5);
   });
 
+  it('gives every stage the recipe\'s soft start, none when it says none', () => {
+    const r = structuredClone(tiny);
+    r.softStart = 0.75;
+    const parsed = parseRecipe(r);
+    for (const k of [0, 1, 2]) expect(stageConfig(parsed, k, 1, 0).softStart).toBe(0.75);
+    expect(stageConfig(tiny, 1, 1, 0).softStart).toBeUndefined();
+  });
+
   it('refuses malformed recipes, naming the field', () => {
     const bad = (patch: (r: Recipe) => void): (() => void) => () => { const r = structuredClone(tiny); patch(r); parseRecipe(r); };
     expect(bad((r) => { r.stages = []; })).toThrow(/stages/);
@@ -67,6 +75,7 @@ describe('training recipes', () => {
     expect(bad((r) => { r.stages[1].sim = { restNoise: 5 }; })).toThrow(/stages\.1\.sim.*restNoise/);
     expect(bad((r) => { r.stages[1].keep = 0; })).toThrow(/stages\.1\.keep/);
     expect(bad((r) => { r.stages[1].keep = 1.5; })).toThrow(/stages\.1\.keep/);
+    expect(bad((r) => { r.softStart = 6; })).toThrow(/softStart/);
     expect(bad((r) => { r.task = 'stand'; })).toThrow(/stall stop is for walking/);
     expect(bad((r) => { (r.stages[0] as Record<string, unknown>).extra = 1; })).toThrow(/extra|Invalid key/);
     expect(bad((r) => { r.stages[2].task = 'stand'; })).toThrow(/stages\.2\.task: stand trains a stander, the recipe a mover/);
