@@ -22,8 +22,7 @@ import { createNodePool } from '../src/workers/node-pool.js';
 import { RecipeRun, recipePopulations } from '../src/evolve/train/recipe.js';
 import { baseTask } from '../src/evolve/episode/tasks.js';
 import { rankRequests, rankResults, rankSeeds, type RankCandidate } from '../src/evolve/train/seed-rank.js';
-import { oscillatorForTask } from '../src/evolve/episode/controller-kinds.js';
-import type { Champion, TrainConfig } from '../src/evolve/train/trainer.js';
+import { runController, type Champion, type TrainConfig } from '../src/evolve/train/trainer.js';
 import { readLeadFiles, readRecipe } from '../src/cli/train-recipe.js';
 import { intArg, numArg } from '../src/cli/args.js';
 
@@ -51,8 +50,7 @@ export async function checkWalker(evaluator: Evaluator, champion: Champion, conf
   const candidate: RankCandidate = {
     label: 'champion',
     request: (seed) => ({
-      genome: champion.genome, substrate: config.substrate, oscillator: oscillatorForTask(config.task, config.io),
-      task: config.task, sim: { ...config.sim, restNoise: c.noise }, seconds: c.seconds, seed,
+      ...runController(config), genome: champion.genome, sim: { ...config.sim, restNoise: c.noise }, seconds: c.seconds, seed,
     }),
   };
   const seeds = rankSeeds(CHECK_SEED, c.starts);

@@ -6,6 +6,10 @@
 import { describe, expect, it } from 'vitest';
 import { run as benchRun } from '../../src/cli/bench.js';
 import { captured } from './capture.js';
+import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
+import { SerialEvaluator } from '../../src/evolve/train/evaluator.js';
+import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
+import { WALKER_CRITERION, checkWalker } from '../../bench/time-to-walker.js';
 
 const TINY = ['--time-to-walker', '--recipe', 'tests/fixtures/recipes/tiny.json', '--workers', '1', '--json'];
 const lastJson = (out: string): Record<string, unknown> => JSON.parse(out.trim().split('\n').pop()!) as Record<string, unknown>;
@@ -29,6 +33,22 @@ describe('arachne bench --time-to-walker', () => {
     expect(j.generations).toEqual([1]);
     expect(j.why).toEqual(['--max-minutes 0 reached']);
     expect(j.criterion).toEqual({ distance: 15, starts: 1, seconds: 1, noise: 0.01, falls: 0 });
+  });
+
+  it('checks a champion as it was trained: with its stage\'s soft start', async () => {
+    const serial = new SerialEvaluator(await loadAmmoNode());
+    try {
+      const config = defaultTrainConfig('walk', { populationSize: 6, seconds: 0.5, seed: 2, generations: 1, io: 'rhythm', softStart: 1 });
+      const trainer = Trainer.create(config);
+      await trainer.runGeneration(serial);
+      const c = { ...WALKER_CRITERION, starts: 2, seconds: 1.5 };
+      const { softStart: _, ...plain } = config;
+      const soft = await checkWalker(serial, trainer.champion!, config, c);
+      expect(await checkWalker(serial, trainer.champion!, config, c)).toEqual(soft);
+      expect((await checkWalker(serial, trainer.champion!, plain, c)).per10s).not.toBe(soft.per10s);
+    } finally {
+      await serial.close();
+    }
   });
 
   it('states the criterion in --help', async () => {

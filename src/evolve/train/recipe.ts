@@ -15,11 +15,13 @@
  *            walker and stander that are trained for each other
  *   io       the IO scheme (controller.ts): paper | rhythm
  *   softStart  optional: seconds over which the controllers' commands are blended in when they
- *            take over (hyperneat/soft-start.ts); absent: none
+ *            take over (hyperneat/soft-start.ts); absent: none. A stage's own softStart overrides
+ *            it (0: none), e.g. a gait found with a free start, then made to start gently
  *   population  genomes per population (NEAT's population size)
  *   stages   [{ name, population? (which one this stage trains: required with `populations`), task?,
  *              seconds, stallSeconds?, sim? (over TRAINING_SIM_PARAMS), draws?, aggregate?, racing?,
  *              keep? (the fraction racing keeps after each rung, robust.ts; default 0.5),
+ *              softStart? (s, overrides the recipe's),
  *              kicks?: { count, strength },
  *              lead?: { files?: [PATH under public/], stages?: [NAME of an earlier stage], seconds?: [lo, hi],
  *                       before?: { files?, stages?, count?: [lo, hi], seconds?: [lo, hi] } },
@@ -86,6 +88,7 @@ const StageSchema = v.strictObject({
   aggregate: v.optional(v.picklist(AGGREGATES as Aggregate[])),
   racing: v.optional(v.boolean()),
   keep: v.optional(real(0.05, 1)),
+  softStart: v.optional(real(0, MAX_SOFT_START)),
   kicks: v.optional(v.strictObject({ count: count(0, 1000), strength: real(0, 2) })),
   lead: v.optional(v.strictObject({
     files: v.optional(v.pipe(v.array(leadPath), v.maxLength(MAX_LEADS))),
@@ -244,7 +247,7 @@ export function stageConfig(recipe: Recipe, k: number, seed: number, generation:
     generations: generation + s.advance.maxGenerations,
     seconds: s.seconds,
     io: recipe.io,
-    ...(recipe.softStart ? { softStart: recipe.softStart } : {}),
+    ...((s.softStart ?? recipe.softStart) ? { softStart: s.softStart ?? recipe.softStart } : {}),
     ...(s.sim ? { sim: s.sim as TrainConfig['sim'] } : {}),
     ...(s.stallSeconds ? { stallSeconds: s.stallSeconds } : {}),
     ...(s.draws && s.draws > 1 ? { robust: { draws: s.draws, aggregate: s.aggregate ?? 'lowerHalfMean', racing: s.racing ?? true, keep: s.keep ?? 0.5 } } : {}),

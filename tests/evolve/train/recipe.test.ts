@@ -59,12 +59,16 @@ describe('training recipes', () => {
     expect(stageConfig(tiny, 1, 1, 0).robust?.keep).toBe(0.5);
   });
 
-  it('gives every stage the recipe\'s soft start, none when it says none', () => {
+  it('gives every stage the recipe\'s soft start unless the stage sets its own, none when neither says', () => {
     const r = structuredClone(tiny);
     r.softStart = 0.75;
     const parsed = parseRecipe(r);
     for (const k of [0, 1, 2]) expect(stageConfig(parsed, k, 1, 0).softStart).toBe(0.75);
     expect(stageConfig(tiny, 1, 1, 0).softStart).toBeUndefined();
+    r.stages[1].softStart = 0;
+    r.stages[2].softStart = 0.5;
+    const staged = parseRecipe(r);
+    expect([0, 1, 2].map((k) => stageConfig(staged, k, 1, 0).softStart)).toEqual([0.75, undefined, 0.5]);
   });
 
   it('refuses malformed recipes, naming the field', () => {
