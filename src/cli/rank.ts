@@ -28,7 +28,9 @@ import type { CppnGenome } from '../evolve/genome/genome-types.js';
 import { MATH_RULE } from '../core/det-math.js';
 import { createNodePool } from '../workers/node-pool.js';
 import { writeGenomeFile } from './genome-io.js';
-import { intArg, printHelp, simOverridesArg } from './args.js';
+import { intArg, numArg, printHelp, simOverridesArg } from './args.js';
+import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
+import type { EvalRequest } from '../evolve/train/eval-context.js';
 
 /** Index of the lower median of `xs` (ties: the first). */
 function medianIndex(xs: readonly number[]): number {
@@ -55,6 +57,15 @@ interface RankOverrides {
   sim: Record<string, unknown>;
   seconds?: number;
   stallSeconds?: number;
+  /** --soft-start S: every candidate run with this soft start (hyperneat/soft-start.ts; 0: none). */
+  softStart?: number;
+}
+
+/** `r` with the command line's soft start, if it gave one. */
+function withSoftStart(r: EvalRequest, s: number | undefined): EvalRequest {
+  if (s === undefined) return r;
+  const { softStart: _, ...rest } = r;
+  return s > 0 ? { ...rest, softStart: s } : rest;
 }
 
 /** The run's champion and next generation, evaluated as the run evaluates (its config). */
@@ -65,13 +76,13 @@ function fromCheckpoint(config: TrainConfig, genomes: CppnGenome[], labels: stri
     const sim = checkedSim({ ...config.sim, ...o.sim }, labels[i]);
     return {
       label: labels[i],
-      request: (seed) => ({
-        genome, ...runController(config),
+      request: (seed) => withSoftStart({
+        index: 0, genome, ...runController(config),
         sim, seconds: o.seconds ?? config.seconds, seed,
         ...(stallSeconds ? { stallSeconds } : {}),
         // The run's own lead for this seed (a handover pool picks one per seed, as training does).
         ...(lead ? { lead: leadRequest(lead, seed) } : {}),
-      }),
+      }, o.softStart),
     };
   });
 }
@@ -88,7 +99,7 @@ function fromFile(path: string, file: GenomeFile, o: RankOverrides): RankCandida
     label: path,
     request: (seed) => {
       try {
-        return fileRequest(file, { ...overrides, seed });
+        return withSoftStart(fileRequest(file, { ...overrides, seed }), o.softStart);
       } catch (err) {
         throw new Error(`${path}: ${(err as Error).message}`);
       }
@@ -111,6 +122,8 @@ options:
   --seconds T          control seconds, (0, 3600] (default: each candidate's recorded episode)
   --sim K=V[,K=V...]   physics overrides on top of each candidate's, e.g. restNoise=0.05
   --stall-stop S       stall stop in whole seconds for all, 0-3600 (0: off; default: as recorded)
+  --soft-start S       run every candidate with this soft start, 0-5 s (0: none; default: as
+                       recorded): its joint commands blended in from the rest pose over S s
   --workers N          evaluation worker threads, 1-256 (default: cores - 1)
   --top K              print the first K, 1-100000 (default 10)
   --out BEST.json      (checkpoint only) write the first as a genome file; its recorded fitness is
@@ -133,6 +146,7 @@ export async function run(argv: string[]): Promise<number> {
       seconds: { type: 'string' },
       sim: { type: 'string' },
       'stall-stop': { type: 'string' },
+      'soft-start': { type: 'string' },
       workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
       top: { type: 'string', default: '10' },
       out: { type: 'string' },
@@ -147,7 +161,8 @@ export async function run(argv: string[]): Promise<number> {
   const seconds = values.seconds !== undefined ? Number(values.seconds) : undefined;
   if (seconds !== undefined && !(seconds > 0 && seconds <= 3600)) throw new Error('--seconds must be in (0, 3600]');
   const stall = values['stall-stop'] !== undefined ? intArg('stall-stop', values['stall-stop'], 0, 3600) : undefined;
-  const overrides: RankOverrides = { sim: simOverride, seconds, stallSeconds: stall };
+  const softStart = values['soft-start'] !== undefined ? numArg('soft-start', values['soft-start'], 0, MAX_SOFT_START) : undefined;
+  const overrides: RankOverrides = { sim: simOverride, seconds, stallSeconds: stall, softStart };
   let first = readJson(positionals[0]) as { format?: unknown; trainer?: unknown };
   // A recipe run's checkpoint holds its current stage's trainer checkpoint.
   if (first?.format === RECIPE_CHECKPOINT_FORMAT) first = first.trainer as { format?: unknown };

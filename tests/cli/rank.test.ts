@@ -33,6 +33,20 @@ describe('arachne rank', () => {
     expect(new Set(noisy.entries[0].fitness).size).toBe(3);
   });
 
+  it('--soft-start runs every candidate with that soft start, 0 with none, as a file recording it would', async () => {
+    const file = 'public/genomes/arachne-walker-rhythm.json';
+    const args = [file, '--seeds', '2', '--seconds', '1.5'];
+    const plain = await rankJson(args);
+    const soft = await rankJson([...args, '--soft-start', '1']);
+    expect(soft.entries[0].fitness).not.toEqual(plain.entries[0].fitness);
+    const raw = JSON.parse(readFileSync(file, 'utf8'));
+    const recorded = join(mkdtempSync(join(tmpdir(), 'arachne-rank-')), 'soft.json');
+    writeFileSync(recorded, JSON.stringify({ ...raw, controller: { ...raw.controller, softStart: 1 } }));
+    expect((await rankJson([recorded, '--seeds', '2', '--seconds', '1.5'])).entries[0].fitness).toEqual(soft.entries[0].fitness);
+    expect((await rankJson([recorded, '--seeds', '2', '--seconds', '1.5', '--soft-start', '0'])).entries[0].fitness).toEqual(plain.entries[0].fitness);
+    await expect(rankJson([...args, '--soft-start', '9'])).rejects.toThrow(/soft-start/);
+  });
+
   it('ranks a checkpoint by mean, and --out writes the best so that replay reproduces it', async () => {
     const dir = join(mkdtempSync(join(tmpdir(), 'arachne-rank-')), 'run');
     await captured(() => trainRun(['--task', 'walk', '--population', '6', '--generations', '1', '--seconds', '1', '--workers', '1', '--quiet', '--out', dir, '--sim', 'restNoise=0.05']));
