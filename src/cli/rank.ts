@@ -30,7 +30,6 @@ import { createNodePool } from '../workers/node-pool.js';
 import { writeGenomeFile } from './genome-io.js';
 import { intArg, numArg, printHelp, simOverridesArg } from './args.js';
 import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
-import type { EvalRequest } from '../evolve/train/eval-context.js';
 
 /** Index of the lower median of `xs` (ties: the first). */
 function medianIndex(xs: readonly number[]): number {
@@ -62,10 +61,10 @@ interface RankOverrides {
 }
 
 /** `r` with the command line's soft start, if it gave one. */
-function withSoftStart(r: EvalRequest, s: number | undefined): EvalRequest {
+function withSoftStart<R extends { softStart?: number }>(r: R, s: number | undefined): R {
   if (s === undefined) return r;
   const { softStart: _, ...rest } = r;
-  return s > 0 ? { ...rest, softStart: s } : rest;
+  return (s > 0 ? { ...rest, softStart: s } : rest) as R;
 }
 
 /** The run's champion and next generation, evaluated as the run evaluates (its config). */
@@ -77,7 +76,7 @@ function fromCheckpoint(config: TrainConfig, genomes: CppnGenome[], labels: stri
     return {
       label: labels[i],
       request: (seed) => withSoftStart({
-        index: 0, genome, ...runController(config),
+        genome, ...runController(config),
         sim, seconds: o.seconds ?? config.seconds, seed,
         ...(stallSeconds ? { stallSeconds } : {}),
         // The run's own lead for this seed (a handover pool picks one per seed, as training does).

@@ -23,6 +23,7 @@ import { MATH_RULES } from '../core/det-math.js';
 export const PROTOCOL_VERSION = 1;
 
 const finite = v.pipe(v.number(), v.finite());
+const SoftStartShape = v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START)));
 const record = v.record(v.string(), finite);
 
 const GenomeShape = v.object({ nodes: v.pipe(v.array(v.any()), v.maxLength(5000)), connections: v.pipe(v.array(v.any()), v.maxLength(50000)) });
@@ -41,7 +42,7 @@ const LeadStepShape = v.object({
   substrate: SubstrateShape,
   oscillator: OscillatorShape,
   mirror: v.optional(v.boolean()),
-  softStart: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START))),
+  softStart: SoftStartShape,
   seconds: v.pipe(finite, v.minValue(0), v.maxValue(MAX_LEAD_SECONDS)),
 });
 
@@ -51,7 +52,7 @@ const RequestSchema = v.object({
   substrate: SubstrateShape,
   oscillator: OscillatorShape,
   mirror: v.optional(v.boolean()),
-  softStart: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START))),
+  softStart: SoftStartShape,
   task: v.picklist(TASKS),
   rules: v.optional(v.picklist(TASK_RULES_VERSIONS)),
   math: v.optional(v.picklist(MATH_RULES)),

@@ -51,8 +51,6 @@ export class ControlLoop {
   private readonly blendFrom = new Float64Array(ACTUATED_JOINTS);
   private blendTick = 0;
   private blendTicks = 0;
-  /** No controller has commanded since the last reset or holdStill: the rest pose is in force. */
-  private atRest = true;
 
   /** A fresh episode: no previous outputs. */
   reset(): void {
@@ -62,12 +60,12 @@ export class ControlLoop {
     this.lastSteer = 0;
     this.lastLead = 0;
     this.blendTicks = 0;
-    this.atRest = true;
   }
 
   /** One control tick of `phenome` on `world` (which must be past its preparation). */
   tick(world: SpiderWorld, phenome: Phenome, oscillator: Oscillator, kick: Float64Array | null = null, steer = 0, lead = 0): void {
-    if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.lastPhenome = phenome; this.startBlend(world, phenome); }
+    // No last phenome: a reset or holdStill came before, so the rest pose is the command in force.
+    if (phenome !== this.lastPhenome) { this.headingFrame.set = false; this.startBlend(world, phenome, this.lastPhenome === null); this.lastPhenome = phenome; }
     if (steer !== this.lastSteer) { this.headingFrame.set = false; this.lastSteer = steer; }
     if (lead !== this.lastLead) { this.headingFrame.set = false; this.lastLead = lead; }
     if (steer !== 0 && this.headingFrame.set) this.headingFrame.ref += steer / world.params.controlHz;
@@ -83,7 +81,6 @@ export class ControlLoop {
       const a = ++this.blendTick / this.blendTicks;
       for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] = this.blendFrom[j] + (this.actions[j] - this.blendFrom[j]) * a;
     }
-    this.atRest = false;
     // A disturbance (episode.ts): offsets on the joint targets for a few ticks, as a shove would jolt them.
     if (kick) for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] += kick[j];
     world.step(this.actions);
@@ -96,7 +93,6 @@ export class ControlLoop {
     this.lastLead = 0;
     this.blendTicks = 0;
     this.actions.set(this.restActions(world));
-    this.atRest = true;
     world.step(this.actions);
   }
 
@@ -106,10 +102,10 @@ export class ControlLoop {
   }
 
   /** A controller takes over: its soft start, if it has one, blends from the commands in force. */
-  private startBlend(world: SpiderWorld, phenome: Phenome): void {
+  private startBlend(world: SpiderWorld, phenome: Phenome, fromRest: boolean): void {
     const s = phenome.softStart ?? 0;
     this.blendTick = 0;
     this.blendTicks = s > 0 ? Math.max(1, Math.round(s * world.params.controlHz)) : 0;
-    if (this.blendTicks) this.blendFrom.set(this.atRest ? this.restActions(world) : this.actions);
+    if (this.blendTicks) this.blendFrom.set(fromRest ? this.restActions(world) : this.actions);
   }
 }

@@ -5,9 +5,9 @@
  * (control-loop.ts applies it; the network itself runs unchanged from the first tick).
  *
  * Why (session 14, issue 10): a rhythm walker that walks 20 units in 10 s from the rest pose
- * fell within 3 s from 13 of 16 starts perturbed by 0.01 rad, all at the jolt of its first
- * commands; the same controller with a 1 s blend fell from none of them (`.scratch`-style
- * check in docs/RESULTS.md, session 14). Evolving with the blend lets selection shape a gait
+ * fell within 3 s from 13 of 16 starts perturbed by 0.01 rad, at the jolt of its first
+ * commands; the same controller with a 1 s blend fell from 1 of them (`arachne rank
+ * --soft-start 1`, docs/RESULTS.md, session 14). Evolving with the blend lets selection shape a gait
  * that begins gently instead of one that survives a lucky start.
  *
  * The blend is part of what a genome file's controller is (genome-schema.ts `controller.softStart`;

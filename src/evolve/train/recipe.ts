@@ -241,13 +241,14 @@ export function stageConfig(recipe: Recipe, k: number, seed: number, generation:
   const s = recipe.stages[k];
   const lead = stageLead(recipe, k, sources);
   const handoff = stageHandoff(recipe, k, sources);
+  const softStart = s.softStart ?? recipe.softStart;
   return defaultTrainConfig(stageTask(recipe, k), {
     seed: populationSeed(seed, stagePopulation(recipe, k)),
     populationSize: recipe.population,
     generations: generation + s.advance.maxGenerations,
     seconds: s.seconds,
     io: recipe.io,
-    ...((s.softStart ?? recipe.softStart) ? { softStart: s.softStart ?? recipe.softStart } : {}),
+    ...(softStart ? { softStart } : {}),
     ...(s.sim ? { sim: s.sim as TrainConfig['sim'] } : {}),
     ...(s.stallSeconds ? { stallSeconds: s.stallSeconds } : {}),
     ...(s.draws && s.draws > 1 ? { robust: { draws: s.draws, aggregate: s.aggregate ?? 'lowerHalfMean', racing: s.racing ?? true, keep: s.keep ?? 0.5 } } : {}),
