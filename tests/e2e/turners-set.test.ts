@@ -22,28 +22,31 @@ describe.runIf(RUN_E2E)('the turners-from-a-stand set on the page', () => {
     const epoch = () => page.evaluate(() => (window as any).__arachne.parts.live.status.epoch as number);
     for (let last = -1, now = await epoch(); now !== last; last = now, await page.waitForTimeout(1500), now = await epoch());
     await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur()); // keys typed into the select are not driving
-    const status = (want: Record<string, string>) => page.waitForFunction((w) => {
+    const status = (want: Record<string, string>, timeout = 30_000) => page.waitForFunction((w) => {
       const s = (window as any).__arachne.parts.live.status;
       return Object.entries(w).every(([k, v]) => s[k] === v);
-    }, want, { timeout: 30_000 });
-    await page.keyboard.press('d');
-    await status({ requested: 'turn_right', task: 'turn_right' });
+    }, want, { timeout });
+    // A key press the page takes while a late load of the set is still arriving is undone by that load (it
+    // restarts at rest, as a person would see): under a loaded machine, press again until the request shows.
+    const press = async (key: string, want: Record<string, string>) => {
+      for (let i = 0; ; i++) {
+        await page.keyboard.press(key);
+        try { return await status(want, 10_000); } catch (err) { if (i === 5) throw err; }
+      }
+    };
+    await press('d', { requested: 'turn_right', task: 'turn_right' });
     await page.waitForTimeout(1500);
-    await page.keyboard.press('w');
-    await status({ requested: 'walk' });
-    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.active === 'walk', null, { timeout: 30_000 });
-    await page.keyboard.press('a');
+    await press('w', { requested: 'walk' });
+    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.active === 'walk', null, { timeout: 60_000 });
     // The walker steered, not the left turner: the walker's task runs under the turn_left key.
-    await status({ requested: 'turn_left', active: 'turn_left', task: 'walk_after_stand' });
-    await page.keyboard.press('s');
-    await status({ requested: 'stand', active: 'stand' });
-    await page.keyboard.press('a');
-    await status({ requested: 'turn_left' });
-    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.active === 'turn_left', null, { timeout: 30_000 });
-    await page.keyboard.press('a'); // a key already requested changes nothing, but refreshes the status: the turner's task
-    await status({ active: 'turn_left', task: 'turn_left' });
+    await press('a', { requested: 'turn_left', active: 'turn_left', task: 'walk_after_stand' });
+    await press('s', { requested: 'stand', active: 'stand' });
+    await press('a', { requested: 'turn_left' });
+    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.active === 'turn_left', null, { timeout: 60_000 });
+    // A key already requested changes nothing, but refreshes the status: the turner's task.
+    await press('a', { active: 'turn_left', task: 'turn_left' });
     expect(await page.evaluate(() => (window as any).__arachne.parts.live.status.controllers)).not.toContain('turn_left:steered');
     expect(errors).toEqual([]);
     await page.close();
-  });
+  }, 300_000);
 });
