@@ -1,7 +1,7 @@
 /**
- * `arachne bench --time-to-walker [--seeds 3] [--workers N] [--json] [--recipe NAME|FILE]
+ * `arachne bench --time-to-walker [--seeds 3] [--first-seed 1] [--workers N] [--json] [--recipe NAME|FILE]
  *   [--max-minutes M] [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]`:
- * how long the walker recipe takes from NEAT's minimal seed to a walker, per run seed 1..N.
+ * how long the walker recipe takes from NEAT's minimal seed to a walker, per run seed S..S+N-1 (S = --first-seed, default 1).
  *
  * The walker criterion is the project's walker target (docs/RESULTS.md: at least 15 units in 10 s
  * without falling) made robust the way `arachne rank` checks a gait (src/evolve/rank.ts): the
@@ -66,6 +66,7 @@ export async function run(argv: string[]): Promise<number> {
     args: argv,
     options: {
       seeds: { type: 'string', default: '3' },
+      'first-seed': { type: 'string', default: '1' },
       workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
       json: { type: 'boolean', default: false },
       recipe: { type: 'string', default: 'walker' },
@@ -78,6 +79,7 @@ export async function run(argv: string[]): Promise<number> {
     },
   });
   const seeds = intArg('seeds', values.seeds, 1, 1000);
+  const firstSeed = intArg('first-seed', values['first-seed'], 1, 1e9);
   const workers = intArg('workers', values.workers, 1, 256);
   const maxMinutes = numArg('max-minutes', values['max-minutes'], 0, 1e6);
   const c: WalkerCriterion = {
@@ -96,7 +98,7 @@ export async function run(argv: string[]): Promise<number> {
   const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
   const outcomes: SeedOutcome[] = [];
   try {
-    for (let seed = 1; seed <= seeds; seed++) {
+    for (let seed = firstSeed; seed < firstSeed + seeds; seed++) {
       const t0 = performance.now(); // benchmarks may read the clock; src/evolve may not
       const elapsed = (): number => (performance.now() - t0) / 1000;
       const run = RecipeRun.create(recipe, seed, leads);
@@ -143,7 +145,7 @@ export async function run(argv: string[]): Promise<number> {
     `${availableParallelism()} cores (${cpus()[0]?.model ?? 'unknown'}), 1-min load ${load0.toFixed(2)} -> ${loadavg()[0].toFixed(2)}\n`);
   if (values.json) {
     process.stdout.write(JSON.stringify({
-      recipe: recipe.name, workers, max_minutes: maxMinutes, criterion: c,
+      recipe: recipe.name, workers, max_minutes: maxMinutes, criterion: c, run_seeds: outcomes.map((o) => o.seed),
       seconds: outcomes.map((o) => r2(o.seconds)), generations: outcomes.map((o) => o.generations), success: outcomes.map((o) => o.success),
       success_rate: wins / outcomes.length, evals_per_s: r2(evalsPerS), episodes: outcomes.map((o) => o.episodes),
       stage: outcomes.map((o) => o.stage), why: outcomes.map((o) => o.why),

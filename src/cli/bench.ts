@@ -42,8 +42,8 @@ const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P
        arachne bench --profile [--json] [--genome FILE] [--recipe NAME|FILE] [--stage K] [--rounds R]
                      [--genomes N] [--checkpoint FILE] [--workers W] [--no-pool]
        arachne bench --racing [--json] [--checkpoint FILE] [--genomes N] [--recipe NAME|FILE] [--stage K]
-       arachne bench --time-to-walker [--seeds N] [--workers N] [--json] [--recipe NAME|FILE] [--max-minutes M]
-                     [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]
+       arachne bench --time-to-walker [--seeds N] [--first-seed S] [--workers N] [--json] [--recipe NAME|FILE]
+                     [--max-minutes M] [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]
 
 Control ticks per second (one tick: read the state, set the motors, two 1/120 s substeps) of the
 spider holding its rest pose, for Arachne's Bullet 3.24 wasm build on one thread, native Bullet 3.24
@@ -84,7 +84,8 @@ options:
                        stage (default walker stage 3), and whether each selects the same champion and
                        top tenth as scoring every draw (bench/racing-bench.ts)
   --time-to-walker     instead: run --recipe (default walker) from NEAT's minimal seed for run seeds
-                       1..--seeds (default 3) until the champion first passes the walker criterion,
+                       S..S+N-1 (--first-seed S, default 1; --seeds N, default 3) until the champion
+                       first passes the walker criterion,
                        at most --max-minutes (default 30) per seed; prints per seed wall seconds and
                        generations, the success rate and evals/s (--json: seconds, generations and
                        success per seed, success_rate, evals_per_s). The criterion (the project's

@@ -25,6 +25,11 @@ describe('arachne bench --time-to-walker', () => {
     expect(j.evals_per_s).toBeGreaterThan(0);
     expect(out).toMatch(/seed 1: walker after 1 generations/);
     expect(out).toMatch(/success 2 of 2/);
+    expect(j.run_seeds).toEqual([1, 2]);
+    // --first-seed runs a later seed alone, as it runs in the sequence.
+    const second = lastJson(await captured(() => benchRun([...TINY, '--seeds', '1', '--first-seed', '2', '--distance=-1000', '--falls', '2', '--starts', '2', '--check-seconds', '1'])));
+    expect(second.run_seeds).toEqual([2]);
+    expect([second.episodes, second.best_check]).toEqual([[(j.episodes as number[])[1]], [(j.best_check as unknown[])[1]]]);
   });
 
   it('stops a seed at --max-minutes, as a failure', async () => {
