@@ -111,7 +111,7 @@ export const TrainConfigSchema = v.pipe(
       at: v.optional(v.tuple([finite, finite])),
     })),
     robust: v.optional(v.pipe(
-      v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number() }),
+      v.object({ draws: v.number(), aggregate: v.picklist(AGGREGATES), racing: v.boolean(), keep: v.number(), fallFactor: v.optional(v.number()) }),
       problems((r) => robustProblems(r as RobustScoring)),
     )),
     kicks: v.optional(v.object({ count: whole(0, 1000, 'kicks.count'), strength: v.pipe(finite, v.minValue(0), v.maxValue(2)) })),

@@ -143,6 +143,7 @@ export const ProvenanceSchema = v.strictObject({
     aggregate: v.picklist(['mean', 'lowerHalfMean']),
     racing: v.boolean(),
     keep: v.pipe(v.number(), v.gtValue(0), v.maxValue(1)),
+    fallFactor: v.optional(v.pipe(v.number(), v.gtValue(0), v.maxValue(1))),
   })),
   notes: v.optional(v.pipe(v.string(), v.maxLength(2000))),
 });

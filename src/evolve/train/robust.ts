@@ -14,6 +14,13 @@
  * stopped at a rung scores min(its aggregate, the lowest final score of those that went on), so
  * nothing stopped early outranks a genome that went further, and the champion is the best by its
  * full K-draw aggregate. With K = 4 and keep 1/2 a generation costs 2 N episodes, not 4 N.
+ *
+ * Falls. A walk's fitness stops counting at a fall, so a gait that falls at 9 s of 10 scores
+ * nearly what it would upright, and selection keeps fast fallers (measured, session 16: seed 3 of
+ * the walker_soft recipe crowned champions at a worse-half mean of 7.9 over 4 draws that fell from
+ * all 8 of the walker check's starts, late in the episode). With `fallFactor` F a draw in which
+ * the candidate fell counts F x its fitness: the ranking among fallers is kept (selection is not
+ * blind while every genome falls), and an upright genome beats a faller that went 1/F as far.
  */
 export type Aggregate = 'mean' | 'lowerHalfMean';
 export const AGGREGATES: readonly Aggregate[] = ['mean', 'lowerHalfMean'];
@@ -26,6 +33,8 @@ export interface RobustScoring {
   racing: boolean;
   /** Fraction of genomes that go on after a rung. @default 0.5 */
   keep: number;
+  /** A draw whose candidate fell counts this times its fitness, in (0, 1] (see the header). Absent: 1, as before. */
+  fallFactor?: number;
 }
 
 export function robustProblems(r: RobustScoring): string[] {
@@ -34,7 +43,14 @@ export function robustProblems(r: RobustScoring): string[] {
   if (!AGGREGATES.includes(r.aggregate)) p.push(`robust.aggregate must be one of ${AGGREGATES.join(', ')} (got ${String(r.aggregate)})`);
   if (typeof r.racing !== 'boolean') p.push('robust.racing must be true or false');
   if (!(r.keep > 0 && r.keep <= 1)) p.push(`robust.keep must be in (0, 1] (got ${r.keep})`);
+  if (r.fallFactor !== undefined && !(r.fallFactor > 0 && r.fallFactor <= 1)) p.push(`robust.fallFactor must be in (0, 1] (got ${r.fallFactor})`);
   return p;
+}
+
+/** What a draw counts for in the race: its fitness (0 if not finite or negative), times fallFactor if it fell. */
+export function drawScore(fitness: number, fell: boolean, cfg: RobustScoring): number {
+  const f = Number.isFinite(fitness) && fitness >= 0 ? fitness : 0;
+  return fell && cfg.fallFactor !== undefined ? f * cfg.fallFactor : f;
 }
 
 export function aggregate(values: readonly number[], rule: Aggregate): number {

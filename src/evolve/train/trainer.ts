@@ -24,7 +24,7 @@ import { controllerKind, oscillatorForTask, type IoScheme } from '../episode/con
 import { baseTask, type TaskName } from '../episode/tasks.js';
 import { checkedLead, leadIndexFor, leadRequest, type LeadConfig } from './lead-config.js';
 import { checkedHandoff, handoffRequest, type HandoffConfig } from './handoff-config.js';
-import { medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
+import { drawScore, medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
 import type { Kicks } from '../episode/episode.js';
 
 export const CHECKPOINT_FORMAT = 'arachne-training-checkpoint';
@@ -148,7 +148,7 @@ export function checkedSoftStart(s: number): number {
 export function checkedRobust(r: RobustScoring): RobustScoring {
   const problems = robustProblems(r);
   if (problems.length) throw new Error(problems.join('; '));
-  return { draws: r.draws, aggregate: r.aggregate, racing: r.racing, keep: r.keep };
+  return { draws: r.draws, aggregate: r.aggregate, racing: r.racing, keep: r.keep, ...(r.fallFactor !== undefined ? { fallFactor: r.fallFactor } : {}) };
 }
 
 /** A stall stop is for walking (a stander or a turner on the spot stands still by design), whole seconds, shorter than the episode. */
@@ -271,7 +271,7 @@ export class Trainer {
       const reqs = pairs.map(([i, k], n) => ({ ...this.request(genomes[i], i, k), index: n }));
       const res = await evaluator.evaluate(reqs, (r) => onResult?.(r, ++done, Math.max(total, done)));
       pairs.forEach(([i, k], n) => runs.set(key(i, k), { req: reqs[n], res: res[n] }));
-      return res.map((r) => (Number.isFinite(r.fitness) && r.fitness >= 0 ? r.fitness : 0));
+      return res.map((r) => drawScore(r.fitness, r.fell, robust));
     });
     const gen = this.generation;
     const stats = this.population.tell(outcome.scores);

@@ -57,6 +57,10 @@ describe('training recipes', () => {
     r.stages[1].keep = 0.4;
     expect(stageConfig(parseRecipe(r), 1, 1, 0).robust?.keep).toBe(0.4);
     expect(stageConfig(tiny, 1, 1, 0).robust?.keep).toBe(0.5);
+    // A fall factor only where a stage says one, so every recipe without it scores as before.
+    r.stages[1].fallFactor = 0.5;
+    expect(stageConfig(parseRecipe(r), 1, 1, 0).robust?.fallFactor).toBe(0.5);
+    expect(stageConfig(tiny, 1, 1, 0).robust).not.toHaveProperty('fallFactor');
   });
 
   it('gives every stage the recipe\'s soft start unless the stage sets its own, none when neither says', () => {
@@ -79,6 +83,8 @@ describe('training recipes', () => {
     expect(bad((r) => { r.stages[1].sim = { restNoise: 5 }; })).toThrow(/stages\.1\.sim.*restNoise/);
     expect(bad((r) => { r.stages[1].keep = 0; })).toThrow(/stages\.1\.keep/);
     expect(bad((r) => { r.stages[1].keep = 1.5; })).toThrow(/stages\.1\.keep/);
+    expect(bad((r) => { r.stages[1].fallFactor = 0; })).toThrow(/stages\.1\.fallFactor/);
+    expect(bad((r) => { r.stages[1].fallFactor = 2; })).toThrow(/stages\.1\.fallFactor/);
     expect(bad((r) => { r.softStart = 6; })).toThrow(/softStart/);
     expect(bad((r) => { r.task = 'stand'; })).toThrow(/stall stop is for walking/);
     expect(bad((r) => { (r.stages[0] as Record<string, unknown>).extra = 1; })).toThrow(/extra|Invalid key/);

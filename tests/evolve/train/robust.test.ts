@@ -4,7 +4,7 @@
  * same records with one worker and with two.
  */
 import { describe, expect, it } from 'vitest';
-import { aggregate, medianDraw, race, raceEpisodes, rungs, type RobustScoring } from '../../../src/evolve/train/robust.js';
+import { aggregate, drawScore, medianDraw, race, raceEpisodes, rungs, type RobustScoring } from '../../../src/evolve/train/robust.js';
 import { Rng } from '../../../src/core/rng.js';
 import { Trainer, defaultTrainConfig } from '../../../src/evolve/train/trainer.js';
 import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
@@ -60,6 +60,25 @@ describe('robust scoring', () => {
     const out = await race(4, cfg(4), async (pairs) => pairs.map(([i, k]) => seq[i][k]));
     expect(out.scores[1]).toBe(10);
     expect(out.scores[0]).toBeLessThan(out.scores[1]);
+  });
+
+  it('a fall factor counts a draw that fell at that fraction, and crowns the upright genome over a faster faller', async () => {
+    expect(drawScore(10, true, { ...cfg(4), fallFactor: 0.5 })).toBe(5);
+    expect(drawScore(10, false, { ...cfg(4), fallFactor: 0.5 })).toBe(10);
+    expect(drawScore(10, true, cfg(4))).toBe(10); // absent: as before
+    expect(drawScore(Number.NaN, true, { ...cfg(4), fallFactor: 0.5 })).toBe(0);
+    expect(drawScore(-1, false, cfg(4))).toBe(0);
+    // Genome 0 goes 8 and falls in every draw; genome 1 goes 5 upright; genome 2 goes 3 and falls.
+    const draws: Record<number, { fitness: number; fell: boolean }> = {
+      0: { fitness: 8, fell: true }, 1: { fitness: 5, fell: false }, 2: { fitness: 3, fell: true },
+    };
+    const scored = (c: RobustScoring) => race(3, c, async (pairs) => pairs.map(([i]) => drawScore(draws[i].fitness, draws[i].fell, c)));
+    const before = await scored(cfg(4));
+    expect(before.scores.indexOf(Math.max(...before.scores))).toBe(0);
+    const after = await scored({ ...cfg(4), fallFactor: 0.5 });
+    expect(after.scores.indexOf(Math.max(...after.scores))).toBe(1);
+    expect(after.scores[1]).toBe(5);
+    expect(after.scores[2]).toBeLessThanOrEqual(1.5); // the fallers keep their order below it
   });
 
   it('a trainer generation with robust scoring gives the same records with one worker and with two', async () => {
