@@ -94,6 +94,7 @@ function parseFlags(argv: string[]) {
       'soft-start': { type: 'string' },
       draws: { type: 'string' },
       aggregate: { type: 'string' },
+      'fall-factor': { type: 'string' },
       'no-racing': { type: 'boolean', default: false },
       kicks: { type: 'string' },
       quiet: { type: 'boolean', default: false },
@@ -147,11 +148,11 @@ function newRunArgs(values: FlagValues): NewRunArgs {
     ...(values.handoff !== undefined ? { handoff: handoffArg(values) } : {}),
     ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
     ...(values['soft-start'] !== undefined ? { softStart: numArg('soft-start', values['soft-start'], 0, MAX_SOFT_START) } : {}),
-    ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5 } } : {}),
+    ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5, ...(values['fall-factor'] !== undefined ? { fallFactor: numArg('fall-factor', values['fall-factor'], 0.01, 1) } : {}) } } : {}),
     ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
   };
   if (values.handoff === undefined && (values['handoff-seconds'] ?? values['handoff-weight'] ?? values['handoff-speed'] ?? values['handoff-at']) !== undefined) throw new Error('--handoff-seconds / --handoff-weight / --handoff-speed / --handoff-at need --handoff FILE');
-  if (values.draws === undefined && (values.aggregate !== undefined || values['no-racing'])) throw new Error('--aggregate / --no-racing need --draws K');
+  if (values.draws === undefined && (values.aggregate !== undefined || values['no-racing'] || values['fall-factor'] !== undefined)) throw new Error('--aggregate / --no-racing / --fall-factor need --draws K');
   if (values.sim !== undefined) args.sim = simOverridesArg(values.sim);
   if (values.init !== undefined) args.init = values.init;
   return args;

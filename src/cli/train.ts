@@ -101,6 +101,7 @@ options:
                         at a switch (default 0: none); written into the champion files
   --draws K             score each genome over K derived-seed draws (robust scoring, 1-64)
   --aggregate A         with --draws: ${AGGREGATES.join(' or ')} (default lowerHalfMean)
+  --fall-factor F       with --draws: a draw in which it fell counts F x its fitness, 0.01-1 (default: 1)
   --no-racing           with --draws: run every draw (no successive-halving racing)
   --kicks N[,S]         N joint-target jolts per episode, of strength S joint half ranges (default 0.5)
   --recipe NAME|FILE    run a training recipe (public/recipes/NAME.json, e.g. walker or tandem) from NEAT's

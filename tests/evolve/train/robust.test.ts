@@ -10,6 +10,11 @@ import { Trainer, defaultTrainConfig } from '../../../src/evolve/train/trainer.j
 import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
 import { createNodePool } from '../../../src/workers/node-pool.js';
 import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
+import { parseTrainArgs } from '../../../src/cli/train-args.js';
+import { TrainConfigSchema } from '../../../src/workers/train-schemas.js';
+import * as v from 'valibot';
+import { readFileSync } from 'node:fs';
+import { validateGenomeFile } from '../../../src/evolve/files/genome-file.js';
 
 const cfg = (draws: number, racing = true, agg: RobustScoring['aggregate'] = 'lowerHalfMean'): RobustScoring => ({ draws, aggregate: agg, racing, keep: 0.5 });
 
@@ -79,6 +84,22 @@ describe('robust scoring', () => {
     expect(after.scores.indexOf(Math.max(...after.scores))).toBe(1);
     expect(after.scores[1]).toBe(5);
     expect(after.scores[2]).toBeLessThanOrEqual(1.5); // the fallers keep their order below it
+  });
+
+  it('refuses a bad fall factor at the CLI and in a worker\'s train config, and keeps a good one', () => {
+    const args = (...extra: string[]) => parseTrainArgs(['--task', 'walk', '--out', 'x', ...extra]);
+    expect(args('--draws', '4', '--fall-factor', '0.5').start).toMatchObject({ robust: { fallFactor: 0.5 } });
+    expect(args('--draws', '4').start).not.toMatchObject({ robust: { fallFactor: expect.anything() } });
+    expect(() => args('--draws', '4', '--fall-factor', '0')).toThrow(/fall-factor/);
+    expect(() => args('--fall-factor', '0.5')).toThrow(/need --draws/);
+    const config = (fallFactor: unknown) => ({ ...defaultTrainConfig('walk', {}), robust: { ...cfg(4), fallFactor } });
+    expect(v.parse(TrainConfigSchema, config(0.5)).robust?.fallFactor).toBe(0.5);
+    for (const bad of [0, 1.5, -1]) expect(() => v.parse(TrainConfigSchema, config(bad))).toThrow(/fallFactor/);
+    // A genome file records it in its provenance's robust scoring.
+    const file = JSON.parse(readFileSync(new URL('../../../public/genomes/arachne-stander-handoff.json', import.meta.url), 'utf8'));
+    const withFactor = (f: unknown) => ({ ...file, provenance: { ...file.provenance, robust: { ...file.provenance.robust, fallFactor: f } } });
+    expect(validateGenomeFile(withFactor(0.5)).provenance.robust?.fallFactor).toBe(0.5);
+    expect(() => validateGenomeFile(withFactor(3))).toThrow(/fallFactor/);
   });
 
   it('a trainer generation with robust scoring gives the same records with one worker and with two', async () => {
