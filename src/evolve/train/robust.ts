@@ -47,9 +47,14 @@ export function robustProblems(r: RobustScoring): string[] {
   return p;
 }
 
-/** What a draw counts for in the race: its fitness (0 if not finite or negative), times fallFactor if it fell. */
+/** A result's fitness as selection sees it: 0 if not finite or negative (a failed evaluation). */
+export function usableFitness(fitness: number): number {
+  return Number.isFinite(fitness) && fitness >= 0 ? fitness : 0;
+}
+
+/** What a draw counts for in the race: its usable fitness, times fallFactor if it fell. */
 export function drawScore(fitness: number, fell: boolean, cfg: RobustScoring): number {
-  const f = Number.isFinite(fitness) && fitness >= 0 ? fitness : 0;
+  const f = usableFitness(fitness);
   return fell && cfg.fallFactor !== undefined ? f * cfg.fallFactor : f;
 }
 

@@ -24,7 +24,7 @@ import { controllerKind, oscillatorForTask, type IoScheme } from '../episode/con
 import { baseTask, type TaskName } from '../episode/tasks.js';
 import { checkedLead, leadIndexFor, leadRequest, type LeadConfig } from './lead-config.js';
 import { checkedHandoff, handoffRequest, type HandoffConfig } from './handoff-config.js';
-import { drawScore, medianDraw, race, raceEpisodes, robustProblems, type RobustScoring } from './robust.js';
+import { drawScore, medianDraw, race, raceEpisodes, robustProblems, usableFitness, type RobustScoring } from './robust.js';
 import type { Kicks } from '../episode/episode.js';
 
 export const CHECKPOINT_FORMAT = 'arachne-training-checkpoint';
@@ -294,7 +294,7 @@ export class Trainer {
     if (results.length !== requests.length) throw new Error(`expected ${requests.length} results, got ${results.length}`);
     const fitness = results.map((r, i) => {
       if (r.index !== i) throw new Error(`result ${i} belongs to genome ${r.index}`);
-      return Number.isFinite(r.fitness) && r.fitness >= 0 ? r.fitness : 0;
+      return usableFitness(r.fitness);
     });
     const gen = this.generation;
     const stats = this.population.tell(fitness);
