@@ -15,7 +15,7 @@ export {
   makeNeatParams, validateNeatParams, NEW_PARAM_KEYS, withNewParamDefaults, withoutNewParams,
 } from './params.js';
 export { Population, type Repeat, type GenerationStats } from './population.js';
-export { type PopulationJson, POPULATION_FORMAT, POPULATION_VERSION } from './population-json.js';
+export { type PopulationJson, POPULATION_FORMAT, POPULATION_VERSION, withImprovementRestarted } from './population-json.js';
 export { type Species, type SpeciesReport } from './species.js';
 export { InnovationDb, type InnovationDbJson, type InnovationRecord, type SplitMarking } from './innovation.js';
 export {

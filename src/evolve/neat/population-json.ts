@@ -123,3 +123,23 @@ function checkGenome(where: string, g: unknown): string[] {
   if (typeof g !== 'object' || g === null || !Array.isArray(gg.nodes) || !Array.isArray(gg.connections)) return [`${where}: expected {nodes, connections}`];
   return genomeProblems(gg).map((e) => `${where}: ${e}`);
 }
+
+/**
+ * The checkpoint with NEAT's records of improvement started afresh: every species' best fitness
+ * (0, as a new species') and generations without improvement, and the population's best-ever and
+ * its generations since it rose. Genomes, species, ages, the threshold and the rng stay.
+ *
+ * Why: a recipe stage that changes the scoring (a soft start, a fall factor) can drop every score
+ * below the last stage's. Kept records then count each species as not improving, so after
+ * speciesMaxStagnation generations all but the best species get no offspring, and after
+ * populationStagnationGenerations only the best two breed: the new stage is searched by a
+ * fraction of the population exactly when it has most to learn.
+ */
+export function withImprovementRestarted(json: PopulationJson): PopulationJson {
+  return {
+    ...json,
+    species: json.species.map((sp) => ({ ...sp, bestFitness: 0, gensNoImprovement: 0 })),
+    bestEver: null,
+    gensSinceBestFitnessLastChanged: 0,
+  };
+}

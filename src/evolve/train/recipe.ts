@@ -18,6 +18,10 @@
  *            take over (hyperneat/soft-start.ts); absent: none. A stage's own softStart overrides
  *            it (0: none), e.g. a gait found with a free start, then made to start gently
  *   population  genomes per population (NEAT's population size)
+ *   restartImprovement  optional: when a population goes on to a new stage, NEAT's records of
+ *            improvement start afresh (withImprovementRestarted: species' best fitness, the
+ *            best-ever), as the new stage scores on another scale; absent: kept (as the runs of
+ *            the recipes that came before it were made, so they reproduce)
  *   stages   [{ name, population? (which one this stage trains: required with `populations`), task?,
  *              seconds, stallSeconds?, sim? (over TRAINING_SIM_PARAMS), draws?, aggregate?, racing?,
  *              keep? (the fraction racing keeps after each rung, robust.ts; default 0.5),
@@ -57,6 +61,7 @@ import { AGGREGATES, type Aggregate } from './robust.js';
 import { validateSimParams } from '../../sim/params.js';
 import { MAX_SOFT_START } from '../hyperneat/soft-start.js';
 import { deriveSeed } from '../../core/rng.js';
+import { withImprovementRestarted } from '../neat/index.js';
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { championFile } from './champion-file.js';
 import {
@@ -124,6 +129,7 @@ const RecipeSchema = v.strictObject({
   io: v.picklist(IO_SCHEMES as IoScheme[]),
   softStart: v.optional(real(0, MAX_SOFT_START)),
   population: count(4, 10000),
+  restartImprovement: v.optional(v.boolean()),
   stages: v.pipe(v.array(StageSchema), v.minLength(1), v.maxLength(20)),
 });
 
@@ -359,6 +365,7 @@ export class RecipeRun {
       base = this.state.parked[to];
       delete this.state.parked[to];
     }
+    if (base && recipe.restartImprovement) base = { ...base, population: withImprovementRestarted(base.population) };
     const sources: LeadSources = { files: this.state.leads, champions: this.state.champions };
     // Same population, new scoring; the champion starts afresh, as scores of two stages differ in scale.
     this.trainer = base

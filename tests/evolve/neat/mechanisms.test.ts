@@ -10,6 +10,7 @@ import type { CppnGenome } from '../../../src/evolve/genome/genome-types.js';
 import {
   DEFAULT_NEAT_PARAMS, InnovationDb, NEW_PARAM_KEYS, Population, type PopulationJson, compatibilityDistance, crossover, networkKey,
   genomeProblems, makeNeatParams, mutateAddLink, mutateAddNeuron, mutateRemoveSimpleNeuron, seedGenome, validateNeatParams,
+  withImprovementRestarted,
 } from '../../../src/evolve/neat/index.js';
 import { breedSpecies } from '../../../src/evolve/neat/reproduce.js';
 import { XOR_BENCH_PARAMS, evaluateXor } from '../../../src/evolve/neat/benchmarks.js';
@@ -130,6 +131,30 @@ describe('population-level stagnation', () => {
     const tiny = Population.create(makeNeatParams({ stagnationDelta: 0.5 }, params), new Rng(3));
     const fired = Array.from({ length: 8 }, (_, gen) => tiny.tell(Array.from({ length: 60 }, () => 1 + gen * 0.01)).populationStagnation);
     expect(fired.indexOf(true)).toBe(3);
+  });
+
+  it('restarted records (a recipe stage that changes the scoring): the lower scale is progress, not stagnation', () => {
+    const kept = Population.create(params, new Rng(3));
+    const restarted = Population.create(params, new Rng(3));
+    const firedKept: number[] = [];
+    const firedRestarted: number[] = [];
+    let pop = restarted;
+    for (let gen = 0; gen < 10; gen++) {
+      if (gen === 3) {
+        // Between generations 2 and 3, as RecipeRun.advance does to the checkpoint of its population.
+        const json = withImprovementRestarted(pop.toJSON());
+        expect(json.species.every((s) => s.bestFitness === 0 && s.gensNoImprovement === 0)).toBe(true);
+        expect(json.bestEver).toBeNull();
+        pop = Population.fromJSON(json);
+        expect(pop.ask()).toEqual(kept.ask()); // genomes, species and rng stay: only the records change
+      }
+      if (kept.tell(fitness(gen, 60)).populationStagnation) firedKept.push(gen);
+      if (pop.tell(fitness(gen, 60)).populationStagnation) firedRestarted.push(gen);
+    }
+    // Kept: generation 0's 10 is never beaten, so it fires at 3, 6, 9. Restarted before generation 3:
+    // that generation's best (1.6) is a new best-ever, and the count runs from there.
+    expect(firedKept).toEqual([3, 6, 9]);
+    expect(firedRestarted).toEqual([6, 9]);
   });
 
   it('defaults: the paper\'s 20 generations and 2 species; disable inheritance 0.75', () => {

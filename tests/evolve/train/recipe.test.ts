@@ -52,6 +52,23 @@ describe('training recipes', () => {
     expect(resumed.toCheckpoint()).toEqual(straight.toCheckpoint());
   }, 180_000);
 
+  it('with restartImprovement a population enters its next stage with NEAT\'s improvement records afresh; without, they carry over', async () => {
+    const records = async (recipe: Recipe) => {
+      const run = RecipeRun.create(recipe, 5);
+      while (run.stage === 0) await run.step(evaluator);
+      const pop = run.toCheckpoint().trainer.population;
+      return { best: pop.species.map((s) => s.bestFitness), bestEver: pop.bestEver?.fitness ?? null, genomes: pop.genomes };
+    };
+    const kept = await records(tiny);
+    const restarted = await records(parseRecipe({ ...tiny, restartImprovement: true }));
+    expect(Math.max(...kept.best)).toBeGreaterThan(0);
+    expect(kept.bestEver).toBeGreaterThan(0);
+    expect(restarted.best.every((b) => b === 0)).toBe(true);
+    expect(restarted.bestEver).toBeNull();
+    expect(restarted.genomes).toEqual(kept.genomes); // the same population goes on; only the records differ
+    expect(() => parseRecipe({ ...tiny, restartImprovement: 'yes' })).toThrow(/restartImprovement/);
+  }, 120_000);
+
   it('takes a stage\'s racing keep fraction, 0.5 when it says none', () => {
     const r = structuredClone(tiny);
     r.stages[1].keep = 0.4;
