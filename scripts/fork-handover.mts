@@ -21,6 +21,7 @@ import { checkedHandoff } from '../src/evolve/train/handoff-config.js';
 import { controllerKind } from '../src/evolve/episode/controller-kinds.js';
 import { isTaskName } from '../src/evolve/episode/task-registry.js';
 import { validateSimParams } from '../src/sim/params.js';
+import { withImprovementRestarted } from '../src/evolve/neat/index.js';
 
 const { values, positionals } = parseArgs({
   allowPositionals: true,
@@ -66,13 +67,7 @@ t.champion = null;
 // The old scores were measured on other conditions: NEAT's stagnation counters start afresh too, or the
 // population's best-ever from before the fork reads as 20 generations without progress and delta coding
 // cuts the population to its two best species (it did so in session 8's first chain forks).
-resetStagnation(t.population);
+t.population = withImprovementRestarted(t.population);
 writeFileSync(dst, JSON.stringify(t));
 console.log(`forked ${src} at generation ${t.population.generation} into ${dst}: ${leads.length} leads, ${lo}-${hi} s${before ? `, after ${before.count.join('-')} of ${before.pool.length} for ${before.seconds.join('-')} s` : ''}${values.rest ? `, then the rest pose for ${values.rest} s` : ''}${values.handoff?.length ? `, then ${values.handoff.length} followers for ${values['handoff-seconds']} s (weight ${values['handoff-weight']}, speed ${values['handoff-speed']})` : ''}; config`, JSON.stringify({ ...t.config, lead: undefined, handoff: undefined, neat: undefined, substrate: undefined, initialGenome: undefined }));
 
-/** Forgets the population's and its species' best fitness so far (the scores of the run before the fork). */
-function resetStagnation(p: { bestEver: unknown; gensSinceBestFitnessLastChanged: number; species: { bestFitness: number; gensNoImprovement: number }[] }): void {
-  p.bestEver = null;
-  p.gensSinceBestFitnessLastChanged = 0;
-  for (const s of p.species) { s.bestFitness = 0; s.gensNoImprovement = 0; }
-}

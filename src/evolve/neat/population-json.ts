@@ -133,7 +133,8 @@ function checkGenome(where: string, g: unknown): string[] {
  * below the last stage's. Kept records then count each species as not improving, so after
  * speciesMaxStagnation generations all but the best species get no offspring, and after
  * populationStagnationGenerations only the best two breed: the new stage is searched by a
- * fraction of the population exactly when it has most to learn.
+ * fraction of the population exactly when it has most to learn. Session 8 found this in forked
+ * runs (scripts/fork-handover.mts restarts a fork's records); recipes repeated it at every stage.
  */
 export function withImprovementRestarted(json: PopulationJson): PopulationJson {
   return {
