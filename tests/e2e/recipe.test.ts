@@ -1,6 +1,6 @@
 /**
  * A training recipe from the Train tab, end to end, as a person runs one: recipe mode (the default,
- * with the walker recipe selected), a custom recipe file uploaded (tests/fixtures/recipes/tiny.json:
+ * with the walker_upright recipe selected), a custom recipe file uploaded (tests/fixtures/recipes/tiny.json:
  * the shipped recipes' stages last minutes), a population override, start; the stage line moves
  * through every stage, each stage's champion joins the library, and "Drive it" makes the recipe's
  * result the live world's walk controller. The result is trained with the settings the same
@@ -69,10 +69,10 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
   it('runs a recipe from the Train tab through its stages and drives the result', async () => {
     const { page, errors } = await openApp(h);
     await page.click('button[data-tab=train]');
-    // Recipe mode is the default, with the walker recipe selected.
+    // Recipe mode is the default, with the walker_upright recipe selected.
     expect(await page.isChecked('input[name=train-mode][value=recipe]')).toBe(true);
-    await page.waitForFunction(() => (document.querySelector('#recipe-select') as HTMLSelectElement).value === 'shipped:walker');
-    expect(await page.locator('#recipe-about').textContent()).toMatch(/walker: walk, population 100, 4 stages/);
+    await page.waitForFunction(() => (document.querySelector('#recipe-select') as HTMLSelectElement).value === 'shipped:walker_upright');
+    expect(await page.locator('#recipe-about').textContent()).toMatch(/walker_upright: walk, population 100, 5 stages/);
     await setUp(page);
     // Every text the stage line shows.
     await page.evaluate(() => {

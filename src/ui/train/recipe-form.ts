@@ -12,7 +12,8 @@ import { defaultWorkerCount } from './pool.js';
 import { errorText, toast } from '../toast.js';
 
 /** The recipe a Train tab run starts with. */
-export const DEFAULT_RECIPE = 'walker';
+// walker_upright: 2 of 3 seeds to a walker from scratch in session 17's time-to-walker bench (walker_soft 1 of 3).
+export const DEFAULT_RECIPE = 'walker_upright';
 /** Far larger than any recipe: a bigger file is refused before it is read. */
 const MAX_RECIPE_BYTES = 256 * 1024;
 
