@@ -130,9 +130,11 @@ function checkGenome(where: string, g: unknown): string[] {
  * its generations since it rose. Genomes, species, ages, the threshold and the rng stay.
  *
  * Why: a recipe stage that changes the scoring (a soft start, a fall factor) can drop every score
- * below the last stage's. Kept records then count each species as not improving, so after
- * speciesMaxStagnation generations all but the best species get no offspring, and after
- * populationStagnationGenerations only the best two breed: the new stage is searched by a
+ * below the last stage's. With the old records the best species (which keeps its champion and is
+ * spared from stagnation) stays the old record holder until a new score beats it, species are
+ * ordered by stale bests, and a species that never beats its old best gets no offspring after
+ * speciesMaxStagnation generations (the population, after populationStagnationGenerations): the
+ * new stage is steered by the last one's scores, and may be searched by a
  * fraction of the population exactly when it has most to learn. Session 8 found this in forked
  * runs (scripts/fork-handover.mts restarts a fork's records); recipes repeated it at every stage.
  */
