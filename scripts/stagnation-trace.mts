@@ -11,6 +11,7 @@ import { SerialEvaluator, type Evaluator } from '../src/evolve/train/evaluator.j
 import { createNodePool } from '../src/workers/node-pool.js';
 import { RecipeRun, parseRecipe } from '../src/evolve/train/recipe.js';
 import { readLeadFiles, readRecipe } from '../src/cli/train-recipe.js';
+import { isStagnant } from '../src/evolve/neat/species.js';
 
 const { values, positionals } = parseArgs({ allowPositionals: true, options: { restart: { type: 'string', default: 'as-recipe' }, workers: { type: 'string', default: '1' } } });
 const [name, seedArg, gensArg] = positionals;
@@ -36,7 +37,7 @@ try {
     const told = new Map(after.species.map((s) => [s.id, s]));
     const breeding = before.species.filter((s) => {
       const t = told.get(s.id);
-      return !t || t.gensNoImprovement <= p.speciesMaxStagnation || (t.isBest && p.stagnationSparesBest);
+      return !t || !isStagnant(t, p);
     });
     const genomes = breeding.reduce((a, s) => a + s.members.length, 0);
     const best = record?.kind === 'generation' ? record.record.best.toFixed(3) : '';

@@ -134,9 +134,9 @@ function checkGenome(where: string, g: unknown): string[] {
  * spared from stagnation) stays the old record holder until a new score beats it, species are
  * ordered by stale bests, and a species that never beats its old best gets no offspring after
  * speciesMaxStagnation generations (the population, after populationStagnationGenerations): the
- * new stage is steered by the last one's scores, and may be searched by a
- * fraction of the population exactly when it has most to learn. Session 8 found this in forked
- * runs (scripts/fork-handover.mts restarts a fork's records); recipes repeated it at every stage.
+ * new stage is steered by the last one's scores, and may be searched by a fraction of the
+ * population exactly when it has most to learn. Session 8 found this in forked runs
+ * (scripts/fork-handover.mts restarts a fork's records); recipes repeated it at every stage.
  */
 export function withImprovementRestarted(json: PopulationJson): PopulationJson {
   return {
