@@ -1,6 +1,6 @@
 /**
  * `arachne bench --time-to-walker [--seeds 3] [--first-seed 1] [--workers N] [--json] [--recipe NAME|FILE]
- *   [--max-minutes M] [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]`:
+ *   [--max-minutes M] [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F] [--save DIR]`:
  * how long the walker recipe takes from NEAT's minimal seed to a walker, per run seed S..S+N-1 (S = --first-seed, default 1).
  *
  * The walker criterion is the project's walker target (docs/RESULTS.md: at least 15 units in 10 s
@@ -12,7 +12,9 @@
  * as champion.json, and each stage's at its end); each new champion is checked once. A seed ends at
  * the first champion that passes (success), when the recipe ends without one, or at --max-minutes
  * (checked between generations). Seconds are wall time from the start of the seed, checks included;
- * evals/s counts the recipe's training episodes over all seeds' wall time.
+ * evals/s counts the recipe's training episodes over all seeds' wall time. With --save DIR the
+ * champion that passed is written as DIR/walker-seed-S.json (a genome file, as train --recipe writes
+ * its stages' champions), so a walker the bench found can be replayed, ranked and driven.
  */
 import { parseArgs } from 'node:util';
 import { availableParallelism, cpus, loadavg } from 'node:os';
@@ -25,6 +27,10 @@ import { rankRequests, rankResults, rankSeeds, type RankCandidate } from '../src
 import { runController, type Champion, type TrainConfig } from '../src/evolve/train/trainer.js';
 import { readLeadFiles, readRecipe } from '../src/cli/train-recipe.js';
 import { intArg, numArg } from '../src/cli/args.js';
+import { writeGenomeFile } from '../src/cli/genome-io.js';
+import { championFile } from '../src/evolve/train/champion-file.js';
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
 
 export interface WalkerCriterion {
   /** Mean forward distance per 10 s at least this (units). */
@@ -59,7 +65,7 @@ export async function checkWalker(evaluator: Evaluator, champion: Champion, conf
   return { passed: per10s >= c.distance && entry.falls <= c.falls, per10s, falls: entry.falls };
 }
 
-interface SeedOutcome { seed: number; success: boolean; seconds: number; generations: number; episodes: number; stage: string; why: string; best: WalkerCheck | null }
+interface SeedOutcome { seed: number; success: boolean; seconds: number; generations: number; episodes: number; stage: string; why: string; best: WalkerCheck | null; saved?: string }
 
 export async function run(argv: string[]): Promise<number> {
   const { values } = parseArgs({
@@ -76,6 +82,7 @@ export async function run(argv: string[]): Promise<number> {
       'check-seconds': { type: 'string', default: String(WALKER_CRITERION.seconds) },
       noise: { type: 'string', default: String(WALKER_CRITERION.noise) },
       falls: { type: 'string', default: String(WALKER_CRITERION.falls) },
+      save: { type: 'string' },
     },
   });
   const seeds = intArg('seeds', values.seeds, 1, 1000);
@@ -93,6 +100,8 @@ export async function run(argv: string[]): Promise<number> {
   const kinds = recipePopulations(recipe).map((p) => p.task);
   if (!kinds.includes('walk')) throw new Error(`--time-to-walker needs a recipe that trains a walker (${recipe.name} trains ${kinds.join(', ')})`);
   const leads = readLeadFiles(recipe);
+  const saveDir = values.save;
+  if (saveDir !== undefined) mkdirSync(saveDir, { recursive: true });
   const log = (s: string): void => void process.stderr.write(s + '\n');
   const load0 = loadavg()[0];
   const evaluator: Evaluator = workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
@@ -121,7 +130,15 @@ export async function run(argv: string[]): Promise<number> {
           const check = await checkWalker(evaluator, champ.champion, champ.config, c);
           if (!best || check.per10s > best.per10s) best = check;
           note = `; check: ${check.per10s.toFixed(2)} units per 10 s, ${check.falls} of ${c.starts} fell${check.passed ? ': a walker' : ''}`;
-          if (check.passed) outcome = { seed, success: true, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'walker', best: check };
+          if (check.passed) {
+            outcome = { seed, success: true, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'walker', best: check };
+            if (saveDir !== undefined) {
+              const path = join(saveDir, `walker-seed-${seed}.json`);
+              writeGenomeFile(path, championFile(champ.config, champ.champion, new Date().toISOString()));
+              outcome.saved = path;
+              note += ` (saved as ${path})`;
+            }
+          }
         }
         const rec = events[0].kind === 'generation' ? events[0].record : null;
         log(`seed ${seed} gen ${run.generation - 1} [${stage}]: best ${rec ? rec.best.toFixed(3) : '-'}, ${elapsed().toFixed(0)} s${note}`);
@@ -149,6 +166,7 @@ export async function run(argv: string[]): Promise<number> {
       seconds: outcomes.map((o) => r2(o.seconds)), generations: outcomes.map((o) => o.generations), success: outcomes.map((o) => o.success),
       success_rate: wins / outcomes.length, evals_per_s: r2(evalsPerS), episodes: outcomes.map((o) => o.episodes),
       stage: outcomes.map((o) => o.stage), why: outcomes.map((o) => o.why),
+      ...(saveDir !== undefined ? { saved: outcomes.map((o) => o.saved ?? null) } : {}),
       best_check: outcomes.map((o) => (o.best ? { per10s: r2(o.best.per10s), falls: o.best.falls } : null)),
       cores: availableParallelism(), load_avg_1min: [r2(load0), r2(loadavg()[0])], node: process.version,
     }) + '\n');

@@ -42,7 +42,7 @@ const HELP = `usage: arachne bench [--ticks N] [--rounds R] [--parallel-rounds P
        arachne bench --profile [--json] [--genome FILE] [--recipe NAME|FILE] [--stage K] [--rounds R]
                      [--genomes N] [--checkpoint FILE] [--workers W] [--no-pool]
        arachne bench --racing [--json] [--checkpoint FILE] [--genomes N] [--recipe NAME|FILE] [--stage K]
-       arachne bench --time-to-walker [--seeds N] [--first-seed S] [--workers N] [--json] [--recipe NAME|FILE]
+       arachne bench --time-to-walker [--seeds N] [--first-seed S] [--workers N] [--json] [--recipe NAME|FILE] [--save DIR]
                      [--max-minutes M] [--distance D] [--starts K] [--check-seconds T] [--noise X] [--falls F]
 
 Control ticks per second (one tick: read the state, set the motors, two 1/120 s substeps) of the
@@ -94,7 +94,8 @@ options:
                        --starts (8) starts perturbed by --noise (restNoise 0.01; the same starts for
                        every seed), --check-seconds (10) each, no stall stop or kicks, in its stage's
                        physics; it passes with a mean forward distance >= --distance (15) units per
-                       10 s and at most --falls (0) falls (bench/time-to-walker.ts)
+                       10 s and at most --falls (0) falls (bench/time-to-walker.ts); --save DIR writes
+                       each champion that passed as DIR/walker-seed-S.json
   -h, --help           this text
 
 example:

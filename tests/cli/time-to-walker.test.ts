@@ -10,6 +10,10 @@ import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { SerialEvaluator } from '../../src/evolve/train/evaluator.js';
 import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
 import { WALKER_CRITERION, checkWalker } from '../../bench/time-to-walker.js';
+import { readGenomeFile } from '../../src/cli/genome-io.js';
+import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
 
 const TINY = ['--time-to-walker', '--recipe', 'tests/fixtures/recipes/tiny.json', '--workers', '1', '--json'];
 const lastJson = (out: string): Record<string, unknown> => JSON.parse(out.trim().split('\n').pop()!) as Record<string, unknown>;
@@ -30,6 +34,24 @@ describe('arachne bench --time-to-walker', () => {
     const second = lastJson(await captured(() => benchRun([...TINY, '--seeds', '1', '--first-seed', '2', '--distance=-1000', '--falls', '2', '--starts', '2', '--check-seconds', '1'])));
     expect(second.run_seeds).toEqual([2]);
     expect([second.episodes, second.best_check]).toEqual([[(j.episodes as number[])[1]], [(j.best_check as unknown[])[1]]]);
+  });
+
+  it('with --save writes the champion that passed as a genome file, and only a passing one', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'arachne-ttw-'));
+    try {
+      const pass = ['--seeds', '1', '--starts', '2', '--check-seconds', '1', '--save', dir];
+      const j = lastJson(await captured(() => benchRun([...TINY, ...pass, '--distance=-1000', '--falls', '2'])));
+      const file = readGenomeFile(join(dir, 'walker-seed-1.json'));
+      expect(j.saved).toEqual([join(dir, 'walker-seed-1.json')]);
+      expect([file.task, file.provenance.seed, file.provenance.generation]).toEqual(['walk', 1, 0]);
+      rmSync(join(dir, 'walker-seed-1.json'));
+      // The real criterion: the tiny recipe's champions do not pass, so nothing is written.
+      const none = lastJson(await captured(() => benchRun([...TINY, ...pass, '--max-minutes', '0'])));
+      expect(none.saved).toEqual([null]);
+      expect(existsSync(join(dir, 'walker-seed-1.json'))).toBe(false);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
   });
 
   it('stops a seed at --max-minutes, as a failure', async () => {
