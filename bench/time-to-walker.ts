@@ -18,6 +18,8 @@
  */
 import { parseArgs } from 'node:util';
 import { availableParallelism, cpus, loadavg } from 'node:os';
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../src/evolve/train/evaluator.js';
 import { createNodePool } from '../src/workers/node-pool.js';
@@ -29,8 +31,6 @@ import { readLeadFiles, readRecipe } from '../src/cli/train-recipe.js';
 import { intArg, numArg } from '../src/cli/args.js';
 import { writeGenomeFile } from '../src/cli/genome-io.js';
 import { championFile } from '../src/evolve/train/champion-file.js';
-import { mkdirSync } from 'node:fs';
-import { join } from 'node:path';
 
 export interface WalkerCriterion {
   /** Mean forward distance per 10 s at least this (units). */
