@@ -11,7 +11,9 @@
  * The champion checked after each generation is the current stage's (the one train --recipe writes
  * as champion.json, and each stage's at its end); each new champion is checked once. A seed ends at
  * the first champion that passes (success), when the recipe ends without one, or at --max-minutes
- * (checked between generations). Seconds are wall time from the start of the seed, checks included;
+ * (checked between generations). A recipe with restarts (version 3) may start a seed over from NEAT's
+ * seed: the champion of the stage that restarts is checked too, and `restarts` counts, per seed, the
+ * restarts before the walker (or before the end). Seconds are wall time from the start of the seed, checks included;
  * evals/s counts the recipe's training episodes over all seeds' wall time. With --save DIR the
  * champion that passed is written as DIR/walker-seed-S.json (a genome file, as train --recipe writes
  * its stages' champions), so a walker the bench found can be replayed, ranked and driven.
@@ -65,7 +67,7 @@ export async function checkWalker(evaluator: Evaluator, champion: Champion, conf
   return { passed: per10s >= c.distance && entry.falls <= c.falls, per10s, falls: entry.falls };
 }
 
-interface SeedOutcome { seed: number; success: boolean; seconds: number; generations: number; episodes: number; stage: string; why: string; best: WalkerCheck | null; saved?: string }
+interface SeedOutcome { seed: number; restarts: number; success: boolean; seconds: number; generations: number; episodes: number; stage: string; why: string; best: WalkerCheck | null; saved?: string }
 
 export async function run(argv: string[]): Promise<number> {
   const { values } = parseArgs({
@@ -86,7 +88,7 @@ export async function run(argv: string[]): Promise<number> {
     },
   });
   const seeds = intArg('seeds', values.seeds, 1, 1000);
-  const firstSeed = intArg('first-seed', values['first-seed'], 1, 1e9);
+  const firstSeed = intArg('first-seed', values['first-seed'], 0, 0xffffffff);
   const workers = intArg('workers', values.workers, 1, 256);
   const maxMinutes = numArg('max-minutes', values['max-minutes'], 0, 1e6);
   const c: WalkerCriterion = {
@@ -117,10 +119,11 @@ export async function run(argv: string[]): Promise<number> {
       let outcome: SeedOutcome | null = null;
       while (!outcome) {
         const stage = run.stageName;
+        const attempt = run.attempt;
         const events = await run.step(evaluator, () => { episodes++; });
-        // The stage's champion: at a stage's end the event's (the run has moved on), else the current one.
-        const ended = events.find((e) => e.kind === 'stage-end');
-        const champ = ended?.kind === 'stage-end' ? { champion: ended.champion, config: ended.config } : { champion: run.current.champion, config: run.current.config };
+        // The stage's champion: at a stage's end or a restart the event's (the run has moved on), else the current one.
+        const ended = events.find((e) => e.kind === 'stage-end' || e.kind === 'restart');
+        const champ = ended ? { champion: ended.champion, config: ended.config } : { champion: run.current.champion, config: run.current.config };
         let note = '';
         const key = champ.champion ? JSON.stringify(champ.champion.genome) : '';
         // A recipe of several populations (tandem) checks its walker's champions only.
@@ -131,7 +134,7 @@ export async function run(argv: string[]): Promise<number> {
           if (!best || check.per10s > best.per10s) best = check;
           note = `; check: ${check.per10s.toFixed(2)} units per 10 s, ${check.falls} of ${c.starts} fell${check.passed ? ': a walker' : ''}`;
           if (check.passed) {
-            outcome = { seed, success: true, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'walker', best: check };
+            outcome = { seed, restarts: attempt, success: true, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'walker', best: check };
             if (saveDir !== undefined) {
               const path = join(saveDir, `walker-seed-${seed}.json`);
               writeGenomeFile(path, championFile(champ.config, champ.champion, new Date().toISOString()));
@@ -141,14 +144,16 @@ export async function run(argv: string[]): Promise<number> {
           }
         }
         const rec = events[0].kind === 'generation' ? events[0].record : null;
-        log(`seed ${seed} gen ${run.generation - 1} [${stage}]: best ${rec ? rec.best.toFixed(3) : '-'}, ${elapsed().toFixed(0)} s${note}`);
+        if (ended?.kind === 'restart') note += `; ${stage} missed its fitness (best ${ended.best.toFixed(2)}) in ${ended.generations} generations: restart ${ended.attempt}`;
+        const at = attempt > 0 ? `, attempt ${attempt + 1}` : '';
+        log(`seed ${seed} gen ${run.generation - 1} [${stage}${at}]: best ${rec ? rec.best.toFixed(3) : '-'}, ${elapsed().toFixed(0)} s${note}`);
         if (outcome) break;
-        if (run.done) outcome = { seed, success: false, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'the recipe ended without a walker', best };
-        else if (elapsed() >= maxMinutes * 60) outcome = { seed, success: false, seconds: elapsed(), generations: run.generation, episodes, stage, why: `--max-minutes ${maxMinutes} reached`, best };
+        if (run.done) outcome = { seed, restarts: run.attempt, success: false, seconds: elapsed(), generations: run.generation, episodes, stage, why: 'the recipe ended without a walker', best };
+        else if (elapsed() >= maxMinutes * 60) outcome = { seed, restarts: run.attempt, success: false, seconds: elapsed(), generations: run.generation, episodes, stage, why: `--max-minutes ${maxMinutes} reached`, best };
       }
       outcomes.push(outcome);
       process.stdout.write(`seed ${seed}: ${outcome.success ? `walker after ${outcome.generations} generations` : `no walker (${outcome.why}) after ${outcome.generations} generations`}, ` +
-        `${outcome.seconds.toFixed(1)} s (stage ${outcome.stage}; ${outcome.episodes} episodes)\n`);
+        `${outcome.seconds.toFixed(1)} s (stage ${outcome.stage}, after ${outcome.restarts} restart(s); ${outcome.episodes} episodes)\n`);
     }
   } finally {
     await evaluator.close();
@@ -165,7 +170,7 @@ export async function run(argv: string[]): Promise<number> {
       recipe: recipe.name, workers, max_minutes: maxMinutes, criterion: c, run_seeds: outcomes.map((o) => o.seed),
       seconds: outcomes.map((o) => r2(o.seconds)), generations: outcomes.map((o) => o.generations), success: outcomes.map((o) => o.success),
       success_rate: wins / outcomes.length, evals_per_s: r2(evalsPerS), episodes: outcomes.map((o) => o.episodes),
-      stage: outcomes.map((o) => o.stage), why: outcomes.map((o) => o.why),
+      stage: outcomes.map((o) => o.stage), restarts: outcomes.map((o) => o.restarts), why: outcomes.map((o) => o.why),
       ...(saveDir !== undefined ? { saved: outcomes.map((o) => o.saved ?? null) } : {}),
       best_check: outcomes.map((o) => (o.best ? { per10s: r2(o.best.per10s), falls: o.best.falls } : null)),
       cores: availableParallelism(), load_avg_1min: [r2(load0), r2(loadavg()[0])], node: process.version,

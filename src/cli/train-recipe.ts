@@ -4,8 +4,8 @@
  * recipe (public/recipes/NAME.json). The lead files a recipe names are paths under public/
  * (recipe-leads.ts), read once at the start and kept in the checkpoint. After every generation DIR
  * holds checkpoint.json (the whole run, recipe, populations and leads included: --resume continues
- * exactly, mid-stage too), stats.csv / stats.json (with the stage of each generation, and its
- * population in a recipe with several) and champion.json (the current stage's champion); at the
+ * exactly, mid-stage too), stats.csv / stats.json (with the stage of each generation, its population
+ * in a recipe with several, its attempt in a recipe with restarts) and champion.json (the current stage's champion); at the
  * end of each stage, stage-K-NAME.json keeps that stage's champion; at the end, set.json is the
  * result as a controller set (controller-set.ts: each population's last stage champion in its
  * task's slot; `arachne drive --set DIR/set.json` drives it).
@@ -33,12 +33,14 @@ interface Row {
   /** The generation of the row's population (a recipe with several populations counts each one's own). */
   generation: number; stage: string;
   /** The population (recipes with several only). */
-  population?: string; best: number; mean: number; species: number; bestEver: number;
+  population?: string;
+  /** Restarts before this generation (recipes with restarts only; 0: the first attempt). */
+  attempt?: number; best: number; mean: number; species: number; bestEver: number;
   episodes: number; seconds: number; evalsPerSecond: number;
   /** Control ticks simulated per second (EvalResult.ticks; preparation included); absent in rows from before it. */
   ticksPerSecond?: number;
 }
-const COLUMNS: (keyof Row)[] = ['generation', 'stage', 'population', 'best', 'mean', 'species', 'bestEver', 'episodes', 'seconds', 'evalsPerSecond', 'ticksPerSecond'];
+const COLUMNS: (keyof Row)[] = ['generation', 'stage', 'population', 'attempt', 'best', 'mean', 'species', 'bestEver', 'episodes', 'seconds', 'evalsPerSecond', 'ticksPerSecond'];
 
 /** Whether DIR holds a recipe run's checkpoint (so `train --resume` continues it as one). */
 export function isRecipeCheckpoint(path: string): boolean {
@@ -123,7 +125,8 @@ export async function runRecipe(argv: string[]): Promise<number> {
   }
   if (run.done) { log('this recipe run has finished'); return 0; }
   const several = recipePopulations(run.recipe).length > 1;
-  const columns = several ? COLUMNS : COLUMNS.filter((c) => c !== 'population');
+  const restarts = run.recipe.stages.some((s) => s.advance.restarts !== undefined);
+  const columns = COLUMNS.filter((c) => (c !== 'population' || several) && (c !== 'attempt' || restarts));
   mkdirSync(out, { recursive: true });
   const evaluator: Evaluator = values.redis !== undefined ? await openQueueEvaluator(values.redis, values.queue, log)
     : workers === 1 ? new SerialEvaluator(await loadAmmoNode()) : createNodePool(workers);
@@ -138,6 +141,7 @@ export async function runRecipe(argv: string[]): Promise<number> {
     while (!run.done && !stop) {
       const stageName = run.stageName;
       const population = run.population;
+      const attempt = run.attempt;
       const at = several ? `${stageName}, ${population}` : stageName;
       const t0 = performance.now();
       let episodes = 0;
@@ -147,8 +151,10 @@ export async function runRecipe(argv: string[]): Promise<number> {
       for (const e of events) {
         if (e.kind === 'generation') {
           const r = e.record;
-          rows.push({ generation: r.generation, stage: stageName, ...(several ? { population } : {}), best: r.best, mean: r.mean, species: r.species, bestEver: r.bestEver, episodes, seconds, evalsPerSecond: episodes / seconds, ticksPerSecond: ticks / seconds });
+          rows.push({ generation: r.generation, stage: stageName, ...(several ? { population } : {}), ...(restarts ? { attempt } : {}), best: r.best, mean: r.mean, species: r.species, bestEver: r.bestEver, episodes, seconds, evalsPerSecond: episodes / seconds, ticksPerSecond: ticks / seconds });
           log(`gen ${r.generation} [${at}]: best ${r.best.toFixed(4)} mean ${r.mean.toFixed(4)} species ${r.species} (${episodes} episodes, ${(episodes / seconds).toFixed(1)} evals/s, ${(ticks / seconds).toFixed(0)} ticks/s)`);
+        } else if (e.kind === 'restart') {
+          log(`stage ${e.stage + 1} (${at}) missed its fitness after ${e.generations} generations (best ${e.best.toFixed(4)}): restart ${e.attempt}, from NEAT's seed at stage 1`);
         } else if (e.champion) {
           const file = championFile(e.config, e.champion, new Date().toISOString());
           writeGenomeFile(join(out, stageFileName(run.recipe, e.stage)), file);

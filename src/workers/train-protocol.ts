@@ -59,6 +59,8 @@ export interface RecipeProgress {
   stageBudget: number;
   /** The best generation fitness so far in this stage (0 before its first generation). */
   stageBest: number;
+  /** Restarts so far (recipe version 3's advance.restarts; absent or 0: the first attempt). */
+  attempt?: number;
   /** The stage's advance rule: go on at this fitness, after at least minGenerations (none: run the budget). */
   advanceFitness?: number;
   minGenerations: number;
@@ -155,6 +157,7 @@ const RecipeProgressSchema = v.object({
   stageGenerations: whole(0, 1e6, 'stageGenerations'),
   stageBudget: whole(1, 1e6, 'stageBudget'),
   stageBest: nonNegative,
+  attempt: v.optional(whole(0, 100, 'attempt')),
   advanceFitness: v.optional(nonNegative),
   minGenerations: whole(1, 1e6, 'minGenerations'),
   generation: whole(0, 1e6, 'generation'),

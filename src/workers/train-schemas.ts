@@ -172,9 +172,12 @@ export const RecipeValue = checkedBy(parseRecipe);
 export const RecipeCheckpointSchema = v.pipe(
   v.looseObject({
     format: v.literal(RECIPE_CHECKPOINT_FORMAT, 'not an Arachne recipe checkpoint'),
-    version: v.picklist([1, RECIPE_CHECKPOINT_VERSION], `recipe checkpoint version must be 1 or ${RECIPE_CHECKPOINT_VERSION}`),
+    version: v.picklist([1, 2, RECIPE_CHECKPOINT_VERSION], `recipe checkpoint version must be 1-${RECIPE_CHECKPOINT_VERSION}`),
     recipe: RecipeValue,
     seed: whole(0, 0xffffffff, 'seed'),
+    // Version 3: the restarts so far and the generations before the current attempt.
+    attempt: v.optional(whole(0, 100, 'attempt')),
+    priorGenerations: v.optional(whole(0, 1e9, 'priorGenerations')),
     stage: whole(0, 19, 'stage'),
     stageStart: whole(0, 1e6, 'stageStart'),
     stageBest: nonNegative,

@@ -120,6 +120,7 @@ function reportRecipe(r: RecipeRun, done: number, total: number, t0: number): vo
   post({ v: 1, type: 'recipe-progress', progress: {
     recipe: r.recipe.name, stage: r.stage, stages: r.recipe.stages.length, stageName: r.stageName,
     stageGenerations: r.stageGenerations, stageBudget: stage.advance.maxGenerations, stageBest: stageBest(r),
+    ...(r.attempt > 0 ? { attempt: r.attempt } : {}),
     ...(stage.advance.fitness !== undefined ? { advanceFitness: stage.advance.fitness } : {}),
     minGenerations: stage.advance.minGenerations ?? 1,
     generation: r.generation, episodes: done, episodeTotal: Math.max(1, total),
@@ -157,6 +158,7 @@ async function runRecipe(r: RecipeRun, stageChampions: StageChampion[], populati
         post({ v: 1, type: 'stage-end', result: step.ended, stages, final: r.done });
         genSeconds.length = 0; // the next stage's episodes differ: its ETA is measured afresh
       }
+      if (step.restarted !== null) genSeconds.length = 0; // back to stage 1's episodes
       if (!r.done) {
         reportRecipe(r, 0, r.current.config.neat.populationSize * (r.current.config.robust?.draws ?? 1), performance.now());
         await pauseIfAsked();

@@ -1,7 +1,8 @@
 /**
  * `arachne bench --time-to-walker` on the tiny test recipe, in seconds: with a criterion any champion
  * passes, every seed succeeds after its first generation; with the real criterion and no time, the
- * --max-minutes cap ends the seed as a failure; the JSON line has the fields the issue asks for.
+ * --max-minutes cap ends the seed as a failure; the JSON line has the fields the issue asks for; a
+ * recipe's restarts are counted, and the champion of a stage that restarts is checked too.
  */
 import { describe, expect, it } from 'vitest';
 import { run as benchRun } from '../../src/cli/bench.js';
@@ -11,7 +12,7 @@ import { SerialEvaluator } from '../../src/evolve/train/evaluator.js';
 import { Trainer, defaultTrainConfig } from '../../src/evolve/train/trainer.js';
 import { WALKER_CRITERION, checkWalker } from '../../bench/time-to-walker.js';
 import { readGenomeFile } from '../../src/cli/genome-io.js';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
@@ -49,6 +50,27 @@ describe('arachne bench --time-to-walker', () => {
       const none = lastJson(await captured(() => benchRun([...TINY, ...pass, '--max-minutes', '0'])));
       expect(none.saved).toEqual([null]);
       expect(existsSync(join(dir, 'walker-seed-1.json'))).toBe(false);
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  });
+
+  it('counts the recipe\'s restarts, and checks the champion of a stage that restarts', async () => {
+    const dir = mkdtempSync(join(tmpdir(), 'arachne-ttw-'));
+    try {
+      const recipe = JSON.parse(readFileSync('tests/fixtures/recipes/tiny.json', 'utf8')) as { version: number; stages: { advance: object }[] };
+      recipe.version = 3;
+      recipe.stages[0].advance = { fitness: 1e6, maxGenerations: 1, restarts: 2 };
+      const file = join(dir, 'restart.json');
+      writeFileSync(file, JSON.stringify(recipe));
+      const args = ['--time-to-walker', '--recipe', file, '--workers', '1', '--json', '--seeds', '1', '--starts', '1', '--check-seconds', '1'];
+      // No walker: two restarts of one generation each, then the three stages (1 + 2 + 2 generations).
+      const none = await captured(() => benchRun(args));
+      expect(lastJson(none)).toMatchObject({ success: [false], restarts: [2], generations: [7], why: ['the recipe ended without a walker'] });
+      expect(none).toMatch(/seed 1: no walker .* after 7 generations, .* after 2 restart\(s\)/);
+      // Any champion passes: the first attempt's, checked as its stage restarts.
+      const pass = lastJson(await captured(() => benchRun([...args, '--distance=-1000', '--falls', '1'])));
+      expect(pass).toMatchObject({ success: [true], restarts: [0], generations: [1] });
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }

@@ -1,13 +1,14 @@
 /**
  * `arachne train`'s stats.csv / stats.json: the old columns in their old order, then ticksPerSecond
  * (control ticks simulated per second, from EvalResult.ticks), for a plain run and a recipe run;
- * a resumed run whose earlier rows have no ticksPerSecond writes them empty, not "undefined".
+ * a resumed run whose earlier rows have no ticksPerSecond writes them empty, not "undefined"; a
+ * recipe with restarts gets an attempt column, 0 until its first restart.
  */
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { silently } from './capture.js';
+import { captured, silently } from './capture.js';
 import { run as trainRun } from '../../src/cli/train.js';
 
 const dir = mkdtempSync(join(tmpdir(), 'arachne-stats-'));
@@ -38,5 +39,22 @@ describe('arachne train stats', () => {
     const rows = csv(out);
     expect(rows[0]).toEqual(['generation', 'stage', 'best', 'mean', 'species', 'bestEver', 'episodes', 'seconds', 'evalsPerSecond', 'ticksPerSecond']);
     expect(rows.slice(1).every((r) => Number(r[9]) > 0)).toBe(true);
+  });
+
+  it('adds the attempt of each generation for a recipe with restarts', async () => {
+    const out = join(dir, 'restart');
+    const recipe = JSON.parse(readFileSync('tests/fixtures/recipes/tiny.json', 'utf8')) as { version: number; stages: { advance: object }[] };
+    recipe.version = 3;
+    recipe.stages[0].advance = { fitness: 1e6, maxGenerations: 1, restarts: 1 };
+    const file = join(dir, 'restart.json');
+    writeFileSync(file, JSON.stringify(recipe));
+    const logged = await captured(() => trainRun(['--recipe', file, '--out', out, '--workers', '1']));
+    const rows = csv(out);
+    expect(rows[0].slice(0, 4)).toEqual(['generation', 'stage', 'attempt', 'best']);
+    // Stage 1 misses once (a restart), then runs its budget of 1; stages 2 and 3 run 2 each.
+    expect(rows.slice(1).map((r) => [r[0], r[1], r[2]])).toEqual([
+      ['0', 'first', '0'], ['0', 'first', '1'], ['1', 'robust', '1'], ['2', 'robust', '1'], ['3', 'last', '1'], ['4', 'last', '1'],
+    ]);
+    expect(logged).toMatch(/stage 1 \(first\) missed its fitness after 1 generations .*: restart 1, from NEAT's seed at stage 1/);
   });
 });

@@ -69,7 +69,7 @@ describe('recipe commands to the training worker', () => {
   it('refuses a bad recipe checkpoint or stage champions, naming the field', () => {
     const bad: [Record<string, unknown>, RegExp][] = [
       [{ checkpoint: { ...cp, format: 'arachne-training-checkpoint' } }, /checkpoint\.format: not an Arachne recipe checkpoint/],
-      [{ checkpoint: { ...cp, version: 3 } }, /checkpoint\.version/],
+      [{ checkpoint: { ...cp, version: 4 } }, /checkpoint\.version/],
       [{ checkpoint: { ...cp, stage: 3 } }, /checkpoint: stage: not a stage of the recipe/],
       [{ checkpoint: { ...cp, stageStart: 99 } }, /checkpoint: stageStart/],
       [{ checkpoint: { ...cp, stageBest: -1 } }, /checkpoint\.stageBest/],

@@ -10,7 +10,7 @@
 import { DEFAULT_HANDOFF_SECONDS, DEFAULT_HANDOFF_SPEED, DEFAULT_HANDOFF_WEIGHT, MAX_FOLLOWERS, handoffProblems } from '../episode/handoff.js';
 import type { HandoffConfig } from './handoff-config.js';
 import { earlierStage, leadPool, type LeadSources } from './recipe-leads.js';
-import type { Recipe } from './recipe.js';
+import type { Recipe } from './recipe-format.js';
 
 /** Problems with stage `k`'s handoff as far as the recipe alone tells ([] when fine). */
 export function stageHandoffProblems(recipe: Recipe, k: number): string[] {

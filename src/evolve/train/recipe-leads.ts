@@ -28,7 +28,7 @@ import { controllerKind, type ControllerKindName } from '../episode/controller-k
 import { DEFAULT_LEAD_SECONDS, MAX_LEADS, beforeDrawProblems, leadRangeProblems } from '../episode/lead.js';
 import type { TaskName } from '../episode/task-registry.js';
 import type { LeadConfig, LeadFile } from './lead-config.js';
-import type { Recipe, RecipeStage } from './recipe.js';
+import type { Recipe, RecipeStage } from './recipe-format.js';
 
 /** A path under public/: segments of letters, digits, '_', '-', '.' (none starting with '.'), ending in .json. */
 export const LEAD_PATH = /^([A-Za-z0-9_-][A-Za-z0-9._-]*\/)*[A-Za-z0-9_-][A-Za-z0-9._-]*\.json$/;

@@ -35,6 +35,8 @@ export interface RecipeStep {
   stageName: string;
   /** Set when this generation ended its stage (with a champion). */
   ended: StageChampion | null;
+  /** Set when this generation's stage missed its fitness and the run started over: the new attempt (1: the first restart). */
+  restarted: number | null;
 }
 
 /** Runs one generation of `run`; a stage that ends returns its champion file, created at `createdAt()`. */
@@ -47,12 +49,14 @@ export async function recipeStep(
   const events = await run.step(evaluator, onResult);
   let record: GenerationRecord | null = null;
   let ended: StageChampion | null = null;
+  let restarted: number | null = null;
   for (const e of events) {
     if (e.kind === 'generation') record = e.record;
+    else if (e.kind === 'restart') restarted = e.attempt;
     else if (e.champion) ended = { stage: e.stage, name: stageName, generations: e.generations, best: e.best, file: championFile(e.config, e.champion, createdAt()) };
   }
   if (!record) throw new Error('a recipe step brought no generation record');
-  return { record, stage, stageName, ended };
+  return { record, stage, stageName, ended, restarted };
 }
 
 /** The best generation fitness of the current stage so far (0 before its first generation), from the records. */

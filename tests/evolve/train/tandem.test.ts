@@ -261,7 +261,7 @@ describe('bad leads are refused, naming the stage and the field', () => {
     expect(() => RecipeRun.fromCheckpoint(cp({ leads: {} }))).toThrow(/stages\.3\.lead\.files\.0: genomes\/arachne-walker\.json was not read/);
     expect(() => RecipeRun.fromCheckpoint(cp({ champions: { gait: { format: 'arachne-genome' } as never } }))).toThrow(/champions\.gait/);
     expect(() => RecipeRun.fromCheckpoint(cp({ parked: { stander: straight.trainer } }))).toThrow(/parked\.stander: not a population waiting/);
-    expect(() => RecipeRun.fromCheckpoint(cp({ version: 3 as never }))).toThrow(/version 3 is not supported/);
+    expect(() => RecipeRun.fromCheckpoint(cp({ version: 4 as never }))).toThrow(/version 4 is not supported/);
   });
 });
 
