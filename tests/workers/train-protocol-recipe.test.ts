@@ -94,6 +94,8 @@ describe('recipe reports from the training worker', () => {
     expect(parseFromTrainWorker({ v: 1, type: 'recipe-progress', progress })).toEqual({ v: 1, type: 'recipe-progress', progress });
     const withRule = { ...progress, stage: 0, stageName: 'first', advanceFitness: 0.05, minGenerations: 2 };
     expect(parseFromTrainWorker({ v: 1, type: 'recipe-progress', progress: withRule })).toEqual({ v: 1, type: 'recipe-progress', progress: withRule });
+    const restarted = { ...progress, attempt: 2 }; // a recipe with restarts, on its third attempt
+    expect(parseFromTrainWorker({ v: 1, type: 'recipe-progress', progress: restarted })).toEqual({ v: 1, type: 'recipe-progress', progress: restarted });
     const end = parseFromTrainWorker({ v: 1, type: 'stage-end', result: champions[0], stages: 3, final: false });
     expect(end.type === 'stage-end' && end.result.file.cppn.genome).toEqual(champions[0].file.cppn.genome);
   });
@@ -106,6 +108,8 @@ describe('recipe reports from the training worker', () => {
       [{ episodes: 1.5 }, /progress\.episodes/],
       [{ stageEta: -3 }, /progress\.stageEta/],
       [{ stageName: 'x'.repeat(100) }, /progress\.stageName/],
+      [{ attempt: -1 }, /progress\.attempt/],
+      [{ attempt: 0.5 }, /progress\.attempt/],
     ];
     for (const [patch, want] of bad) expect(() => parseFromTrainWorker({ v: 1, type: 'recipe-progress', progress: { ...progress, ...patch } })).toThrow(want);
     expect(() => parseFromTrainWorker({ v: 1, type: 'stage-end', result: { ...champions[0], best: NaN }, stages: 3, final: true })).toThrow(/result\.best/);
