@@ -95,7 +95,8 @@ options:
                        every seed), --check-seconds (10) each, no stall stop or kicks, in its stage's
                        physics; it passes with a mean forward distance >= --distance (15) units per
                        10 s and at most --falls (0) falls (bench/time-to-walker.ts); --save DIR writes
-                       each champion that passed as DIR/walker-seed-S.json
+                       each champion that passed as DIR/walker-seed-S.json. A recipe with restarts
+                       (e.g. walker_restart) may start a seed over; --json's restarts counts them
   -h, --help           this text
 
 example:

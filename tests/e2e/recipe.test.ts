@@ -8,7 +8,8 @@
  * overridden population, substrate, scoring) and is Node's result to the bit (genome, fitness and
  * every field but the creation time: both compute their math with det-math's portable rule, where
  * the engines' own Math functions differ in the last bit), and a run paused, reloaded and resumed
- * from its IndexedDB checkpoint reaches exactly the same champion.
+ * from its IndexedDB checkpoint reaches exactly the same champion. A recipe with a restart
+ * (tests/fixtures/recipes/tiny-restart.json) shows its second attempt and ends on Node's result.
  */
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
@@ -25,11 +26,11 @@ const SEED = 3;
 const POPULATION = 5;
 let h: Harness;
 
-/** The final stage champion of the tiny recipe in Node, as `arachne train --recipe` gets it. */
-async function nodeResult(): Promise<GenomeFile> {
+/** The final stage champion of a recipe (default: the tiny one) in Node, as `arachne train --recipe` gets it. */
+async function nodeResult(file = TINY): Promise<GenomeFile> {
   const evaluator = new SerialEvaluator(await loadAmmoNode());
   try {
-    const run = RecipeRun.create(recipeForRun(parseRecipe(JSON.parse(readFileSync(TINY, 'utf8'))), POPULATION), SEED);
+    const run = RecipeRun.create(recipeForRun(parseRecipe(JSON.parse(readFileSync(file, 'utf8'))), POPULATION), SEED);
     let last: GenomeFile | null = null;
     while (!run.done) last = (await recipeStep(run, evaluator, () => '2025-01-01T00:00:00.000Z'))?.ended?.file ?? last;
     return last!;
@@ -49,12 +50,12 @@ function settings(f: GenomeFile): unknown {
 type Training = { state: string; mode: string; stage: string; stages: { stage: number; name: string; id: string }[]; result: string | null };
 const training = (page: Page): Promise<Training> => page.evaluate(() => (window as any).__arachne.training());
 
-/** Train tab, recipe mode, the tiny recipe uploaded, seed, one worker and the population override. */
-async function setUp(page: Page): Promise<void> {
+/** Train tab, recipe mode, a recipe file (default: the tiny one) uploaded, seed, one worker and the population override. */
+async function setUp(page: Page, file = TINY, name = 'tiny'): Promise<void> {
   await page.click('button[data-tab=train]');
   await page.check('input[name=train-mode][value=recipe]');
-  await page.setInputFiles('#recipe-upload', TINY);
-  await page.waitForFunction(() => (document.querySelector('#recipe-select') as HTMLSelectElement).selectedOptions[0]?.textContent?.startsWith('custom: tiny'));
+  await page.setInputFiles('#recipe-upload', file);
+  await page.waitForFunction((n) => (document.querySelector('#recipe-select') as HTMLSelectElement).selectedOptions[0]?.textContent?.startsWith(`custom: ${n}`), name);
   await page.fill('#recipe-seed', String(SEED));
   await page.fill('#recipe-workers', '1');
   await page.fill('#recipe-population', String(POPULATION));
@@ -143,6 +144,28 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
     const result = parseGenomeFile(await page.evaluate((id) => (window as any).__arachne.genomeText(id), t.result));
     expect(first, 'the first test ran').not.toBeNull();
     expect(timeless(result)).toEqual(timeless(first!));
+    expect(errors).toEqual([]);
+    await page.close();
+  }, 150_000);
+
+  it('a recipe with a restart shows its second attempt and ends on Node\'s result', async () => {
+    const file = 'tests/fixtures/recipes/tiny-restart.json';
+    const want = await nodeResult(file);
+    const { page, errors } = await openApp(h);
+    await setUp(page, file, 'tiny-restart');
+    await page.evaluate(() => {
+      const el = document.getElementById('recipe-stage')!;
+      const seen: string[] = ((window as any).__stageTexts = []);
+      new MutationObserver(() => seen.push(el.textContent ?? '')).observe(el, { childList: true, characterData: true, subtree: true });
+    });
+    await page.click('button[data-action=train-start]');
+    await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
+    const seen: string[] = await page.evaluate(() => (window as any).__stageTexts);
+    expect(seen.some((t) => /^stage 1 of 3: first/.test(t))).toBe(true);
+    expect(seen.some((t) => /^attempt 2 \(a stage missed its fitness; restarted from scratch\) · stage 1 of 3: first/.test(t))).toBe(true);
+    const t = await training(page);
+    const result = parseGenomeFile(await page.evaluate((id) => (window as any).__arachne.genomeText(id), t.result));
+    expect(timeless(result)).toEqual(timeless(want));
     expect(errors).toEqual([]);
     await page.close();
   }, 150_000);
