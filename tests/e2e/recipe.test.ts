@@ -61,6 +61,15 @@ async function setUp(page: Page, file = TINY, name = 'tiny'): Promise<void> {
   await page.fill('#recipe-population', String(POPULATION));
 }
 
+/** From now on, keeps every text the stage line shows in window.__stageTexts. */
+async function watchStageLine(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const el = document.getElementById('recipe-stage')!;
+    const seen: string[] = ((window as any).__stageTexts = []);
+    new MutationObserver(() => seen.push(el.textContent ?? '')).observe(el, { childList: true, characterData: true, subtree: true });
+  });
+}
+
 describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
   let expected: GenomeFile;
   let first: GenomeFile | null = null;
@@ -75,12 +84,7 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
     await page.waitForFunction(() => (document.querySelector('#recipe-select') as HTMLSelectElement).value === 'shipped:walker_upright');
     expect(await page.locator('#recipe-about').textContent()).toMatch(/walker_upright: walk, population 100, 5 stages/);
     await setUp(page);
-    // Every text the stage line shows.
-    await page.evaluate(() => {
-      const el = document.getElementById('recipe-stage')!;
-      const seen: string[] = ((window as any).__stageTexts = []);
-      new MutationObserver(() => seen.push(el.textContent ?? '')).observe(el, { childList: true, characterData: true, subtree: true });
-    });
+    await watchStageLine(page);
     await page.click('button[data-action=train-start]');
     await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
     const seen: string[] = await page.evaluate(() => (window as any).__stageTexts);
@@ -153,11 +157,7 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
     const want = await nodeResult(file);
     const { page, errors } = await openApp(h);
     await setUp(page, file, 'tiny-restart');
-    await page.evaluate(() => {
-      const el = document.getElementById('recipe-stage')!;
-      const seen: string[] = ((window as any).__stageTexts = []);
-      new MutationObserver(() => seen.push(el.textContent ?? '')).observe(el, { childList: true, characterData: true, subtree: true });
-    });
+    await watchStageLine(page);
     await page.click('button[data-action=train-start]');
     await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
     const seen: string[] = await page.evaluate(() => (window as any).__stageTexts);

@@ -4,13 +4,11 @@
  * attempt is exactly a fresh run of the attempt's derived seed; once the restarts are used up the
  * stage goes on as any other; a resume across a restart ends as a straight run; the rule is checked.
  */
-import { readFileSync } from 'node:fs';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { RecipeRun, attemptSeed, parseRecipe, type Recipe, type StageEvent } from '../../../src/evolve/train/recipe.js';
-import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
-import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
+import { runAll as runToEnd, tinyRecipe, useSerialEvaluator } from './recipe-fixtures.js';
 
-const tiny = JSON.parse(readFileSync('tests/fixtures/recipes/tiny.json', 'utf8')) as Recipe;
+const tiny = tinyRecipe();
 /** tiny.json with a first stage no genome can pass in 2 generations, allowed one restart. */
 function restarting(): Recipe {
   const r = structuredClone(tiny);
@@ -18,20 +16,14 @@ function restarting(): Recipe {
   r.stages[0].advance = { fitness: 1e6, maxGenerations: 2, restarts: 1 };
   return parseRecipe(r);
 }
-let evaluator: SerialEvaluator;
-beforeAll(async () => { evaluator = new SerialEvaluator(await loadAmmoNode()); });
-afterAll(async () => { await evaluator.close(); });
-
-async function runAll(run: RecipeRun, events: StageEvent[] = []): Promise<StageEvent[]> {
-  while (!run.done) events.push(...await run.step(evaluator));
-  return events;
-}
+const serial = useSerialEvaluator();
+const runAll = (run: RecipeRun, events: StageEvent[] = []): Promise<StageEvent[]> => runToEnd(run, serial(), events);
 
 describe('recipe restarts', () => {
   it('a stage that misses its fitness restarts the run once, then goes on; the second attempt is a fresh run of the derived seed', async () => {
     const recipe = restarting();
     const run = RecipeRun.create(recipe, 5);
-    const first = [...await run.step(evaluator), ...await run.step(evaluator)];
+    const first = [...await run.step(serial()), ...await run.step(serial())];
     const restart = first.find((e) => e.kind === 'restart');
     expect(restart).toMatchObject({ kind: 'restart', stage: 0, generations: 2, attempt: 1 });
     expect(restart?.kind === 'restart' && restart.champion).toBeTruthy();
@@ -57,7 +49,7 @@ describe('recipe restarts', () => {
     await runAll(straight);
     for (const at of [1, 2]) {
       const first = RecipeRun.create(restarting(), 7);
-      while (first.generation < at) await first.step(evaluator);
+      while (first.generation < at) await first.step(serial());
       const resumed = RecipeRun.fromCheckpoint(JSON.parse(JSON.stringify(first.toCheckpoint())));
       expect(resumed.attempt).toBe(at === 2 ? 1 : 0);
       await runAll(resumed);

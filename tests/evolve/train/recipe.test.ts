@@ -4,20 +4,13 @@
  * straight run; malformed recipes are refused with the field named.
  */
 import { readFileSync } from 'node:fs';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { RecipeRun, parseRecipe, stageConfig, type Recipe, type StageEvent } from '../../../src/evolve/train/recipe.js';
-import { SerialEvaluator } from '../../../src/evolve/train/evaluator.js';
-import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
+import { runAll as runToEnd, tinyRecipe, useSerialEvaluator } from './recipe-fixtures.js';
 
-const tiny = parseRecipe(JSON.parse(readFileSync('tests/fixtures/recipes/tiny.json', 'utf8')));
-let evaluator: SerialEvaluator;
-beforeAll(async () => { evaluator = new SerialEvaluator(await loadAmmoNode()); });
-afterAll(async () => { await evaluator.close(); });
-
-async function runAll(run: RecipeRun, events: StageEvent[] = []): Promise<StageEvent[]> {
-  while (!run.done) events.push(...await run.step(evaluator));
-  return events;
-}
+const tiny = tinyRecipe();
+const serial = useSerialEvaluator();
+const runAll = (run: RecipeRun, events: StageEvent[] = []): Promise<StageEvent[]> => runToEnd(run, serial(), events);
 
 describe('training recipes', () => {
   it('walks a tiny recipe through every stage, each with its own scoring and champion', async () => {
@@ -44,7 +37,7 @@ describe('training recipes', () => {
     const straight = RecipeRun.create(tiny, 9);
     await runAll(straight);
     const first = RecipeRun.create(tiny, 9);
-    while (first.generation < 3) await first.step(evaluator); // gen 3 is the middle of stage 2
+    while (first.generation < 3) await first.step(serial()); // gen 3 is the middle of stage 2
     expect(first.stage).toBe(1);
     expect(first.stageGenerations).toBe(1);
     const resumed = RecipeRun.fromCheckpoint(JSON.parse(JSON.stringify(first.toCheckpoint())));
@@ -55,7 +48,7 @@ describe('training recipes', () => {
   it('with restartImprovement a population enters its next stage with NEAT\'s improvement records afresh; without, they carry over', async () => {
     const records = async (recipe: Recipe) => {
       const run = RecipeRun.create(recipe, 5);
-      while (run.stage === 0) await run.step(evaluator);
+      while (run.stage === 0) await run.step(serial());
       const pop = run.toCheckpoint().trainer.population;
       return { best: pop.species.map((s) => s.bestFitness), bestEver: pop.bestEver?.fitness ?? null, genomes: pop.genomes };
     };
