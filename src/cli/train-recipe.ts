@@ -15,7 +15,7 @@ import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { availableParallelism } from 'node:os';
-import { RecipeRun, parseRecipe, recipePopulations, resultStage, RECIPE_CHECKPOINT_FORMAT, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
+import { RecipeRun, maxRestarts, parseRecipe, recipePopulations, resultStage, RECIPE_CHECKPOINT_FORMAT, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
 import { recipeLeadPaths, stageFileName } from '../evolve/train/recipe-leads.js';
 import { CONTROLLER_SET_FORMAT, CONTROLLER_SET_VERSION, validateControllerSet, type ControllerSet } from '../evolve/drive/controller-set.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/train/evaluator.js';
@@ -125,7 +125,7 @@ export async function runRecipe(argv: string[]): Promise<number> {
   }
   if (run.done) { log('this recipe run has finished'); return 0; }
   const several = recipePopulations(run.recipe).length > 1;
-  const restarts = run.recipe.stages.some((s) => s.advance.restarts !== undefined);
+  const restarts = maxRestarts(run.recipe) > 0;
   const columns = COLUMNS.filter((c) => (c !== 'population' || several) && (c !== 'attempt' || restarts));
   mkdirSync(out, { recursive: true });
   const evaluator: Evaluator = values.redis !== undefined ? await openQueueEvaluator(values.redis, values.queue, log)

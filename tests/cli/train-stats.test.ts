@@ -43,12 +43,8 @@ describe('arachne train stats', () => {
 
   it('adds the attempt of each generation for a recipe with restarts', async () => {
     const out = join(dir, 'restart');
-    const recipe = JSON.parse(readFileSync('tests/fixtures/recipes/tiny.json', 'utf8')) as { version: number; stages: { advance: object }[] };
-    recipe.version = 3;
-    recipe.stages[0].advance = { fitness: 1e6, maxGenerations: 1, restarts: 1 };
-    const file = join(dir, 'restart.json');
-    writeFileSync(file, JSON.stringify(recipe));
-    const logged = await captured(() => trainRun(['--recipe', file, '--out', out, '--workers', '1']));
+    // tiny.json with a first stage that cannot pass in its one generation, allowed one restart.
+    const logged = await captured(() => trainRun(['--recipe', 'tests/fixtures/recipes/tiny-restart.json', '--out', out, '--workers', '1']));
     const rows = csv(out);
     expect(rows[0].slice(0, 4)).toEqual(['generation', 'stage', 'attempt', 'best']);
     // Stage 1 misses once (a restart), then runs its budget of 1; stages 2 and 3 run 2 each.

@@ -147,6 +147,11 @@ export function stageTask(recipe: Recipe, k: number): TaskName {
   return recipe.stages[k].task ?? recipePopulations(recipe)[stagePopulation(recipe, k)].task;
 }
 
+/** The most restarts a run of `recipe` can make: a stage restarts only while the run has made fewer than it allows (0: none). */
+export function maxRestarts(recipe: Recipe): number {
+  return recipe.stages.reduce((n, s) => Math.max(n, s.advance.restarts ?? 0), 0);
+}
+
 /** Stage j's controller kind (for the lead and handoff checks). */
 export const kindOfStage = (recipe: Recipe) => (j: number): ControllerKindName => controllerKind(stageTask(recipe, j)).name;
 

@@ -19,7 +19,7 @@ import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { championFile } from './champion-file.js';
 import { LEAD_CREATED_AT, checkedLeadFiles, leadStageNames, stageLead, type LeadSources } from './recipe-leads.js';
 import { stageHandoff } from './recipe-handoff.js';
-import { kindOfStage, parseRecipe, recipePopulations, stagePopulation, stageTask, type Recipe } from './recipe-format.js';
+import { kindOfStage, maxRestarts, parseRecipe, recipePopulations, stagePopulation, stageTask, type Recipe } from './recipe-format.js';
 
 export * from './recipe-format.js';
 
@@ -126,9 +126,8 @@ export class RecipeRun {
     const recipe = parseRecipe(json.recipe);
     const attempt = json.attempt ?? 0;
     const priorGenerations = json.priorGenerations ?? 0;
-    // A stage allows restarts only while the run has made fewer: at most the largest allowance.
-    const used = recipe.stages.reduce((n, s) => Math.max(n, s.advance.restarts ?? 0), 0);
-    if (!(Number.isInteger(attempt) && attempt >= 0 && attempt <= used)) throw new Error(`recipe checkpoint: attempt ${String(attempt)}: the recipe allows ${used} restart(s)`);
+    const allowed = maxRestarts(recipe);
+    if (!(Number.isInteger(attempt) && attempt >= 0 && attempt <= allowed)) throw new Error(`recipe checkpoint: attempt ${String(attempt)}: the recipe allows ${allowed} restart(s)`);
     if (!(Number.isInteger(priorGenerations) && priorGenerations >= 0 && (attempt > 0 || priorGenerations === 0))) throw new Error(`recipe checkpoint: priorGenerations ${String(priorGenerations)} is not a count of earlier attempts' generations`);
     if (!(Number.isInteger(json.stage) && json.stage >= 0 && json.stage < recipe.stages.length)) throw new Error(`recipe checkpoint: stage ${json.stage} is not in the recipe`);
     const leads = checkedLeadFiles(recipe, json.leads ?? {}, (k) => stageTask(recipe, k), kindOfStage(recipe));
@@ -181,34 +180,33 @@ export class RecipeRun {
     const reached = s.advance.fitness !== undefined && this.state.stageBest >= s.advance.fitness && gens >= (s.advance.minGenerations ?? 1);
     if (reached || gens >= s.advance.maxGenerations) {
       const champion = this.trainer.champion;
-      if (!reached && s.advance.fitness !== undefined && this.state.attempt < (s.advance.restarts ?? 0)) {
-        const generations = this.generation;
-        events.push({ kind: 'restart', stage: this.state.stage, population: this.population, generations: gens, best: this.state.stageBest, champion, config: this.trainer.config, attempt: this.state.attempt + 1 });
-        this.restart(generations);
-        return events;
+      const ended = { stage: this.state.stage, population: this.population, generations: gens, best: this.state.stageBest, champion, config: this.trainer.config };
+      // parseRecipe allows restarts only with an advance.fitness, so a stage that has them can miss.
+      if (!reached && this.state.attempt < (s.advance.restarts ?? 0)) {
+        events.push({ kind: 'restart', ...ended, attempt: this.state.attempt + 1 });
+        this.restart();
+      } else {
+        events.push({ kind: 'stage-end', ...ended });
+        // A champion a later stage hands over from is kept, as a genome file with no clock in it.
+        if (champion && leadStageNames(this.state.recipe).has(s.name)) this.state.champions[s.name] = championFile(this.trainer.config, champion, LEAD_CREATED_AT);
+        if (this.state.stage + 1 >= this.state.recipe.stages.length) this.state.done = true;
+        else this.advance();
       }
-      events.push({ kind: 'stage-end', stage: this.state.stage, population: this.population, generations: gens, best: this.state.stageBest, champion, config: this.trainer.config });
-      // A champion a later stage hands over from is kept, as a genome file with no clock in it.
-      if (champion && leadStageNames(this.state.recipe).has(s.name)) this.state.champions[s.name] = championFile(this.trainer.config, champion, LEAD_CREATED_AT);
-      if (this.state.stage + 1 >= this.state.recipe.stages.length) this.state.done = true;
-      else this.advance();
     }
     this.state.trainer = this.trainer.toCheckpoint();
     return events;
   }
 
   /** Starts the run over at stage 1 from NEAT's seed (every population afresh), as the next attempt. */
-  private restart(generations: number): void {
-    const recipe = this.state.recipe;
+  private restart(): void {
+    this.state.priorGenerations = this.generation;
     this.state.attempt++;
-    this.state.priorGenerations = generations;
     this.state.champions = {};
     this.state.parked = {};
-    this.trainer = Trainer.create(stageConfig(recipe, 0, attemptSeed(this.state.seed, this.state.attempt), 0, { files: this.state.leads, champions: {} }));
+    this.trainer = Trainer.create(stageConfig(this.state.recipe, 0, attemptSeed(this.state.seed, this.state.attempt), 0, { files: this.state.leads, champions: {} }));
     this.state.stage = 0;
     this.state.stageStart = 0;
     this.state.stageBest = 0;
-    this.state.trainer = this.trainer.toCheckpoint();
   }
 
   private advance(): void {
