@@ -25,46 +25,30 @@ import { join } from 'node:path';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../src/evolve/train/evaluator.js';
 import { createNodePool } from '../src/workers/node-pool.js';
-import { RecipeRun, recipePopulations } from '../src/evolve/train/recipe.js';
+import { RecipeRun, checkText, recipePopulations } from '../src/evolve/train/recipe.js';
 import { baseTask } from '../src/evolve/episode/tasks.js';
-import { rankRequests, rankResults, rankSeeds, type RankCandidate } from '../src/evolve/train/seed-rank.js';
-import { runController, type Champion, type TrainConfig } from '../src/evolve/train/trainer.js';
+import { checkChampion, type ChampionCheck, type ChampionCheckSpec } from '../src/evolve/train/champion-check.js';
+import type { Champion, TrainConfig } from '../src/evolve/train/trainer.js';
 import { readLeadFiles, readRecipe } from '../src/cli/train-recipe.js';
 import { intArg, numArg } from '../src/cli/args.js';
 import { writeGenomeFile } from '../src/cli/genome-io.js';
 import { championFile } from '../src/evolve/train/champion-file.js';
 
-export interface WalkerCriterion {
+export interface WalkerCriterion extends ChampionCheckSpec {
   /** Mean forward distance per 10 s at least this (units). */
   distance: number;
-  /** Perturbed starts. */
-  starts: number;
-  /** Control seconds per start. */
-  seconds: number;
-  /** restNoise of the starts (rad). */
-  noise: number;
   /** Starts allowed to fall. */
   falls: number;
 }
 
 export const WALKER_CRITERION: Readonly<WalkerCriterion> = Object.freeze({ distance: 15, starts: 8, seconds: 10, noise: 0.01, falls: 0 });
-/** Base seed of the check's starts: the same starts for every run and seed. */
-const CHECK_SEED = 1;
 
-export interface WalkerCheck { passed: boolean; per10s: number; falls: number }
+export interface WalkerCheck extends ChampionCheck { passed: boolean }
 
-/** Re-evaluates `champion` (trained under `config`) on the criterion's starts. */
+/** Re-evaluates `champion` (trained under `config`) on the criterion's starts (champion-check.ts). */
 export async function checkWalker(evaluator: Evaluator, champion: Champion, config: TrainConfig, c: WalkerCriterion): Promise<WalkerCheck> {
-  const candidate: RankCandidate = {
-    label: 'champion',
-    request: (seed) => ({
-      ...runController(config), genome: champion.genome, sim: { ...config.sim, restNoise: c.noise }, seconds: c.seconds, seed,
-    }),
-  };
-  const seeds = rankSeeds(CHECK_SEED, c.starts);
-  const [entry] = rankResults([candidate], seeds, await evaluator.evaluate(rankRequests([candidate], seeds)));
-  const per10s = (entry.meanDistance * 10) / c.seconds;
-  return { passed: per10s >= c.distance && entry.falls <= c.falls, per10s, falls: entry.falls };
+  const check = await checkChampion(evaluator, champion, config, c);
+  return { passed: check.per10s >= c.distance && check.falls <= c.falls, ...check };
 }
 
 interface SeedOutcome { seed: number; restarts: number; success: boolean; seconds: number; generations: number; episodes: number; stage: string; why: string; best: WalkerCheck | null; saved?: string }
@@ -144,7 +128,12 @@ export async function run(argv: string[]): Promise<number> {
           }
         }
         const rec = events[0].kind === 'generation' ? events[0].record : null;
-        if (ended?.kind === 'restart') note += `; ${stage} missed its fitness (best ${ended.best.toFixed(2)}) in ${ended.generations} generations: restart ${ended.attempt}`;
+        const stageRule = run.recipe.stages.find((s) => s.name === stage)!;
+        if (ended?.kind === 'restart') {
+          note += ended.why === 'check' && ended.check
+            ? `; ${stage} reached its fitness (best ${ended.best.toFixed(2)}) in ${ended.generations} generations, its check refused it (${checkText(ended.check, stageRule)}): restart ${ended.attempt}`
+            : `; ${stage} missed its fitness (best ${ended.best.toFixed(2)}) in ${ended.generations} generations: restart ${ended.attempt}`;
+        } else if (ended?.check) note += `; ${stage}'s check: ${checkText(ended.check, stageRule)}`;
         const at = attempt > 0 ? `, attempt ${attempt + 1}` : '';
         log(`seed ${seed} gen ${run.generation - 1} [${stage}${at}]: best ${rec ? rec.best.toFixed(3) : '-'}, ${elapsed().toFixed(0)} s${note}`);
         if (outcome) break;

@@ -162,7 +162,7 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
     await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
     const seen: string[] = await page.evaluate(() => (window as any).__stageTexts);
     expect(seen.some((t) => /^stage 1 of 3: first/.test(t))).toBe(true);
-    expect(seen.some((t) => /^attempt 2 \(a stage missed its fitness; restarted from scratch\) · stage 1 of 3: first/.test(t))).toBe(true);
+    expect(seen.some((t) => /^attempt 2 \(restarted from scratch: a stage missed its mark\) · stage 1 of 3: first/.test(t))).toBe(true);
     const t = await training(page);
     const result = parseGenomeFile(await page.evaluate((id) => (window as any).__arachne.genomeText(id), t.result));
     expect(timeless(result)).toEqual(timeless(want));

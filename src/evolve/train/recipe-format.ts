@@ -5,7 +5,8 @@
  * JSON file (public/recipes/*.json, so the page and the CLI read the same ones):
  *
  *   format   "arachne-recipe"
- *   version  3 (older files still load: version 2 is version 3 without `advance.restarts`; version 1
+ *   version  4 (older files still load: version 3 is version 4 without `advance.restartUnless`;
+ *            version 2 is version 3 without `advance.restarts`; version 1
  *            is version 2 without `populations`, stage `population`, stage `lead` and the *_after_*
  *            stage tasks)
  *   name, description
@@ -32,7 +33,8 @@
  *              lead?: { files?: [PATH under public/], stages?: [NAME of an earlier stage], seconds?: [lo, hi],
  *                       before?: { files?, stages?, count?: [lo, hi], seconds?: [lo, hi] } },
  *              handoff?: { files?, stages?, seconds?, weight?, speed?, at? } (recipe-handoff.ts),
- *              advance: { fitness?, minGenerations?, maxGenerations, restarts? (version 3) } }]
+ *              advance: { fitness?, minGenerations?, maxGenerations, restarts? (version 3),
+ *                         restartUnless?: { starts, seconds, restNoise, minFalls?, maxFalls? } (version 4) } }]
  *
  * A stage's `task` (default: its population's) may change what the population learns, within one
  * controller kind (controller-kinds.ts: the same substrate and outputs): a turner recipe first
@@ -45,7 +47,10 @@
  * A stage ends when its best generation fitness reached `advance.fitness` after at least
  * `minGenerations` (default 1), or after `maxGenerations`. A stage with `restarts: N` that ends at its
  * budget without reaching its `fitness` (required with it) instead starts the whole run over, up to N
- * times in the run (recipe.ts says why); once they are used up it goes on as any stage. The next stage of the same population
+ * times in the run (recipe.ts says why); once they are used up it goes on as any stage. With
+ * `restartUnless` (version 4; it needs `restarts`) a stage that does reach its fitness has its champion
+ * checked first (champion-check.ts: `starts` starts perturbed by `restNoise`, `seconds` each), and the
+ * run restarts, within the same restarts, unless between `minFalls` and `maxFalls` of them fell. The next stage of the same population
  * keeps that population (so its diversity, species and innovations) and changes only the scoring;
  * a stage of another population takes that one up where its last stage left it (or starts it from
  * NEAT's seed, with its own seed derived from the run's). Each stage's champion is its own (scores of
@@ -64,7 +69,7 @@ import { LEAD_PATH, stageLeadProblems } from './recipe-leads.js';
 import { stageHandoffProblems } from './recipe-handoff.js';
 
 export const RECIPE_FORMAT = 'arachne-recipe';
-export const RECIPE_VERSION = 3;
+export const RECIPE_VERSION = 4;
 /** The one population of a recipe without `populations`. */
 export const MAIN_POPULATION = 'main';
 
@@ -110,12 +115,15 @@ const StageSchema = v.strictObject({
   })),
   advance: v.strictObject({
     fitness: v.optional(real(0, 1e9)), minGenerations: v.optional(count(1, 1e6)), maxGenerations: count(1, 1e6), restarts: v.optional(count(1, 100)),
+    restartUnless: v.optional(v.strictObject({
+      starts: count(1, 64), seconds: real(0.1, 600), restNoise: real(0, 1), minFalls: v.optional(count(0, 64)), maxFalls: v.optional(count(0, 64)),
+    })),
   }),
 });
 
 const RecipeSchema = v.strictObject({
   format: v.literal(RECIPE_FORMAT),
-  version: v.picklist([1, 2, 3] as const),
+  version: v.picklist([1, 2, 3, 4] as const),
   name: v.pipe(v.string(), v.minLength(1), v.maxLength(80)),
   description: v.optional(v.pipe(v.string(), v.maxLength(4000))),
   task: v.optional(v.picklist(BASE_TASKS)),
@@ -177,6 +185,16 @@ export function parseRecipe(input: unknown): Recipe {
     if (s.advance.restarts === undefined) return;
     if (recipe.version < 3) fail(`stages.${k}.advance.restarts: needs version 3 of the recipe format`);
     if (s.advance.fitness === undefined) fail(`stages.${k}.advance.restarts: a restart is for a stage that misses its fitness; give it advance.fitness`);
+  });
+  recipe.stages.forEach((s, k) => {
+    const u = s.advance.restartUnless;
+    if (u === undefined) return;
+    const at = `stages.${k}.advance.restartUnless`;
+    if (recipe.version < 4) fail(`${at}: needs version 4 of the recipe format`);
+    if (s.advance.restarts === undefined) fail(`${at}: it restarts within advance.restarts; give the stage those`);
+    if (u.minFalls === undefined && u.maxFalls === undefined) fail(`${at}: give minFalls and/or maxFalls (the falls, of its starts, that let the run go on)`);
+    if ((u.minFalls ?? 0) > (u.maxFalls ?? u.starts)) fail(`${at}: minFalls ${u.minFalls} is more than ${u.maxFalls === undefined ? `its ${u.starts} starts` : `maxFalls ${u.maxFalls}`}`);
+    if ((u.maxFalls ?? 0) > u.starts) fail(`${at}: maxFalls ${u.maxFalls} is more than its ${u.starts} starts`);
   });
   if (recipe.populations) {
     if (recipe.task !== undefined) fail('task: a recipe with populations gives each population its task instead');

@@ -9,6 +9,12 @@
  * seed (attemptSeed). Why: from scratch, a lineage that will become a walker climbs fast, while one
  * that will not creeps and levels off below the mark (docs/RESULTS.md, sessions 17-18), so the
  * budget left is better spent on a new lineage than on more generations of that one.
+ *
+ * A stage with `advance.restartUnless` (recipe version 4) also restarts, within the same restarts,
+ * when it reaches its fitness with a champion whose check (champion-check.ts) falls too seldom or too
+ * often. Why: at the end of `gait`, lineages whose champion still fell in most starts became walkers
+ * in `steady` 3 times in 4, and those whose champion was already upright never did (0 in 8;
+ * docs/RESULTS.md, session 19), so such a lineage is dropped before its 20 generations of `steady`.
  */
 import { Trainer, defaultTrainConfig, type GenerationRecord, type TrainConfig, type TrainerCheckpoint } from './trainer.js';
 import type { Evaluator } from './evaluator.js';
@@ -17,9 +23,10 @@ import { deriveSeed } from '../../core/rng.js';
 import { withImprovementRestarted } from '../neat/index.js';
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { championFile } from './champion-file.js';
+import { checkChampion, type ChampionCheck } from './champion-check.js';
 import { LEAD_CREATED_AT, checkedLeadFiles, leadStageNames, stageLead, type LeadSources } from './recipe-leads.js';
 import { stageHandoff } from './recipe-handoff.js';
-import { kindOfStage, maxRestarts, parseRecipe, recipePopulations, stagePopulation, stageTask, type Recipe } from './recipe-format.js';
+import { kindOfStage, maxRestarts, parseRecipe, recipePopulations, stagePopulation, stageTask, type Recipe, type RecipeStage } from './recipe-format.js';
 
 export * from './recipe-format.js';
 
@@ -96,9 +103,14 @@ export function stageConfig(recipe: Recipe, k: number, seed: number, generation:
 
 export type StageEvent =
   | { kind: 'generation'; stage: number; record: GenerationRecord }
-  | { kind: 'stage-end'; stage: number; population: string; generations: number; best: number; champion: Trainer['champion']; config: TrainConfig }
-  /** Stage `stage` missed its fitness within its budget and the run starts over: `attempt` is the new attempt's number (1: the first restart). */
-  | { kind: 'restart'; stage: number; population: string; generations: number; best: number; champion: Trainer['champion']; config: TrainConfig; attempt: number };
+  /** Stage `stage` ended; `check`: its champion's, when its advance.restartUnless let the run go on. */
+  | { kind: 'stage-end'; stage: number; population: string; generations: number; best: number; champion: Trainer['champion']; config: TrainConfig; check?: ChampionCheck }
+  /**
+   * The run starts over from stage `stage`: it missed its fitness within its budget (`why` 'missed'),
+   * or reached it with a champion whose `check` its advance.restartUnless refused ('check').
+   * `attempt` is the new attempt's number (1: the first restart).
+   */
+  | { kind: 'restart'; stage: number; population: string; generations: number; best: number; champion: Trainer['champion']; config: TrainConfig; attempt: number; why: 'missed' | 'check'; check?: ChampionCheck };
 
 type RunState = Required<RecipeCheckpoint>;
 
@@ -182,11 +194,17 @@ export class RecipeRun {
       const champion = this.trainer.champion;
       const ended = { stage: this.state.stage, population: this.population, generations: gens, best: this.state.stageBest, champion, config: this.trainer.config };
       // parseRecipe allows restarts only with an advance.fitness, so a stage that has them can miss.
-      if (!reached && this.state.attempt < (s.advance.restarts ?? 0)) {
-        events.push({ kind: 'restart', ...ended, attempt: this.state.attempt + 1 });
+      const canRestart = this.state.attempt < (s.advance.restarts ?? 0);
+      const unless = s.advance.restartUnless;
+      const check = reached && canRestart && unless && champion
+        ? await checkChampion(evaluator, champion, this.trainer.config, { starts: unless.starts, seconds: unless.seconds, noise: unless.restNoise })
+        : undefined;
+      const refused = check !== undefined && unless !== undefined && !(check.falls >= (unless.minFalls ?? 0) && check.falls <= (unless.maxFalls ?? unless.starts));
+      if ((!reached && canRestart) || refused) {
+        events.push({ kind: 'restart', ...ended, attempt: this.state.attempt + 1, why: refused ? 'check' : 'missed', ...(check ? { check } : {}) });
         this.restart();
       } else {
-        events.push({ kind: 'stage-end', ...ended });
+        events.push({ kind: 'stage-end', ...ended, ...(check ? { check } : {}) });
         // A champion a later stage hands over from is kept, as a genome file with no clock in it.
         if (champion && leadStageNames(this.state.recipe).has(s.name)) this.state.champions[s.name] = championFile(this.trainer.config, champion, LEAD_CREATED_AT);
         if (this.state.stage + 1 >= this.state.recipe.stages.length) this.state.done = true;
@@ -236,6 +254,13 @@ export class RecipeRun {
   toCheckpoint(): RecipeCheckpoint {
     return { ...this.state, champions: { ...this.state.champions }, parked: { ...this.state.parked }, trainer: this.trainer.toCheckpoint() };
   }
+}
+
+/** A stage champion's check in words, against the stage's advance.restartUnless: "7 of 8 starts fell (goes on with 6-8), 4.31 units per 10 s". */
+export function checkText(check: ChampionCheck, stage: RecipeStage): string {
+  const u = stage.advance.restartUnless;
+  const rule = u ? ` (goes on with ${u.minFalls ?? 0}-${u.maxFalls ?? u.starts})` : '';
+  return `${check.falls}${u ? ` of ${u.starts}` : ''} starts fell${rule}, ${check.per10s.toFixed(2)} units per 10 s`;
 }
 
 /** The stage whose champion is population `p`'s result: its last stage. */

@@ -328,7 +328,7 @@ export class TrainPanel {
   private onRecipeProgress(p: RecipeProgress): void {
     const rule = p.advanceFitness !== undefined ? ` (goes on at ${p.advanceFitness} after ${p.minGenerations})` : '';
     this.recipeName = p.recipe;
-    const attempt = p.attempt ? `attempt ${p.attempt + 1} (a stage missed its fitness; restarted from scratch) · ` : '';
+    const attempt = p.attempt ? `attempt ${p.attempt + 1} (restarted from scratch: a stage missed its mark) · ` : '';
     this.stageEl.textContent = `${attempt}stage ${p.stage + 1} of ${p.stages}: ${p.stageName} · generation ${p.stageGenerations + 1} of at most ${p.stageBudget} · best ${p.stageBest.toFixed(2)}${rule}`;
     this.stageEl.dataset.stage = String(p.stage);
     this.genBar.set(p.episodes / p.episodeTotal, `generation ${p.generation}: ${p.episodes}/${p.episodeTotal} episodes`, formatDuration(p.generationEta));

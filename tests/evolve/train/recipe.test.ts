@@ -88,7 +88,7 @@ describe('training recipes', () => {
   it('refuses malformed recipes, naming the field', () => {
     const bad = (patch: (r: Recipe) => void): (() => void) => () => { const r = structuredClone(tiny); patch(r); parseRecipe(r); };
     expect(bad((r) => { r.stages = []; })).toThrow(/stages/);
-    expect(bad((r) => { (r as { version: number }).version = 4; })).toThrow(/version/);
+    expect(bad((r) => { (r as { version: number }).version = 5; })).toThrow(/version/);
     expect(bad((r) => { r.stages[0].advance.maxGenerations = 0; })).toThrow(/maxGenerations/);
     expect(bad((r) => { r.stages[1].sim = { restNoise: 5 }; })).toThrow(/stages\.1\.sim.*restNoise/);
     expect(bad((r) => { r.stages[1].keep = 0; })).toThrow(/stages\.1\.keep/);
