@@ -61,7 +61,7 @@ export async function run(argv: string[]): Promise<number> {
       'first-seed': { type: 'string', default: '1' },
       workers: { type: 'string', default: String(Math.max(1, availableParallelism() - 1)) },
       json: { type: 'boolean', default: false },
-      recipe: { type: 'string', default: 'walker_upright' },
+      recipe: { type: 'string', default: 'walker_checked' },
       'max-minutes': { type: 'string', default: '30' },
       distance: { type: 'string', default: String(WALKER_CRITERION.distance) },
       starts: { type: 'string', default: String(WALKER_CRITERION.starts) },

@@ -83,7 +83,7 @@ options:
                        --genomes (64) of --checkpoint, or mutated copies of NEAT's seed) and a recipe
                        stage (default walker stage 3), and whether each selects the same champion and
                        top tenth as scoring every draw (bench/racing-bench.ts)
-  --time-to-walker     instead: run --recipe (default walker_upright) from NEAT's minimal seed for run seeds
+  --time-to-walker     instead: run --recipe (default walker_checked) from NEAT's minimal seed for run seeds
                        S..S+N-1 (--first-seed S, default 1; --seeds N, default 3) until the champion
                        first passes the walker criterion,
                        at most --max-minutes (default 30) per seed; prints per seed wall seconds and

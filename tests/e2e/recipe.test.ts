@@ -79,10 +79,10 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
   it('runs a recipe from the Train tab through its stages and drives the result', async () => {
     const { page, errors } = await openApp(h);
     await page.click('button[data-tab=train]');
-    // Recipe mode is the default, with the walker_upright recipe selected.
+    // Recipe mode is the default, with the walker_checked recipe selected.
     expect(await page.isChecked('input[name=train-mode][value=recipe]')).toBe(true);
-    await page.waitForFunction(() => (document.querySelector('#recipe-select') as HTMLSelectElement).value === 'shipped:walker_upright');
-    expect(await page.locator('#recipe-about').textContent()).toMatch(/walker_upright: walk, population 100, 5 stages/);
+    await page.waitForFunction(() => (document.querySelector('#recipe-select') as HTMLSelectElement).value === 'shipped:walker_checked');
+    expect(await page.locator('#recipe-about').textContent()).toMatch(/walker_checked: walk, population 100, 5 stages/);
     await setUp(page);
     await watchStageLine(page);
     await page.click('button[data-action=train-start]');

@@ -11,8 +11,8 @@ import type { RecipeSettings } from './session.js';
 import { defaultWorkerCount } from './pool.js';
 import { errorText, toast } from '../toast.js';
 
-/** The recipe a Train tab run starts with: walker_upright, 2 of 3 seeds to a walker from scratch in session 17's time-to-walker bench (walker_soft: 1 of 3). */
-export const DEFAULT_RECIPE = 'walker_upright';
+/** The recipe a Train tab run starts with: walker_checked, 3 of 3 seeds to a walker from scratch within 30 minutes in session 20's time-to-walker bench (walker_upright and walker_restart: 2 of 3). */
+export const DEFAULT_RECIPE = 'walker_checked';
 /** Far larger than any recipe: a bigger file is refused before it is read. */
 const MAX_RECIPE_BYTES = 256 * 1024;
 
