@@ -8,8 +8,9 @@
  * overridden population, substrate, scoring) and is Node's result to the bit (genome, fitness and
  * every field but the creation time: both compute their math with det-math's portable rule, where
  * the engines' own Math functions differ in the last bit), and a run paused, reloaded and resumed
- * from its IndexedDB checkpoint reaches exactly the same champion. A recipe with a restart
- * (tests/fixtures/recipes/tiny-restart.json) shows its second attempt and ends on Node's result.
+ * from its IndexedDB checkpoint reaches exactly the same champion. A recipe with a restart, for a
+ * stage that misses its fitness (tests/fixtures/recipes/tiny-restart.json) or for a champion check
+ * (tiny-check.json, recipe version 4), shows its second attempt and ends on Node's result.
  */
 import { readFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
@@ -152,11 +153,14 @@ describe.runIf(RUN_E2E)('training recipes in Chromium', () => {
     await page.close();
   }, 150_000);
 
-  it('a recipe with a restart shows its second attempt and ends on Node\'s result', async () => {
-    const file = 'tests/fixtures/recipes/tiny-restart.json';
+  it.each([
+    ['a stage that misses its fitness', 'tiny-restart'],
+    ['a champion check', 'tiny-check'],
+  ])('a recipe with a restart (%s) shows its second attempt and ends on Node\'s result', async (_, name) => {
+    const file = `tests/fixtures/recipes/${name}.json`;
     const want = await nodeResult(file);
     const { page, errors } = await openApp(h);
-    await setUp(page, file, 'tiny-restart');
+    await setUp(page, file, name);
     await watchStageLine(page);
     await page.click('button[data-action=train-start]');
     await page.waitForFunction(() => (window as any).__arachne.training().state === 'done', null, { timeout: 120_000, polling: 250 });
