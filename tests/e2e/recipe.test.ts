@@ -1,6 +1,6 @@
 /**
  * A training recipe from the Train tab, end to end, as a person runs one: recipe mode (the default,
- * with the walker_upright recipe selected), a custom recipe file uploaded (tests/fixtures/recipes/tiny.json:
+ * with the walker_checked recipe selected), a custom recipe file uploaded (tests/fixtures/recipes/tiny.json:
  * the shipped recipes' stages last minutes), a population override, start; the stage line moves
  * through every stage, each stage's champion joins the library, and "Drive it" makes the recipe's
  * result the live world's walk controller. The result is trained with the settings the same
