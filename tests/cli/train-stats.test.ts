@@ -2,7 +2,7 @@
  * `arachne train`'s stats.csv / stats.json: the old columns in their old order, then ticksPerSecond
  * (control ticks simulated per second, from EvalResult.ticks), for a plain run and a recipe run;
  * a resumed run whose earlier rows have no ticksPerSecond writes them empty, not "undefined"; a
- * recipe with restarts gets an attempt column, 0 until its first restart.
+ * recipe with restarts gets an attempt column, 0 until its first restart, and its log says why each restart happened.
  */
 import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -52,5 +52,18 @@ describe('arachne train stats', () => {
       ['0', 'first', '0'], ['0', 'first', '1'], ['1', 'robust', '1'], ['2', 'robust', '1'], ['3', 'last', '1'], ['4', 'last', '1'],
     ]);
     expect(logged).toMatch(/stage 1 \(first\) missed its fitness after 1 generations .*: restart 1, from NEAT's seed at stage 1/);
+  });
+
+  it('logs a restart by a champion check with the check\'s falls (recipe version 4)', async () => {
+    const out = join(dir, 'check');
+    // tiny-restart.json whose first stage reaches its fitness, but its champion's check wants both of 2 starts to fall.
+    const logged = await captured(() => trainRun(['--recipe', 'tests/fixtures/recipes/tiny-check.json', '--seed', '3', '--out', out, '--workers', '1']));
+    const falls = /stage 1 \(first\) reached its fitness after 1 generations \(best [-\d.]+\), but its champion's check refused it \(([01]) of 2 starts fell \(goes on with 2-2\), -?\d+\.\d\d units per 10 s\): restart 1, from NEAT's seed at stage 1/.exec(logged);
+    expect(falls, logged).not.toBeNull();
+    // One generation of the first attempt, then the second's through every stage.
+    const attempts = csv(out).slice(1).map((r) => r[2]);
+    expect(attempts[0]).toBe('0');
+    expect(attempts.length).toBeGreaterThanOrEqual(6);
+    expect(new Set(attempts.slice(1))).toEqual(new Set(['1']));
   });
 });
