@@ -11,8 +11,9 @@
  * The champion checked after each generation is the current stage's (the one train --recipe writes
  * as champion.json, and each stage's at its end); each new champion is checked once. A seed ends at
  * the first champion that passes (success), when the recipe ends without one, or at --max-minutes
- * (checked between generations). A recipe with restarts (version 3) may start a seed over from NEAT's
- * seed: the champion of the stage that restarts is checked too, and `restarts` counts, per seed, the
+ * (checked between generations). A recipe with restarts (version 3), or with a champion check that
+ * restarts (version 4, advance.restartUnless: the same check as here, champion-check.ts), may start a
+ * seed over from NEAT's seed: the champion of the stage that restarts is checked too, and `restarts` counts, per seed, the
  * restarts before the walker (or before the end). Seconds are wall time from the start of the seed, checks included;
  * evals/s counts the recipe's training episodes over all seeds' wall time. With --save DIR the
  * champion that passed is written as DIR/walker-seed-S.json (a genome file, as train --recipe writes
