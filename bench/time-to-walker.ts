@@ -26,7 +26,7 @@ import { join } from 'node:path';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SerialEvaluator, type Evaluator } from '../src/evolve/train/evaluator.js';
 import { createNodePool } from '../src/workers/node-pool.js';
-import { RecipeRun, checkText, recipePopulations } from '../src/evolve/train/recipe.js';
+import { RecipeRun, checkText, recipePopulations, restartText } from '../src/evolve/train/recipe.js';
 import { baseTask } from '../src/evolve/episode/tasks.js';
 import { checkChampion, type ChampionCheck, type ChampionCheckSpec } from '../src/evolve/train/champion-check.js';
 import type { Champion, TrainConfig } from '../src/evolve/train/trainer.js';
@@ -129,12 +129,8 @@ export async function run(argv: string[]): Promise<number> {
           }
         }
         const rec = events[0].kind === 'generation' ? events[0].record : null;
-        const stageRule = run.recipe.stages.find((s) => s.name === stage)!;
-        if (ended?.kind === 'restart') {
-          note += ended.why === 'check' && ended.check
-            ? `; ${stage} reached its fitness (best ${ended.best.toFixed(2)}) in ${ended.generations} generations, its check refused it (${checkText(ended.check, stageRule)}): restart ${ended.attempt}`
-            : `; ${stage} missed its fitness (best ${ended.best.toFixed(2)}) in ${ended.generations} generations: restart ${ended.attempt}`;
-        } else if (ended?.check) note += `; ${stage}'s check: ${checkText(ended.check, stageRule)}`;
+        if (ended?.kind === 'restart') note += `; ${stage} ${restartText(ended, run.recipe)}: restart ${ended.attempt}`;
+        else if (ended?.check) note += `; ${stage}'s check: ${checkText(ended.check, run.recipe.stages[ended.stage])}`;
         const at = attempt > 0 ? `, attempt ${attempt + 1}` : '';
         log(`seed ${seed} gen ${run.generation - 1} [${stage}${at}]: best ${rec ? rec.best.toFixed(3) : '-'}, ${elapsed().toFixed(0)} s${note}`);
         if (outcome) break;

@@ -15,7 +15,7 @@ import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { availableParallelism } from 'node:os';
-import { RecipeRun, checkText, maxRestarts, parseRecipe, recipePopulations, resultStage, RECIPE_CHECKPOINT_FORMAT, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
+import { RecipeRun, checkText, maxRestarts, restartText, parseRecipe, recipePopulations, resultStage, RECIPE_CHECKPOINT_FORMAT, type Recipe, type RecipeCheckpoint } from '../evolve/train/recipe.js';
 import { recipeLeadPaths, stageFileName } from '../evolve/train/recipe-leads.js';
 import { CONTROLLER_SET_FORMAT, CONTROLLER_SET_VERSION, validateControllerSet, type ControllerSet } from '../evolve/drive/controller-set.js';
 import { SerialEvaluator, type Evaluator } from '../evolve/train/evaluator.js';
@@ -154,10 +154,7 @@ export async function runRecipe(argv: string[]): Promise<number> {
           rows.push({ generation: r.generation, stage: stageName, ...(several ? { population } : {}), ...(restarts ? { attempt } : {}), best: r.best, mean: r.mean, species: r.species, bestEver: r.bestEver, episodes, seconds, evalsPerSecond: episodes / seconds, ticksPerSecond: ticks / seconds });
           log(`gen ${r.generation} [${at}]: best ${r.best.toFixed(4)} mean ${r.mean.toFixed(4)} species ${r.species} (${episodes} episodes, ${(episodes / seconds).toFixed(1)} evals/s, ${(ticks / seconds).toFixed(0)} ticks/s)`);
         } else if (e.kind === 'restart') {
-          const why = e.why === 'check' && e.check
-            ? `reached its fitness after ${e.generations} generations (best ${e.best.toFixed(4)}), but its champion's check refused it (${checkText(e.check, run.recipe.stages[e.stage])})`
-            : `missed its fitness after ${e.generations} generations (best ${e.best.toFixed(4)})`;
-          log(`stage ${e.stage + 1} (${at}) ${why}: restart ${e.attempt}, from NEAT's seed at stage 1`);
+          log(`stage ${e.stage + 1} (${at}) ${restartText(e, run.recipe)}: restart ${e.attempt}, from NEAT's seed at stage 1`);
         } else if (e.champion) {
           const file = championFile(e.config, e.champion, new Date().toISOString());
           writeGenomeFile(join(out, stageFileName(run.recipe, e.stage)), file);

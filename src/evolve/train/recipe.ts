@@ -199,7 +199,7 @@ export class RecipeRun {
       const check = reached && canRestart && unless && champion
         ? await checkChampion(evaluator, champion, this.trainer.config, { starts: unless.starts, seconds: unless.seconds, noise: unless.restNoise })
         : undefined;
-      const refused = check !== undefined && unless !== undefined && !(check.falls >= (unless.minFalls ?? 0) && check.falls <= (unless.maxFalls ?? unless.starts));
+      const refused = check !== undefined && !(check.falls >= (unless!.minFalls ?? 0) && check.falls <= (unless!.maxFalls ?? unless!.starts));
       if ((!reached && canRestart) || refused) {
         events.push({ kind: 'restart', ...ended, attempt: this.state.attempt + 1, why: refused ? 'check' : 'missed', ...(check ? { check } : {}) });
         this.restart();
@@ -261,6 +261,14 @@ export function checkText(check: ChampionCheck, stage: RecipeStage): string {
   const u = stage.advance.restartUnless;
   const rule = u ? ` (goes on with ${u.minFalls ?? 0}-${u.maxFalls ?? u.starts})` : '';
   return `${check.falls}${u ? ` of ${u.starts}` : ''} starts fell${rule}, ${check.per10s.toFixed(2)} units per 10 s`;
+}
+
+/** Why a run restarted, in words (the CLI's and the bench's logs): "missed its fitness after 40 generations (best 7.4200)", or "reached ..., but its champion's check refused it (...)". */
+export function restartText(e: Extract<StageEvent, { kind: 'restart' }>, recipe: Recipe): string {
+  const after = `after ${e.generations} generations (best ${e.best.toFixed(4)})`;
+  return e.why === 'check' && e.check
+    ? `reached its fitness ${after}, but its champion's check refused it (${checkText(e.check, recipe.stages[e.stage])})`
+    : `missed its fitness ${after}`;
 }
 
 /** The stage whose champion is population `p`'s result: its last stage. */
