@@ -2,7 +2,8 @@
  * Where the drive test's slow stops come from: plays `arachne drive --random N --minutes M --seed S`
  * (the same sessions, the same set) and lists every switch to stand with what ran before it, the
  * speed at the press and the seconds until the speed first fell below 0.1 (drive-metrics' stop time),
- * then the stop times grouped by what ran before.
+ * then the stop times grouped by what ran before. (How still a stand stays once stopped is the drive
+ * test's own settled_speed_p50/p95.)
  *   npx tsx scripts/stop-tail.mts [--set FILE] [--random 20] [--minutes 3] [--seed 1]
  */
 import { parseArgs } from 'node:util';
@@ -19,8 +20,6 @@ const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics))
 const session = new DriveSession(world, driveControllers(list), transitions, steering);
 const seed = Number(values.seed);
 const rows: { from: string; heldBefore: number; speed0: number; seconds: number; reached: boolean }[] = [];
-/** Stand holds of 5 s or more: the mean and the largest speed from 3 s after the press to the hold's end (is it still once stopped?). */
-const settled: { mean: number; max: number }[] = [];
 for (let i = 0; i < Number(values.random); i++) {
   const { trace } = playSchedule(session, randomSchedule(sessionSeeds(seed, i).schedule, Number(values.minutes) * 60), sessionSeeds(seed, i).reset);
   const running = trace.running ?? trace.active;
@@ -34,10 +33,6 @@ for (let i = 0; i < Number(values.random); i++) {
     while (end < trace.active.length && trace.active[end] === 'stand') end++;
     let j = k;
     while (j < end && trace.speed[j] >= STOP_BELOW) j++;
-    if (end - k >= 5 * trace.hz) {
-      const after = trace.speed.slice(k + 3 * trace.hz, end);
-      settled.push({ mean: after.reduce((a, b) => a + b, 0) / after.length, max: Math.max(...after) });
-    }
     rows.push({ from: running[k - 1], heldBefore, speed0: trace.speed[k - 1], seconds: (Math.min(j, end - 1) + 1 - k) / trace.hz, reached: j < end });
     process.stdout.write(`session ${i} t ${(k / trace.hz).toFixed(1)} from ${running[k - 1]} (held ${heldBefore.toFixed(1)} s) speed ${trace.speed[k - 1].toFixed(2)} -> stop ${rows[rows.length - 1].seconds.toFixed(2)} s${j < end ? '' : ' (not reached)'}\n`);
   }
@@ -50,5 +45,4 @@ for (const from of [...new Set(rows.map((r) => r.from))]) {
 }
 const all = rows.map((r) => r.seconds);
 process.stdout.write(`all: ${all.length} stops, p50 ${q(all, 0.5).toFixed(2)} p95 ${q(all, 0.95).toFixed(2)}\n`);
-const means = settled.map((s) => s.mean), maxes = settled.map((s) => s.max);
-process.stdout.write(`settled (${settled.length} stand holds of 5 s or more, from 3 s on): mean speed p50 ${q(means, 0.5).toFixed(3)} p95 ${q(means, 0.95).toFixed(3)}; largest speed p50 ${q(maxes, 0.5).toFixed(3)} p95 ${q(maxes, 0.95).toFixed(3)}\n`);
+

@@ -12,6 +12,9 @@
  *   2 s or more after the switch has a mean speed below 0.5; at most one per period.
  * - fall: the world counts the spider down (trace.down) after at least 1 s in which it did not
  *   (the first one is SpiderWorld's own fall; a spider lying on the ground is one fall).
+ * - settled speed: in a stand period of 5 s or more that began with a switch, the largest speed from
+ *   3 s after the switch to its end: how still the spider stays once stopped (a stander that takes
+ *   over from a bridge and then shifts its feet shows here, not in the stop time).
  * - turn rate: heading change (unwrapped, per tick) over the ticks a turning controller ran,
  *   divided by their time; positive when turning the way the key asks.
  * A bridged switch (transitions.ts) is measured from the key: its period begins at the press, and
@@ -42,6 +45,7 @@ export const STOP_BELOW = 0.1;
 export const START_ABOVE = 1.5;
 export const STALL = Object.freeze({ minHoldSeconds: 3, skipSeconds: 2, windowSeconds: 1, below: 0.5 });
 export const FALL_CLEAR_SECONDS = 1;
+export const SETTLED = Object.freeze({ minHoldSeconds: 5, afterSeconds: 3 });
 
 export interface ResponseEvent {
   /** Seconds into the trace of the switch. */
@@ -64,6 +68,8 @@ export interface SessionMetrics {
   walkPeriods: number;
   stops: ResponseEvent[];
   starts: ResponseEvent[];
+  /** Per stand period of SETTLED.minHoldSeconds or more after a switch: its largest speed from SETTLED.afterSeconds on. */
+  settled: number[];
   turnLeft: TurnTotal;
   turnRight: TurnTotal;
   /** Ticks under the walk controller and the sum of their speeds (for the mean). */
@@ -133,7 +139,7 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
   const sums = new Float64Array(n + 1);
   for (let i = 0; i < n; i++) sums[i + 1] = sums[i] + t.speed[i];
   const m: SessionMetrics = {
-    seconds: n / t.hz, falls: 0, stalls: 0, walkPeriods: 0, stops: [], starts: [],
+    seconds: n / t.hz, falls: 0, stalls: 0, walkPeriods: 0, stops: [], starts: [], settled: [],
     turnLeft: { radians: 0, seconds: 0 }, turnRight: { radians: 0, seconds: 0 }, walkTicks: 0, walkSpeedSum: 0, events: [],
   };
   const all = periods(t);
@@ -144,7 +150,14 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
     return { controller: p.name, from: p.from, fromRan: t.running?.[p.start - 1] ?? p.from, ...(prev ? { fromSeconds: (prev.end - prev.start) / t.hz } : {}) };
   };
   for (const [pIndex, p] of all.entries()) {
-    if (p.name === 'stand' && p.switched) m.stops.push(response(t, p, (s) => s < STOP_BELOW));
+    if (p.name === 'stand' && p.switched) {
+      m.stops.push(response(t, p, (s) => s < STOP_BELOW));
+      if (p.end - p.start >= Math.round(SETTLED.minHoldSeconds * t.hz)) {
+        let max = 0;
+        for (let k = p.start + Math.round(SETTLED.afterSeconds * t.hz); k < p.end; k++) max = Math.max(max, t.speed[k]);
+        m.settled.push(max);
+      }
+    }
     if (p.name === 'walk') {
       if (p.switched && STARTS_FROM.includes(p.from)) m.starts.push(response(t, p, (s) => s > START_ABOVE));
       if (p.end - p.start >= Math.round(STALL.minHoldSeconds * t.hz)) {
@@ -196,6 +209,12 @@ export function percentile(events: readonly ResponseEvent[], p: number): Percent
   return { seconds: value, lowerBound: sorted.some((e) => !e.reached && e.seconds <= value) };
 }
 
+/** The ceil(p x n)-th smallest of `xs` (non-empty). */
+function nearestRank(xs: readonly number[], p: number): number {
+  const sorted = [...xs].sort((a, b) => a - b);
+  return sorted[Math.max(0, Math.ceil(p * sorted.length) - 1)];
+}
+
 const round = (x: number): number => Math.round(x * 1e4) / 1e4;
 
 /** Counts per name, in sorted key order (so the JSON line is the same for the same events). */
@@ -219,6 +238,7 @@ export function summarize(sessions: readonly SessionMetrics[]) {
   const falls = sessions.flatMap((s) => s.events).filter((e) => e.kind === 'fall');
   const stops = all('stops');
   const starts = all('starts');
+  const settled = sessions.flatMap((s) => s.settled);
   const walkTicks = sum((s) => s.walkTicks);
   return {
     sessions: sessions.length,
@@ -234,6 +254,9 @@ export function summarize(sessions: readonly SessionMetrics[]) {
     start_unreached: starts.filter((e) => !e.reached).length,
     start_time_p50: pct('start_time_p50', starts, 0.5),
     start_time_p95: pct('start_time_p95', starts, 0.95),
+    settled_events: settled.length,
+    settled_speed_p50: settled.length > 0 ? round(nearestRank(settled, 0.5)) : null,
+    settled_speed_p95: settled.length > 0 ? round(nearestRank(settled, 0.95)) : null,
     turn_rate_left: rate(sum((s) => s.turnLeft.radians), sum((s) => s.turnLeft.seconds), 1),
     turn_rate_right: rate(sum((s) => s.turnRight.radians), sum((s) => s.turnRight.seconds), -1),
     turn_seconds_left: round(sum((s) => s.turnLeft.seconds)),

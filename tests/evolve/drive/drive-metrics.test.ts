@@ -75,6 +75,21 @@ describe('drive metrics', () => {
     expect(s.stalls_after).toEqual({ rest: 1 });
   });
 
+  it('settled speed: the largest speed 3 s or more into a stand of 5 s or more', () => {
+    const t = trace('walk', [
+      ['stand', 60, (i) => (i < 30 ? 1.0 : i === 45 ? 0.3 : 0.05)], // 6 s; from tick 30 on, at most 0.3
+      ['walk', 10, () => 2.0],
+      ['stand', 49, () => 0.5], //                                     4.9 s: too short to judge
+      ['walk', 10, () => 2.0],
+      ['stand', 50, (i) => (i === 29 ? 0.9 : i === 49 ? 0.2 : 0.01)], // 5 s; tick 29 is before 3 s, so 0.2
+    ]);
+    const m = sessionMetrics(t);
+    expect(m.settled).toEqual([0.3, 0.2]);
+    expect(summarize([m])).toMatchObject({ settled_events: 2, settled_speed_p50: 0.2, settled_speed_p95: 0.3 });
+    // A stand already running at the start of the trace began with no switch: not judged.
+    expect(sessionMetrics(trace('stand', [['stand', 60, () => 0.4]])).settled).toEqual([]);
+  });
+
   it('an event names what really ran before the switch and how long that key was in force', () => {
     // Stand 1 s, then A for 2.5 s (a steered walker under turn_left, after 0.5 s of the rest pose),
     // then W: slow from 2 s on, a stall.
