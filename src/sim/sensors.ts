@@ -74,6 +74,13 @@ export interface ObserveOptions {
   previousOutputs: ArrayLike<number>;
   /** Input rule 2's heading frame (updated here); required by 'rhythm' and 'steady'. */
   headingFrame?: HeadingFrame;
+  /** Seconds added to the control time the clock inputs read (ControlLoop.alignClock); default 0. */
+  clockShift?: number;
+}
+
+/** The clock's angular frequency (rad/s) of a scheme with clock inputs, or null (constant inputs instead). */
+export function clockOmega(o: Oscillator): number | null {
+  return o === 'sincos' ? 2 : o === 'rhythm' ? RHYTHM_OMEGA : null;
 }
 
 /** Seconds since the end of preparation at the current control tick, as the original counts it. */
@@ -88,9 +95,9 @@ export function observe(world: SpiderWorld, out: Float64Array | Float32Array, op
   const s = m.sternum * POSE_FLOATS;
   eulerAngles(pose[s + 3], pose[s + 4], pose[s + 5], pose[s + 6], out);
   const osc = opts.oscillator;
-  if (osc === 'sincos' || osc === 'rhythm') {
-    const t = controlTime(world);
-    const w = osc === 'sincos' ? 2 : RHYTHM_OMEGA;
+  const w = clockOmega(osc);
+  if (w !== null) {
+    const t = controlTime(world) + (opts.clockShift ?? 0);
     out[3] = sin(w * t);
     out[7] = cos(w * t);
   } else {

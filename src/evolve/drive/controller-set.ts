@@ -1,10 +1,10 @@
 /**
- * The controller set, version 5: which genome file drives each of the page's four controllers,
+ * The controller set, version 6: which genome file drives each of the page's four controllers,
  * in which physics, which switches are bridged and which turns steer the walker. The page reads its defaults from public/genomes/default-set.json and
  * `arachne drive --set FILE` reads any set, so both run the same controllers. JSON:
  *
  *   format       "arachne-controller-set"
- *   version      5, 4 (the same without turns that share a turner, "when"), 3 (without steering by a
+ *   version      6, 5 (the same without a bridge's clock `phase`), 4 (without turns that share a turner, "when"), 3 (without steering by a
  *                held lead either), 2 (without steering) or 1
  *                (without transitions either); a newer
  *                version is refused with a message saying so, never misread
@@ -15,7 +15,7 @@
  *                physics as drivePhysics in drive-session.ts defines it) or "file" (the parameters
  *                recorded in the first genome file, in the order above): the page's two choices
  *
- *   transitions  optional (version 2): bridged switches, transitions.ts
+ *   transitions  optional (version 2): bridged switches, transitions.ts; a bridge's `phase` needs version 6
  *   steering     optional (version 3): [{ slot: turn_left | turn_right, controller: "walk", rate }],
  *                a turn that steers the walker at `rate` rad/s instead of running a turner
  *                (steering.ts); or (version 4) `lead` instead of `rate`: the walker's heading input
@@ -31,7 +31,7 @@ import { TransitionListSchema } from './transitions.js';
 import { SteeringListSchema, sharesTurner } from './steering.js';
 
 export const CONTROLLER_SET_FORMAT = 'arachne-controller-set';
-export const CONTROLLER_SET_VERSION = 5;
+export const CONTROLLER_SET_VERSION = 6;
 /** The page's controller slots, in the order the page loads them (the first decides "file" physics). */
 export const SET_SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
 export type SetSlot = (typeof SET_SLOTS)[number];
@@ -41,7 +41,7 @@ const path = v.pipe(v.string(), v.minLength(1), v.maxLength(500), v.check((s) =>
 
 const ControllerSetSchema = v.pipe(v.strictObject({
   format: v.literal(CONTROLLER_SET_FORMAT),
-  version: v.picklist([1, 2, 3, 4, CONTROLLER_SET_VERSION]),
+  version: v.picklist([1, 2, 3, 4, 5, CONTROLLER_SET_VERSION]),
   description: v.optional(v.pipe(v.string(), v.maxLength(2000))),
   controllers: v.pipe(
     v.strictObject({ walk: v.optional(path), stand: v.optional(path), turn_left: v.optional(path), turn_right: v.optional(path) }),
@@ -54,6 +54,7 @@ const ControllerSetSchema = v.pipe(v.strictObject({
 v.check((s) => s.version >= 3 || s.steering.length === 0, 'steering needs version 3'),
 v.check((s) => s.version >= 4 || s.steering.every((t) => t.lead === undefined), 'steering by a held lead needs version 4'),
 v.check((s) => s.version >= 5 || s.steering.every((t) => t.when === undefined), 'steering that shares a turner ("when") needs version 5'),
+v.check((s) => s.version >= 6 || s.transitions.every((t) => t.phase === undefined), "a bridge's clock phase needs version 6"),
 v.check((s) => s.steering.every((t) => sharesTurner(t) || !s.controllers[t.slot]), 'a steered slot names no file in controllers (it runs the walker), unless it shares a turner ("when")'),
 v.check((s) => s.steering.every((t) => !sharesTurner(t) || !!s.controllers[t.slot]), 'a slot that steers only sometimes ("when") names its turner in controllers'));
 

@@ -22,11 +22,17 @@
  * input itself to -lead each tick, beyond the +-HEADING_RANGE a real error shows: a distinct "turn"
  * command. A change of lead, like one of steering, starts the frame afresh.
  *
+ * The clock can be set (alignClock): from the next tick on, the clock inputs read the control time
+ * plus a shift that puts the clock at a chosen phase then, and the shift carries on across switches
+ * like the clock itself. A set's bridge may ask for it (drive/transitions.ts `phase`): the walker's
+ * start from a stand depends on where its rhythm is when it takes over (session 21). Nothing else
+ * sets it, so training and every recorded trajectory read the plain control time.
+ *
  * A controller with a soft start (hyperneat/soft-start.ts) has its commands blended in when it
  * takes over: from the commands in force then (the rest pose after a reset or `holdStill`, else the
  * last tick's) to its own, linearly over its softStart seconds.
  */
-import { GRID_SIZE, JOINT_SLOT, observe, type HeadingFrame, type Oscillator } from '../../sim/sensors.js';
+import { GRID_SIZE, JOINT_SLOT, clockOmega, controlTime, observe, type HeadingFrame, type Oscillator } from '../../sim/sensors.js';
 import type { SpiderWorld } from '../../sim/world.js';
 import type { Phenome } from '../hyperneat/phenome.js';
 import { ACTUATED_JOINTS } from '../../sim/model.js';
@@ -51,10 +57,13 @@ export class ControlLoop {
   private readonly blendFrom = new Float64Array(ACTUATED_JOINTS);
   private blendTick = 0;
   private blendTicks = 0;
+  /** Seconds added to the control time the clock inputs read (alignClock); 0 until then. */
+  private clockShift = 0;
 
-  /** A fresh episode: no previous outputs. */
+  /** A fresh episode: no previous outputs, the plain clock. */
   reset(): void {
     this.outputs.fill(0);
+    this.clockShift = 0;
     this.headingFrame.set = false;
     this.lastPhenome = null;
     this.lastSteer = 0;
@@ -69,7 +78,7 @@ export class ControlLoop {
     if (steer !== this.lastSteer) { this.headingFrame.set = false; this.lastSteer = steer; }
     if (lead !== this.lastLead) { this.headingFrame.set = false; this.lastLead = lead; }
     if (steer !== 0 && this.headingFrame.set) this.headingFrame.ref += steer / world.params.controlHz;
-    observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame });
+    observe(world, this.inputs, { oscillator, previousOutputs: this.outputs, headingFrame: this.headingFrame, clockShift: this.clockShift });
     if (lead !== 0) this.inputs[2] = -lead;
     phenome.tick(this.inputs, this.outputs);
     for (let j = 0; j < ACTUATED_JOINTS; j++) {
@@ -84,6 +93,19 @@ export class ControlLoop {
     // A disturbance (episode.ts): offsets on the joint targets for a few ticks, as a shove would jolt them.
     if (kick) for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] += kick[j];
     world.step(this.actions);
+  }
+
+  /**
+   * Sets the clock so that the next tick's clock inputs are at `phase` cycles (0 <= phase < 1:
+   * sin and cos of 2 pi phase) of `oscillator`'s clock; a scheme without one is left as it is.
+   */
+  alignClock(world: SpiderWorld, oscillator: Oscillator, phase: number): void {
+    const w = clockOmega(oscillator);
+    if (w === null) return;
+    const period = (2 * Math.PI) / w;
+    // The next tick's observe reads controlTime(world) as it is now (the world steps after it).
+    const shift = (phase * period - controlTime(world)) % period;
+    this.clockShift = shift < 0 ? shift + period : shift;
   }
 
   /** One tick with every actuated joint commanded to its rest angle (no controller selected). */

@@ -44,6 +44,12 @@ export class SpiderDriver {
     this.active = name;
   }
 
+  /** Sets the loop's clock to `phase` cycles of the running controller's clock at the next tick (ControlLoop.alignClock). */
+  alignClock(phase: number): void {
+    if (this.active === null) return;
+    this.loop.alignClock(this.world, this.controllers.get(this.active)!.oscillator, phase);
+  }
+
   /** One control tick (a preparation tick while the world is still preparing). */
   tick(): void {
     const w = this.world;
