@@ -3,19 +3,19 @@
  * (restNoise 0.01): the set's walker walks 5-20 s, the stander stands 1-10 s (both drawn from the
  * seed), then, optionally, the rest pose holds --via seconds, then the walker takes over with its
  * clock inputs (slots 3 and 7: sin and cos of the rhythm's angle) either as they are (the world's
- * control time) or shifted so that the rhythm is at phase P cycles when it takes over. Prints the
+ * control time) or set to phase P cycles (SpiderDriver.alignClock, as a set's bridge `phase` does). Prints the
  * seconds from the switch until the speed first exceeds 1.5, per phase.
  *   npx tsx scripts/phase-probe.mts [--set FILE] [--seeds 16] [--via 0] [--phases 0,0.1,...]
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
-import { SpiderDriver, type DriverController } from '../src/evolve/episode/driver.js';
+import { SpiderDriver } from '../src/evolve/episode/driver.js';
 import { driveControllers, drivePhysics } from '../src/evolve/drive/drive-session.js';
 import { restPhenome } from '../src/evolve/episode/rest-phenome.js';
-import { RHYTHM_OMEGA, controlTime } from '../src/sim/sensors.js';
 import { Rng, deriveSeed } from '../src/core/rng.js';
 import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
+import { nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '16' }, via: { type: 'string', default: '0' }, phases: { type: 'string', default: 'none,0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9' } } });
 const { list, physics } = readSet(values.set ?? DEFAULT_SET);
@@ -24,13 +24,7 @@ const base = driveControllers(list);
 const walk = base.get('walk')!;
 if (walk.oscillator !== 'rhythm') throw new Error('the walker has no rhythm clock');
 const hz = world.params.controlHz;
-let shift = 0;
-const shifted: DriverController = {
-  oscillator: walk.oscillator,
-  phenome: { tick: (inputs, outputs) => { const a = RHYTHM_OMEGA * (controlTime(world) + shift); inputs[3] = Math.sin(a); inputs[7] = Math.cos(a); walk.phenome.tick(inputs, outputs); } },
-};
-const driver = new SpiderDriver(world, new Map([['walk', walk], ['stand', base.get('stand')!], ['rest', { phenome: restPhenome(world.model), oscillator: 'constant' }], ['shifted', shifted]]));
-const q = (xs: number[], p: number) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
+const driver = new SpiderDriver(world, new Map([['walk', walk], ['stand', base.get('stand')!], ['rest', { phenome: restPhenome(world.model), oscillator: 'constant' }]]));
 const run = (ticks: number) => { for (let t = 0; t < ticks; t++) driver.tick(); };
 for (const phase of values.phases.split(',')) {
   const times: number[] = [];
@@ -43,14 +37,8 @@ for (const phase of values.phases.split(',')) {
     driver.use('stand'); run(Math.round(standSeconds * hz));
     const via = Math.round(Number(values.via) * hz);
     if (via > 0) { driver.use('rest'); run(via); }
-    if (phase === 'none') driver.use('walk');
-    else {
-      // The next tick reads controlTime(world); shift it so that the rhythm's angle there is 2 pi P.
-      const period = (2 * Math.PI) / RHYTHM_OMEGA;
-      const t = (world.controlTicks + 2) / hz;
-      shift = (((Number(phase) * period - t) % period) + period) % period;
-      driver.use('shifted');
-    }
+    driver.use('walk');
+    if (phase !== 'none') driver.alignClock(Number(phase));
     let k = 0;
     while (k < 8 * hz) { driver.tick(); k++; if (driver.speed() > 1.5) break; }
     times.push(k / hz + Number(values.via));

@@ -15,6 +15,7 @@ import { restPhenome } from '../src/evolve/episode/rest-phenome.js';
 import { JOINT_SLOT } from '../src/sim/sensors.js';
 import { Rng, deriveSeed } from '../src/core/rng.js';
 import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
+import { nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '16' }, restNoise: { type: 'string', default: '0.01' } } });
 const { list, physics } = readSet(values.set ?? DEFAULT_SET);
@@ -26,7 +27,6 @@ let frozen = new Float64Array(m.actuated.length);
 const freeze: DriverController = { phenome: { tick: (_i, out) => out.set(frozen, JOINT_SLOT) }, oscillator: 'constant' };
 const brakes: Record<string, DriverController> = { stander: base.get('stand')!, rest: { phenome: restPhenome(m), oscillator: 'constant' }, freeze };
 const hz = world.params.controlHz;
-const q = (xs: number[], p: number) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
 for (const [name, brake] of Object.entries(brakes)) {
   const driver = new SpiderDriver(world, new Map([['walk', base.get('walk')!], ['brake', brake]]));
   const times: number[] = [];

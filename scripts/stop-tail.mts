@@ -11,7 +11,7 @@ import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
 import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
 import { randomSchedule } from '../src/evolve/drive/drive-schedule.js';
-import { STOP_BELOW } from '../src/evolve/drive/drive-metrics.js';
+import { STOP_BELOW, nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
 import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, random: { type: 'string', default: '20' }, minutes: { type: 'string', default: '3' }, seed: { type: 'string', default: '1' } } });
@@ -38,7 +38,6 @@ for (let i = 0; i < Number(values.random); i++) {
   }
 }
 world.dispose();
-const q = (xs: number[], p: number) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.ceil(p * s.length) - 1)]; };
 for (const from of [...new Set(rows.map((r) => r.from))]) {
   const t = rows.filter((r) => r.from === from).map((r) => r.seconds);
   process.stdout.write(`${from}: ${t.length} stops, p50 ${q(t, 0.5).toFixed(2)} p95 ${q(t, 0.95).toFixed(2)} max ${Math.max(...t).toFixed(2)}\n`);

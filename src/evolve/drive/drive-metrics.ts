@@ -204,13 +204,12 @@ export interface Percentile {
 /** Nearest-rank percentile (the ceil(p x n)-th smallest) of the events' times; null with no events. */
 export function percentile(events: readonly ResponseEvent[], p: number): Percentile | null {
   if (events.length === 0) return null;
-  const sorted = [...events].sort((a, b) => a.seconds - b.seconds);
-  const value = sorted[Math.max(0, Math.ceil(p * sorted.length) - 1)].seconds;
-  return { seconds: value, lowerBound: sorted.some((e) => !e.reached && e.seconds <= value) };
+  const value = nearestRank(events.map((e) => e.seconds), p);
+  return { seconds: value, lowerBound: events.some((e) => !e.reached && e.seconds <= value) };
 }
 
-/** The ceil(p x n)-th smallest of `xs` (non-empty). */
-function nearestRank(xs: readonly number[], p: number): number {
+/** The nearest-rank percentile of `xs` (non-empty): its ceil(p x n)-th smallest, 0 < p <= 1. */
+export function nearestRank(xs: readonly number[], p: number): number {
   const sorted = [...xs].sort((a, b) => a - b);
   return sorted[Math.max(0, Math.ceil(p * sorted.length) - 1)];
 }

@@ -73,7 +73,7 @@ export class DriveSession {
   private readonly driver: SpiderDriver;
   private readonly euler = [0, 0, 0];
   /** A bridge under way: `to` takes over after `ticksLeft` more control ticks. */
-  private bridge: { to: string; ticksLeft: number; phase?: number } | null = null;
+  private bridge: { to: string; ticksLeft: number; phase: number | undefined } | null = null;
   /** Slots that share their key with a turner ("walking", "moving"), by slot name. */
   private readonly withTurner = new Map<string, Steering>();
   /** Run names of steered walkers of such slots -> [their slot, the controller they steer]. */
@@ -154,7 +154,7 @@ export class DriveSession {
     const t = findTransition(this.transitions, from, to);
     if (t && this.driver.names.includes(t.via)) {
       this.driver.use(t.via);
-      this.bridge = { to: run, ticksLeft: Math.max(1, Math.round(t.seconds * this.world.params.controlHz)), ...(t.phase !== undefined ? { phase: t.phase } : {}) };
+      this.bridge = { to: run, ticksLeft: Math.max(1, Math.round(t.seconds * this.world.params.controlHz)), phase: t.phase };
     } else this.driver.use(run);
   }
 
