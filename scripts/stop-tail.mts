@@ -11,7 +11,7 @@ import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
 import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
 import { randomSchedule } from '../src/evolve/drive/drive-schedule.js';
-import { STOP_BELOW, nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
+import { nearestRank as q, sessionMetrics } from '../src/evolve/drive/drive-metrics.js';
 import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, random: { type: 'string', default: '20' }, minutes: { type: 'string', default: '3' }, seed: { type: 'string', default: '1' } } });
@@ -23,18 +23,15 @@ const rows: { from: string; heldBefore: number; speed0: number; seconds: number;
 for (let i = 0; i < Number(values.random); i++) {
   const { trace } = playSchedule(session, randomSchedule(sessionSeeds(seed, i).schedule, Number(values.minutes) * 60), sessionSeeds(seed, i).reset);
   const running = trace.running ?? trace.active;
-  let since = 0;
-  for (let k = 1; k < trace.active.length; k++) {
-    if (trace.active[k] === trace.active[k - 1]) { since++; continue; }
-    const heldBefore = (since + 1) / trace.hz;
-    since = 0;
-    if (trace.active[k] !== 'stand') continue;
-    let end = k;
-    while (end < trace.active.length && trace.active[end] === 'stand') end++;
-    let j = k;
-    while (j < end && trace.speed[j] >= STOP_BELOW) j++;
-    rows.push({ from: running[k - 1], heldBefore, speed0: trace.speed[k - 1], seconds: (Math.min(j, end - 1) + 1 - k) / trace.hz, reached: j < end });
-    process.stdout.write(`session ${i} t ${(k / trace.hz).toFixed(1)} from ${running[k - 1]} (held ${heldBefore.toFixed(1)} s) speed ${trace.speed[k - 1].toFixed(2)} -> stop ${rows[rows.length - 1].seconds.toFixed(2)} s${j < end ? '' : ' (not reached)'}\n`);
+  // The drive test's own stop times (drive-metrics), with what ran before each and for how long.
+  for (const e of sessionMetrics(trace).stops) {
+    const k = Math.round(e.at * trace.hz);
+    if (k === 0) continue; // S as the session's first key: nothing ran before it
+    let j = k - 1;
+    while (j > 0 && trace.active[j - 1] === trace.active[k - 1]) j--;
+    const heldBefore = (k - j) / trace.hz;
+    rows.push({ from: running[k - 1], heldBefore, speed0: trace.speed[k - 1], seconds: e.seconds, reached: e.reached });
+    process.stdout.write(`session ${i} t ${e.at.toFixed(1)} from ${running[k - 1]} (held ${heldBefore.toFixed(1)} s) speed ${trace.speed[k - 1].toFixed(2)} -> stop ${e.seconds.toFixed(2)} s${e.reached ? '' : ' (not reached)'}\n`);
   }
 }
 world.dispose();
