@@ -5,7 +5,7 @@
  * clock inputs (slots 3 and 7: sin and cos of the rhythm's angle) either as they are (the world's
  * control time) or set to phase P cycles (SpiderDriver.alignClock, as a set's bridge `phase` does). Prints the
  * seconds from the switch until the speed first exceeds 1.5, per phase.
- *   npx tsx scripts/phase-probe.mts [--set FILE] [--seeds 16] [--via 0] [--phases 0,0.1,...]
+ *   npx tsx scripts/phase-probe.mts [--set FILE] [--seeds 16] [--via 0] [--phases 0,0.1,...] [--stand rest]
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
@@ -17,14 +17,16 @@ import { Rng, deriveSeed } from '../src/core/rng.js';
 import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
 import { nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
 
-const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '16' }, via: { type: 'string', default: '0' }, phases: { type: 'string', default: 'none,0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9' } } });
+const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '16' }, via: { type: 'string', default: '0' }, phases: { type: 'string', default: 'none,0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9' }, stand: { type: 'string', default: 'set' } } });
 const { list, physics } = readSet(values.set ?? DEFAULT_SET);
 const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, physics), restNoise: 0.01 });
 const base = driveControllers(list);
 const walk = base.get('walk')!;
 if (walk.oscillator !== 'rhythm') throw new Error('the walker has no rhythm clock');
 const hz = world.params.controlHz;
-const driver = new SpiderDriver(world, new Map([['walk', walk], ['stand', base.get('stand')!], ['rest', { phenome: restPhenome(world.model), oscillator: 'constant' }]]));
+const rest = { phenome: restPhenome(world.model), oscillator: 'constant' as const };
+// --stand rest: the rest pose stands in for the set's stander (what scripts/drive-rest-stand.mts drives).
+const driver = new SpiderDriver(world, new Map([['walk', walk], ['stand', values.stand === 'rest' ? rest : base.get('stand')!], ['rest', rest]]));
 const run = (ticks: number) => { for (let t = 0; t < ticks; t++) driver.tick(); };
 for (const phase of values.phases.split(',')) {
   const times: number[] = [];

@@ -4,6 +4,7 @@
  * set up (train-setup.ts).
  */
 import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
+import { MAX_REST_OFFSET } from '../evolve/hyperneat/rest-offset.js';
 import { parseArgs } from 'node:util';
 import { availableParallelism } from 'node:os';
 import { TASKS, isTaskName, type TaskName } from '../evolve/episode/tasks.js';
@@ -51,6 +52,8 @@ export interface NewRunArgs {
   io?: IoScheme;
   /** --soft-start S: the controllers' commands are blended in over S seconds when they take over (hyperneat/soft-start.ts). */
   softStart?: number;
+  /** --rest-offset S: the controllers' joint outputs are offsets from the rest pose, scaled by S (hyperneat/rest-offset.ts). */
+  restOffset?: number;
   robust?: RobustScoring;
   kicks?: Kicks;
   /** --sim overrides on top of the training physics (checked against SimParams at set-up). */
@@ -92,6 +95,7 @@ function parseFlags(argv: string[]) {
       sim: { type: 'string' },
       io: { type: 'string' },
       'soft-start': { type: 'string' },
+      'rest-offset': { type: 'string' },
       draws: { type: 'string' },
       aggregate: { type: 'string' },
       'fall-factor': { type: 'string' },
@@ -148,6 +152,7 @@ function newRunArgs(values: FlagValues): NewRunArgs {
     ...(values.handoff !== undefined ? { handoff: handoffArg(values) } : {}),
     ...(values.io !== undefined ? { io: ioArg(values.io) } : {}),
     ...(values['soft-start'] !== undefined ? { softStart: numArg('soft-start', values['soft-start'], 0, MAX_SOFT_START) } : {}),
+    ...(values['rest-offset'] !== undefined ? { restOffset: numArg('rest-offset', values['rest-offset'], 0.01, MAX_REST_OFFSET) } : {}),
     ...(values.draws !== undefined ? { robust: { draws: intArg('draws', values.draws, 1, 64), aggregate: aggregateArg(values.aggregate), racing: !values['no-racing'], keep: 0.5, ...(values['fall-factor'] !== undefined ? { fallFactor: numArg('fall-factor', values['fall-factor'], 0.01, 1) } : {}) } } : {}),
     ...(values.kicks !== undefined ? { kicks: kicksArg(values.kicks) } : {}),
   };

@@ -63,6 +63,7 @@ function newRunConfig(args: NewRunArgs, log: Log): TrainConfig {
     } : {}),
     ...(args.io !== undefined ? { io: args.io } : {}),
     ...(args.softStart ? { softStart: args.softStart } : {}),
+    ...(args.restOffset ? { restOffset: args.restOffset } : {}),
     ...(args.robust !== undefined ? { robust: args.robust } : {}),
     ...(args.kicks !== undefined ? { kicks: args.kicks } : {}),
   });

@@ -99,6 +99,9 @@ options:
   --soft-start S        blend the controllers' joint commands in over S seconds (0-5) when they
                         take over: from the rest pose at a start, from the previous controller's
                         at a switch (default 0: none); written into the champion files
+  --rest-offset S       the controllers' joint outputs are offsets from the rest pose, scaled by S
+                        joint half ranges (0.01-1; default: absolute commands); written into the
+                        champion files
   --draws K             score each genome over K derived-seed draws (robust scoring, 1-64)
   --aggregate A         with --draws: ${AGGREGATES.join(' or ')} (default lowerHalfMean)
   --fall-factor F       with --draws: a draw in which it fell counts F x its fitness, 0.01-1 (default: 1)

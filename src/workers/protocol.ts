@@ -10,6 +10,7 @@
  *                   { v: 1, type: 'error', job, message }   (job -1: the worker itself failed)
  */
 import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
+import { MAX_REST_OFFSET } from '../evolve/hyperneat/rest-offset.js';
 import * as v from 'valibot';
 import { TASKS, TASK_RULES_VERSIONS } from '../evolve/episode/task-registry.js';
 import type { EvalRequest, EvalResult } from '../evolve/train/eval-context.js';
@@ -24,6 +25,7 @@ export const PROTOCOL_VERSION = 1;
 
 const finite = v.pipe(v.number(), v.finite());
 const SoftStartShape = v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START)));
+const RestOffsetShape = v.optional(v.pipe(finite, v.gtValue(0), v.maxValue(MAX_REST_OFFSET)));
 const record = v.record(v.string(), finite);
 
 const GenomeShape = v.object({ nodes: v.pipe(v.array(v.any()), v.maxLength(5000)), connections: v.pipe(v.array(v.any()), v.maxLength(50000)) });
@@ -43,6 +45,7 @@ const LeadStepShape = v.object({
   oscillator: OscillatorShape,
   mirror: v.optional(v.boolean()),
   softStart: SoftStartShape,
+  restOffset: RestOffsetShape,
   seconds: v.pipe(finite, v.minValue(0), v.maxValue(MAX_LEAD_SECONDS)),
 });
 
@@ -53,6 +56,7 @@ const RequestSchema = v.object({
   oscillator: OscillatorShape,
   mirror: v.optional(v.boolean()),
   softStart: SoftStartShape,
+  restOffset: RestOffsetShape,
   task: v.picklist(TASKS),
   rules: v.optional(v.picklist(TASK_RULES_VERSIONS)),
   math: v.optional(v.picklist(MATH_RULES)),

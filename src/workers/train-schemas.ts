@@ -5,6 +5,7 @@
  * physics, recipes, the population) does the deep checks, reported as schema issues.
  */
 import { MAX_SOFT_START } from '../evolve/hyperneat/soft-start.js';
+import { MAX_REST_OFFSET } from '../evolve/hyperneat/rest-offset.js';
 import * as v from 'valibot';
 import { CHECKPOINT_FORMAT, CHECKPOINT_VERSION, checkedStallSeconds } from '../evolve/train/trainer.js';
 import { validateGenomeFile } from '../evolve/files/genome-file.js';
@@ -119,6 +120,7 @@ export const TrainConfigSchema = v.pipe(
     initialGenome: v.optional(Genome),
     mirror: v.optional(v.boolean()),
     softStart: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(MAX_SOFT_START))),
+    restOffset: v.optional(v.pipe(finite, v.gtValue(0), v.maxValue(MAX_REST_OFFSET))),
   }),
   problems((c) => (c.stallSeconds === undefined ? [] : thrown(() => checkedStallSeconds(c.task, c.stallSeconds!, c.seconds)))),
 );

@@ -28,6 +28,9 @@
  * start from a stand depends on where its rhythm is when it takes over (session 21). Nothing else
  * sets it, so training and every recorded trajectory read the plain control time.
  *
+ * A controller marked with a rest offset (hyperneat/rest-offset.ts) commands offsets from the rest
+ * pose: its joint outputs o become rest + restOffset x o, clamped, before any soft start or kick.
+ *
  * A controller with a soft start (hyperneat/soft-start.ts) has its commands blended in when it
  * takes over: from the commands in force then (the rest pose after a reset or `holdStill`, else the
  * last tick's) to its own, linearly over its softStart seconds.
@@ -86,6 +89,7 @@ export class ControlLoop {
       // A phenome that emits NaN gets a neutral command instead of poisoning Bullet.
       this.actions[j] = Number.isFinite(o) ? o : 0;
     }
+    if (phenome.restOffset) this.offsetFromRest(world, phenome.restOffset);
     if (this.blendTick < this.blendTicks) {
       const a = ++this.blendTick / this.blendTicks;
       for (let j = 0; j < ACTUATED_JOINTS; j++) this.actions[j] = this.blendFrom[j] + (this.actions[j] - this.blendFrom[j]) * a;
@@ -116,6 +120,15 @@ export class ControlLoop {
     this.blendTicks = 0;
     this.actions.set(this.restActions(world));
     world.step(this.actions);
+  }
+
+  /** Reads the commands as offsets from the rest pose, scaled by `s` (hyperneat/rest-offset.ts). */
+  private offsetFromRest(world: SpiderWorld, s: number): void {
+    const rest = this.restActions(world);
+    for (let j = 0; j < ACTUATED_JOINTS; j++) {
+      const a = rest[j] + s * this.actions[j];
+      this.actions[j] = a > 1 ? 1 : a < -1 ? -1 : a;
+    }
   }
 
   private restActions(world: SpiderWorld): Float64Array {

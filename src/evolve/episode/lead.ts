@@ -19,6 +19,8 @@ export interface LeadStep {
   mirror?: boolean;
   /** Its commands are blended in over this many seconds when it takes over (hyperneat/soft-start.ts); absent: 0. */
   softStart?: number;
+  /** Its joint outputs are offsets from the rest pose (hyperneat/rest-offset.ts); absent: absolute. */
+  restOffset?: number;
   /** Seconds it drives (already drawn). */
   seconds: number;
 }

@@ -12,7 +12,8 @@
  *               checked, controller-kinds.ts; oscillator; mirror (optional, absent false: the
  *               controller runs mirrored, left and right legs swapped, hyperneat/mirror.ts);
  *               softStart (optional, seconds, absent 0: its commands are blended in when it
- *               takes over, hyperneat/soft-start.ts) }
+ *               takes over, hyperneat/soft-start.ts); restOffset (optional, absent: none: its
+ *               joint outputs are offsets from the rest pose, scaled by it, hyperneat/rest-offset.ts) }
  *   params      { sim, neat }: the parameter trees used (validated strictly by their own modules)
  *   fitness     { value (finite, >= 0, maximised), rules (optional: the task-rules version that
  *               measured it, tasks.ts; absent means 2), math (optional: the math rule that measured
@@ -45,11 +46,12 @@ import { MATH_RULE_WHEN_ABSENT, type MathRule } from '../../core/det-math.js';
 export type GenomeFile = v.InferOutput<typeof GenomeFileSchema>;
 export type GenomeTask = GenomeFile['task'];
 
-/** What runs a file's controller (or its lead's): genome, substrate, IO scheme, and mirror and soft start only when set. */
+/** What runs a file's controller (or its lead's): genome, substrate, IO scheme, and mirror, soft start and rest offset only when set. */
 export function controllerSpecOf(c: { genome: CppnGenome; substrate: GenomeFile['substrate']; controller: GenomeFile['controller'] }): ControllerSpec {
   return {
     genome: c.genome, substrate: c.substrate, oscillator: c.controller.oscillator,
     ...(c.controller.mirror ? { mirror: true } : {}), ...(c.controller.softStart ? { softStart: c.controller.softStart } : {}),
+    ...(c.controller.restOffset ? { restOffset: c.controller.restOffset } : {}),
   };
 }
 

@@ -7,6 +7,7 @@
  * finite, every list and string bounded, so a hostile or corrupt file costs little to reject.
  */
 import { MAX_SOFT_START } from '../hyperneat/soft-start.js';
+import { MAX_REST_OFFSET } from '../hyperneat/rest-offset.js';
 import * as v from 'valibot';
 import { ACTIVATION_NAMES } from '../genome/activations.js';
 import { SQUASH_NAMES } from './neataptic-cppn.js';
@@ -109,6 +110,8 @@ export const ControllerSchema = v.strictObject({
   mirror: v.optional(v.boolean()),
   /** Optional: seconds over which its commands are blended in when it takes over (src/evolve/hyperneat/soft-start.ts); absent: 0. */
   softStart: v.optional(v.pipe(v.number(), v.finite(), v.minValue(0), v.maxValue(MAX_SOFT_START))),
+  /** Optional: its joint outputs are offsets from the rest pose, scaled by this (src/evolve/hyperneat/rest-offset.ts); absent: absolute commands. */
+  restOffset: v.optional(v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(MAX_REST_OFFSET))),
 });
 
 /** A parameter value: number, boolean, short string, or one level of named numbers (e.g. activation weights). */

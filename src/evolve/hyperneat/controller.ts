@@ -12,6 +12,7 @@ import type { Phenome } from './phenome.js';
 import type { Oscillator } from '../../sim/sensors.js';
 import { MirroredPhenome } from './mirror.js';
 import { SoftStartPhenome } from './soft-start.js';
+import { RestOffsetPhenome } from './rest-offset.js';
 
 export interface ControllerSpec {
   genome: CppnGenome;
@@ -21,12 +22,20 @@ export interface ControllerSpec {
   mirror?: boolean;
   /** Blend its commands in over this many seconds after it takes over (soft-start.ts); absent: 0. */
   softStart?: number;
+  /** Its joint outputs are offsets from the rest pose, scaled by this (rest-offset.ts); absent: absolute commands. */
+  restOffset?: number;
+}
+
+/** What makes two specs the same phenome (a cache key, with the math rule in force added by the caller). */
+export function phenomeKey(spec: ControllerSpec): unknown[] {
+  return [spec.genome, spec.substrate, spec.oscillator, spec.mirror === true, spec.softStart ?? 0, ...(spec.restOffset ? [spec.restOffset] : [])];
 }
 
 export function buildPhenome(spec: ControllerSpec): Phenome {
   const p = plainPhenome(spec);
   const q = spec.mirror ? new MirroredPhenome(p) : p;
-  return spec.softStart ? new SoftStartPhenome(q, spec.softStart) : q;
+  const r = spec.restOffset ? new RestOffsetPhenome(q, spec.restOffset) : q;
+  return spec.softStart ? new SoftStartPhenome(r, spec.softStart) : r;
 }
 
 function plainPhenome(spec: ControllerSpec): Phenome {

@@ -10,4 +10,6 @@ export interface Phenome {
   tick(inputs: Float64Array, outputs: Float64Array): void;
   /** Seconds over which its commands are blended in after it takes over (soft-start.ts); absent: 0. */
   readonly softStart?: number;
+  /** Its joint outputs are offsets from the rest pose, scaled by this (rest-offset.ts); absent: absolute commands. */
+  readonly restOffset?: number;
 }

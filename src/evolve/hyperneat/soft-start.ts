@@ -24,6 +24,10 @@ export class SoftStartPhenome implements Phenome {
     if (!(softStart > 0 && softStart <= MAX_SOFT_START)) throw new RangeError(`softStart must be in (0, ${MAX_SOFT_START}] s (got ${softStart})`);
   }
 
+  get restOffset(): number | undefined {
+    return this.inner.restOffset;
+  }
+
   tick(inputs: Float64Array, outputs: Float64Array): void {
     this.inner.tick(inputs, outputs);
   }

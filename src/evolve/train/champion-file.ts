@@ -15,7 +15,7 @@ import { ARACHNE_VERSION } from '../../core/version.js';
 import { MATH_RULE } from '../../core/det-math.js';
 
 export function championFile(config: TrainConfig, champion: Champion, createdAt: string): GenomeFile {
-  const { oscillator, mirror, softStart } = runController(config);
+  const { oscillator, mirror, softStart, restOffset } = runController(config);
   // The lead that drove the evaluation the file's fitness records (one of a handover pool).
   const pool = config.lead;
   const lead = pool ? leadAt(pool, champion.leadIndex ?? leadIndexFor(pool, champion.seed)) : undefined;
@@ -27,7 +27,7 @@ export function championFile(config: TrainConfig, champion: Champion, createdAt:
     task: config.task,
     genome: champion.genome,
     substrate: config.substrate,
-    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator, ...(mirror ? { mirror } : {}), ...(softStart ? { softStart } : {}) },
+    controller: { feedbackSlots: feedbackSlotsFor(oscillator), oscillator, ...(mirror ? { mirror } : {}), ...(softStart ? { softStart } : {}), ...(restOffset ? { restOffset } : {}) },
     params: { sim: { ...config.sim } as Record<string, number | string>, neat: config.neat as unknown as Record<string, number> },
     fitness: { value: champion.drawFitness ?? champion.fitness, rules: TASK_RULES, math: MATH_RULE, terms: champion.terms },
     provenance: {

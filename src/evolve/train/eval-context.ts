@@ -23,7 +23,7 @@ import { EpisodeRunner, type EpisodeOptions, type Kicks, type LeadIn, type LeadS
 import { restPhenome } from '../episode/rest-phenome.js';
 import type { SpiderModel } from '../../sim/model.js';
 import type { Phenome } from '../episode/control-loop.js';
-import { buildPhenome, type ControllerSpec } from '../hyperneat/controller.js';
+import { buildPhenome, phenomeKey, type ControllerSpec } from '../hyperneat/controller.js';
 import type { TaskName, TaskRules } from '../episode/tasks.js';
 import { MAX_LEADS, type LeadRequest, type LeadStep } from '../episode/lead.js';
 import type { HandoffRequest } from '../episode/handoff.js';
@@ -39,6 +39,8 @@ export interface EvalRequest {
   mirror?: boolean;
   /** Blend its commands in over this many seconds when it takes over (hyperneat/soft-start.ts); absent: 0. */
   softStart?: number;
+  /** Its joint outputs are offsets from the rest pose, scaled by this (hyperneat/rest-offset.ts); absent: absolute. */
+  restOffset?: number;
   task: TaskName;
   /** Task rules version; absent: the current one (training always uses it). */
   rules?: TaskRules;
@@ -97,7 +99,7 @@ export class PhenomeCache {
 
   get(spec: ControllerSpec): Phenome {
     if (this.size <= 0) { this.misses++; return buildPhenome(spec); }
-    const key = JSON.stringify([spec.genome, spec.substrate, spec.oscillator, spec.mirror === true, spec.softStart ?? 0, mathRule()]);
+    const key = JSON.stringify([...phenomeKey(spec), mathRule()]);
     const hit = this.map.get(key);
     if (hit) {
       this.hits++;
@@ -191,7 +193,7 @@ export class EvalContext {
 
   private leadPhenome(lead: LeadStep, role = 'lead'): Phenome {
     // The decoded weights depend on the math rule in force (evaluate's).
-    const key = JSON.stringify([lead.genome, lead.substrate, lead.oscillator, lead.mirror === true, lead.softStart ?? 0, mathRule()]);
+    const key = JSON.stringify([...phenomeKey(lead), mathRule()]);
     let p = this.leads.get(key);
     if (!p) {
       try {

@@ -13,6 +13,7 @@
  * champion records the one its fitness was measured with.
  */
 import { MAX_SOFT_START } from '../hyperneat/soft-start.js';
+import { checkedRestOffset } from '../hyperneat/rest-offset.js';
 import { Rng, deriveSeed } from '../../core/rng.js';
 import { TRAINING_SIM_PARAMS, type SimParams } from '../../sim/params.js';
 import { Population, type PopulationJson, type NeatParams, makeNeatParams } from '../neat/index.js';
@@ -60,6 +61,8 @@ export interface TrainConfig {
   mirror?: boolean;
   /** The controllers' soft start in seconds (hyperneat/soft-start.ts), written into champion files; absent: none. */
   softStart?: number;
+  /** The controllers' joint outputs are offsets from the rest pose, scaled by this (hyperneat/rest-offset.ts), written into champion files; absent: absolute. */
+  restOffset?: number;
 }
 
 /** Deterministic per-generation statistics (no timing: the caller adds that). */
@@ -136,6 +139,7 @@ export function defaultTrainConfig(task: TaskName, overrides: Partial<Omit<Train
     ...(rest.kicks ? { kicks: rest.kicks } : {}),
     ...(rest.io ? { io: rest.io } : {}),
     ...(rest.softStart ? { softStart: checkedSoftStart(rest.softStart) } : {}),
+    ...(rest.restOffset ? { restOffset: checkedRestOffset(rest.restOffset) } : {}),
     ...(rest.initialGenome ? { initialGenome: rest.initialGenome } : {}),
   };
 }
@@ -158,11 +162,12 @@ export function checkedStallSeconds(task: TaskName, s: number, episodeSeconds: n
   return s;
 }
 
-/** How a run's genomes run: its task, substrate, IO scheme, mirror and soft start (what every request and champion file of the run says). */
-export function runController(c: TrainConfig): Pick<EvalRequest, 'task' | 'substrate' | 'oscillator' | 'mirror' | 'softStart'> {
+/** How a run's genomes run: its task, substrate, IO scheme, mirror, soft start and rest offset (what every request and champion file of the run says). */
+export function runController(c: TrainConfig): Pick<EvalRequest, 'task' | 'substrate' | 'oscillator' | 'mirror' | 'softStart' | 'restOffset'> {
   return {
     task: c.task, substrate: c.substrate, oscillator: oscillatorForTask(c.task, c.io),
     ...(c.mirror ? { mirror: true } : {}), ...(c.softStart ? { softStart: c.softStart } : {}),
+    ...(c.restOffset ? { restOffset: c.restOffset } : {}),
   };
 }
 
