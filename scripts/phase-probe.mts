@@ -5,7 +5,9 @@
  * clock inputs (slots 3 and 7: sin and cos of the rhythm's angle) either as they are (the world's
  * control time) or set to phase P cycles (SpiderDriver.alignClock, as a set's bridge `phase` does). Prints the
  * seconds from the switch until the speed first exceeds 1.5, per phase.
- *   npx tsx scripts/phase-probe.mts [--set FILE] [--seeds 16] [--via 0] [--phases 0,0.1,...] [--stand rest]
+ * --from SLOT: after the stand, 0.75 s of the rest pose and 1-10 s of the set's SLOT (a turner from a stand, as
+ * the turners set runs one); --stand rest: the rest pose stands in for the set's stander.
+ *   npx tsx scripts/phase-probe.mts [--set FILE] [--seeds 16] [--via 0] [--phases 0,0.1,...] [--stand rest] [--from SLOT]
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
@@ -17,7 +19,7 @@ import { Rng, deriveSeed } from '../src/core/rng.js';
 import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
 import { nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
 
-const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '16' }, via: { type: 'string', default: '0' }, phases: { type: 'string', default: 'none,0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9' }, stand: { type: 'string', default: 'set' } } });
+const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '16' }, via: { type: 'string', default: '0' }, phases: { type: 'string', default: 'none,0,0.1,0.2,0.3,0.4,0.5,0.6,0.7,0.8,0.9' }, stand: { type: 'string', default: 'set' }, from: { type: 'string', default: 'stand' } } });
 const { list, physics } = readSet(values.set ?? DEFAULT_SET);
 const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, physics), restNoise: 0.01 });
 const base = driveControllers(list);
@@ -26,7 +28,11 @@ if (walk.oscillator !== 'rhythm') throw new Error('the walker has no rhythm cloc
 const hz = world.params.controlHz;
 const rest = { phenome: restPhenome(world.model), oscillator: 'constant' as const };
 // --stand rest: the rest pose stands in for the set's stander (what scripts/drive-rest-stand.mts drives).
-const driver = new SpiderDriver(world, new Map([['walk', walk], ['stand', values.stand === 'rest' ? rest : base.get('stand')!], ['rest', rest]]));
+const stand = values.stand === 'rest' ? rest : base.get('stand')!;
+// --from SLOT (session 22): after the stand, 0.75 s of the rest pose and then the set's SLOT (a turner from a stand).
+const from = values.from === 'stand' ? undefined : base.get(values.from);
+if (values.from !== 'stand' && !from) throw new Error(`the set has no controller ${values.from}`);
+const driver = new SpiderDriver(world, new Map([['walk', walk], ['stand', stand], ['rest', rest], ...(from ? [['from', from] as const] : [])]));
 const run = (ticks: number) => { for (let t = 0; t < ticks; t++) driver.tick(); };
 for (const phase of values.phases.split(',')) {
   const times: number[] = [];
@@ -37,6 +43,7 @@ for (const phase of values.phases.split(',')) {
     while (!world.inControl) driver.tick();
     driver.use('walk'); run(Math.round(walkSeconds * hz));
     driver.use('stand'); run(Math.round(standSeconds * hz));
+    if (from) { driver.use('rest'); run(Math.round(0.75 * hz)); driver.use('from'); run(Math.round((1 + 9 * rng.next()) * hz)); }
     const via = Math.round(Number(values.via) * hz);
     if (via > 0) { driver.use('rest'); run(via); }
     driver.use('walk');
