@@ -7,15 +7,16 @@
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
-import { readSet } from '../src/cli/drive.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
+import { readSet, setControllers } from '../src/cli/drive.js';
+import { DriveSession, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
 import { randomSchedule } from '../src/evolve/drive/drive-schedule.js';
 import { sessionMetrics, summarize } from '../src/evolve/drive/drive-metrics.js';
 import type { DriverController } from '../src/evolve/episode/driver.js';
 const { values } = parseArgs({ options: { set: { type: 'string', default: 'public/genomes/default-set.json' }, left: { type: 'string', default: '3' }, right: { type: 'string', default: '1.5' }, seed: { type: 'string', default: '1' }, n: { type: 'string', default: '20' } } });
-const { list, physics } = readSet(values.set);
+const set = readSet(values.set);
+const { list, physics } = set;
 const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
-const base = driveControllers(list);
+const base = setControllers(set, world.model);
 const walk = base.get('walk')!;
 // As a set's steering by a held lead does it (ControlLoop's lead), on the walker's own phenome.
 const held = (lead: number): DriverController => ({ ...walk, lead });

@@ -9,17 +9,18 @@
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
+import { DriveSession, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
 import { randomSchedule } from '../src/evolve/drive/drive-schedule.js';
 import { sessionMetrics, summarize } from '../src/evolve/drive/drive-metrics.js';
 import { restPhenome } from '../src/evolve/episode/rest-phenome.js';
-import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
+import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 import type { Transition } from '../src/evolve/drive/transitions.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, random: { type: 'string', default: '20' }, minutes: { type: 'string', default: '3' }, seed: { type: 'string', default: '1' }, direct: { type: 'boolean', default: false }, phase: { type: 'string' } } });
-const { list, physics, transitions, steering } = readSet(values.set ?? DEFAULT_SET);
+const set = readSet(values.set ?? DEFAULT_SET);
+const { list, physics, transitions, steering } = set;
 const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
-const controllers = driveControllers(list);
+const controllers = setControllers(set, world.model);
 controllers.set('stand', { phenome: restPhenome(world.model), oscillator: 'constant' });
 const phase = values.phase === undefined ? undefined : Number(values.phase);
 const bridges: Transition[] = phase !== undefined ? [{ from: 'stand', to: 'walk', via: 'rest', seconds: 1 / world.params.controlHz, phase }] : values.direct ? [] : transitions;

@@ -8,15 +8,16 @@
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
-import { readSet } from '../src/cli/drive.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../src/evolve/drive/drive-session.js';
+import { readSet, setControllers } from '../src/cli/drive.js';
+import { DriveSession, drivePhysics, playSchedule } from '../src/evolve/drive/drive-session.js';
 import { START_ABOVE, percentile, sessionMetrics } from '../src/evolve/drive/drive-metrics.js';
 import type { Hold } from '../src/evolve/drive/drive-schedule.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '8' }, seconds: { type: 'string', default: '8' }, holds: { type: 'string', default: '1,6' }, pairs: { type: 'string', default: 'A>D,D>A,S>A,S>D,>A,>D,A>W,D>W' } } });
-const { list, physics, transitions, steering } = readSet(values.set!);
+const set = readSet(values.set!);
+const { list, physics, transitions, steering } = set;
 const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, physics), restNoise: 0.01 });
-const session = new DriveSession(world, driveControllers(list), transitions, steering);
+const session = new DriveSession(world, setControllers(set, world.model), transitions, steering);
 const seeds = Number(values.seeds);
 const seconds = Number(values.seconds);
 const [holdLo, holdHi] = values.holds.split(',').map(Number);

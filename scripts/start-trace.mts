@@ -8,12 +8,13 @@
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
-import { readSet } from '../src/cli/drive.js';
-import { DriveSession, driveControllers, drivePhysics } from '../src/evolve/drive/drive-session.js';
+import { readSet, setControllers } from '../src/cli/drive.js';
+import { DriveSession, drivePhysics } from '../src/evolve/drive/drive-session.js';
 const { values } = parseArgs({ options: { set: { type: 'string' }, seeds: { type: 'string', default: '8' }, first: { type: 'string', default: '5' }, mode: { type: "string", default: "start" }, from: { type: 'string', default: 'stand' } } });
-const { list, physics } = readSet(values.set!);
+const set = readSet(values.set!);
+const { list, physics } = set;
 const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, physics), restNoise: 0.01 });
-const session = new DriveSession(world, driveControllers(list));
+const session = new DriveSession(world, setControllers(set, world.model));
 const hz = world.params.controlHz;
 const N = Number(values.seeds), first = Number(values.first);
 const start = values.mode === 'start';

@@ -9,15 +9,16 @@
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
+import { DriveSession, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
 import { randomSchedule } from '../src/evolve/drive/drive-schedule.js';
 import { nearestRank as q, sessionMetrics } from '../src/evolve/drive/drive-metrics.js';
-import { DEFAULT_SET, readSet } from '../src/cli/drive.js';
+import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 
 const { values } = parseArgs({ options: { set: { type: 'string' }, random: { type: 'string', default: '20' }, minutes: { type: 'string', default: '3' }, seed: { type: 'string', default: '1' } } });
-const { list, physics, transitions, steering } = readSet(values.set ?? DEFAULT_SET);
+const set = readSet(values.set ?? DEFAULT_SET);
+const { list, physics, transitions, steering } = set;
 const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
-const session = new DriveSession(world, driveControllers(list), transitions, steering);
+const session = new DriveSession(world, setControllers(set, world.model), transitions, steering);
 const seed = Number(values.seed);
 const rows: { from: string; heldBefore: number; speed0: number; seconds: number; reached: boolean }[] = [];
 for (let i = 0; i < Number(values.random); i++) {

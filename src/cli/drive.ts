@@ -9,8 +9,10 @@ import { dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { loadAmmoNode } from '../sim/load-ammo-node.js';
 import { SpiderWorld } from '../sim/world.js';
-import { parseControllerSet, setEntries } from '../evolve/drive/controller-set.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds, type NamedGenome } from '../evolve/drive/drive-session.js';
+import { parseControllerSet, restSlots, setEntries, type SetSlot } from '../evolve/drive/controller-set.js';
+import { DriveSession, driveControllers, drivePhysics, playSchedule, sessionSeeds, withRestSlots, type NamedGenome } from '../evolve/drive/drive-session.js';
+import type { DriverController } from '../evolve/episode/driver.js';
+import type { SpiderModel } from '../sim/model.js';
 import { parseKeySchedule, randomSchedule, type Hold } from '../evolve/drive/drive-schedule.js';
 import { sessionMetrics, summarize, type SessionMetrics } from '../evolve/drive/drive-metrics.js';
 import { baseTask, isTaskName } from '../evolve/episode/tasks.js';
@@ -66,8 +68,17 @@ example:
   npx arachne drive --random 20 --minutes 3 --seed 1 --json
 `;
 
+/** What readSet reads: a set's genome files by slot, its physics, bridges, steered turns and the slots that hold the rest pose. */
+export interface ReadSet {
+  list: NamedGenome[];
+  physics: 'training' | 'file';
+  transitions: Transition[];
+  steering: Steering[];
+  rest: SetSlot[];
+}
+
 /** A controller set file and the genome files it names (paths relative to it). */
-export function readSet(path: string): { list: NamedGenome[]; physics: 'training' | 'file'; transitions: Transition[]; steering: Steering[] } {
+export function readSet(path: string): ReadSet {
   let text: string;
   try {
     text = readFileSync(path, 'utf8');
@@ -85,7 +96,12 @@ export function readSet(path: string): { list: NamedGenome[]; physics: 'training
     if (!isTaskName(file.task) || baseTask(file.task) !== slot) process.stderr.write(`warning: ${rel} was trained for ${file.task}, driven as ${slot}\n`);
     return { name: slot, file };
   });
-  return { list, physics: set.physics, transitions: set.transitions, steering: set.steering };
+  return { list, physics: set.physics, transitions: set.transitions, steering: set.steering, rest: restSlots(set) };
+}
+
+/** A read set's controllers for a DriveSession: its genome files decoded, and its rest-pose slots. */
+export function setControllers(set: ReadSet, model: SpiderModel): Map<string, DriverController> {
+  return withRestSlots(driveControllers(set.list), set.rest, model);
 }
 
 const fmt = (x: number | null, digits = 2): string => (x === null ? '-' : x.toFixed(digits));
@@ -135,15 +151,17 @@ export async function run(argv: string[]): Promise<number> {
     schedules = (i) => randomSchedule(sessionSeeds(seed, i).schedule, seconds);
   }
   const setPath = values.set ?? DEFAULT_SET;
-  const { list, physics, transitions: setTransitions, steering } = readSet(setPath);
+  const set = readSet(setPath);
+  const { list, physics, transitions: setTransitions, steering } = set;
   const transitions = values.direct ? [] : setTransitions;
   for (const t of transitions) process.stderr.write(`bridge: ${transitionText(t)}\n`);
   for (const s of steering) process.stderr.write(`steering: ${steeringText(s)}\n`);
+  for (const slot of set.rest) process.stderr.write(`${slot}: the rest pose\n`);
   const ammo = await loadAmmoNode();
   const world = new SpiderWorld(ammo, drivePhysics(list, physics));
   try {
     // Decoded once: a substrate network keeps no state between ticks, and the page too keeps them across resets.
-    const session = new DriveSession(world, driveControllers(list), transitions, steering);
+    const session = new DriveSession(world, setControllers(set, world.model), transitions, steering);
     const rows: { label: string; m: SessionMetrics; fellAt: number | null }[] = [];
     let nanRestarts = 0;
     let fallen = 0;

@@ -39,11 +39,18 @@ export class ControllerSlots {
    * A set's "walking" entry (steering only while walking) shares its key with the slot's turner.
    */
   steering: Steering[] = [];
+  /**
+   * The loaded set's slots whose key holds the built-in rest pose (a set's `"stand": "rest"`,
+   * controller-set.ts), in force while the slot has no genome of its own, like steering.
+   */
+  restSlots: Slot[] = [];
 
   constructor(private readonly library: GenomeLibrary, private readonly live: LiveClient) {}
 
   get(slot: Slot): string | undefined { return this.assigned.get(slot); }
-  get loaded(): Slot[] { return SLOTS.filter((s) => this.assigned.has(s) || this.steered.includes(s)); }
+  get loaded(): Slot[] { return SLOTS.filter((s) => this.assigned.has(s) || this.steered.includes(s) || this.holdsRest(s)); }
+  /** Whether the slot's key holds the rest pose now (a rest slot with no genome assigned). */
+  holdsRest(slot: Slot): boolean { return this.restFor(this.assigned).includes(slot); }
   /** The slots whose key steers the walker now. */
   get steered(): Slot[] { return this.steeringFor(this.assigned).map((s) => s.slot); }
   onChange(fn: () => void): void { this.listeners.add(fn); }
@@ -60,10 +67,15 @@ export class ControllerSlots {
       const id = next.get(slot);
       if (id) specs.push({ name: slot, file: await this.library.file(id) });
     }
-    const start = first ?? (next.has('stand') ? 'stand' : specs[0]?.name);
-    await this.live.refresh(this.live.api.load(specs, start, this.defaultPhysics, this.bridges ? this.transitions : [], this.steeringFor(next)));
+    const rest = this.restFor(next);
+    const start = first ?? (next.has('stand') || rest.includes('stand') ? 'stand' : specs[0]?.name);
+    await this.live.refresh(this.live.api.load(specs, start, this.defaultPhysics, this.bridges ? this.transitions : [], this.steeringFor(next), rest));
     this.assigned = next;
     for (const fn of this.listeners) fn();
+  }
+
+  private restFor(assigned: ReadonlyMap<Slot, string>): Slot[] {
+    return this.restSlots.filter((s) => !assigned.has(s));
   }
 
   /** A "walking" entry keeps its slot's turner for turns from a stand; with the slot cleared it steers always. */

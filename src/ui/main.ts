@@ -47,6 +47,7 @@ async function main(): Promise<void> {
     slots.defaultPhysics = defaultSet.physics === 'training';
     slots.transitions = defaultSet.transitions;
     slots.steering = defaultSet.steering;
+    slots.restSlots = defaultSet.rest;
   }
   const libraryPanel = new LibraryPanel(genomesPanel, library, slots);
   const drive = new DrivePanel(drivePanel, live);
@@ -66,6 +67,7 @@ async function main(): Promise<void> {
       slots.defaultPhysics = set.physics === 'training';
       slots.transitions = set.transitions;
       slots.steering = set.steering;
+      slots.restSlots = set.rest;
       await slots.assign(Object.fromEntries(SLOTS.map((s) => [s, set.slots[s] ?? null])), 'rest');
     },
   });

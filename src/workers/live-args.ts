@@ -42,6 +42,8 @@ export const LIVE_ARGS = {
   optionalName: v.optional(name),
   transitions: TransitionListSchema,
   steering: SteeringListSchema,
+  /** Slots whose key holds the built-in rest pose (a set's `"stand": "rest"`, controller-set.ts). */
+  restSlots: v.pipe(v.array(v.picklist(['stand'], 'only the stand slot may hold the rest pose'), 'expected a list of slot names'), v.maxLength(1, 'at most one slot holds the rest pose')),
   specs: v.pipe(
     v.array(v.object({ name, file: v.unknown() }), 'expected a list of {name, file}'),
     v.maxLength(MAX_CONTROLLERS, `at most ${MAX_CONTROLLERS} controllers`),

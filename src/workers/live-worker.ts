@@ -101,15 +101,16 @@ const api = {
     restarted(s);
     return status(s);
   },
-  /** Replaces the controllers (genome files by name). Throws, changing nothing, if one does not decode. */
-  load(specs: LiveController[], first?: string, defaultPhysics = false, transitions: Transition[] = [], steering: Steering[] = []): LiveStatus {
+  /** Replaces the controllers (genome files by name, and names that hold the rest pose). Throws, changing nothing, if one does not decode. */
+  load(specs: LiveController[], first?: string, defaultPhysics = false, transitions: Transition[] = [], steering: Steering[] = [], rest: string[] = []): LiveStatus {
     liveArg('load', 'specs', 'specs', specs);
     liveArg('load', 'first', 'optionalName', first);
     liveArg('load', 'defaultPhysics', 'flag', defaultPhysics);
     const bridges = liveArg('load', 'transitions', 'transitions', transitions);
     const steered = liveArg('load', 'steering', 'steering', steering);
+    const held = liveArg('load', 'rest', 'restSlots', rest);
     const s = requireSim();
-    s.load(specs, first, defaultPhysics, bridges, steered);
+    s.load(specs, first, defaultPhysics, bridges, steered, held);
     restarted(s);
     return status(s);
   },

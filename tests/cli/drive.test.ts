@@ -83,7 +83,7 @@ describe('arachne drive', () => {
     await expect(run(['--keys', 'W:1', '--random', '2'])).rejects.toThrow(/either --keys SCHEDULE or --random N/);
     await expect(run(['--random', '2'])).rejects.toThrow(/--random needs --minutes/);
     await expect(run(['--keys', 'Q:1'])).rejects.toThrow(/KEY one of W, S, A, D, R, none/);
-    await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { version: 7 })])).rejects.toThrow(/version 7 is newer/);
+    await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { version: 8 })])).rejects.toThrow(/version 8 is newer/);
     await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { version: 2, steering: [{ slot: 'turn_right', controller: 'walk', rate: 1 }] })])).rejects.toThrow(/steering needs version 3/);
     await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { transitions: [{ from: 'stand', to: 'walk', via: 'rest', seconds: 1 }] })])).rejects.toThrow(/transitions need version 2/);
     await expect(run(['--keys', 'W:1', '--set', setFile({ walk: 'arachne-walker.json' }, { physics: 'fast' })])).rejects.toThrow(/controller set: physics: /);

@@ -6,9 +6,9 @@
  * stops it, and the HUD's fall state is the world's at every key: "fallen" only while it is down,
  * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
- * With the session-10 default set (the handover walker and stander, A and D steering the walker
- * instead of running turners, W from a stand bridged through the rest pose, in the page as in
- * Node) the spider never falls on this schedule, so
+ * With the default set (since session 22: the handover walker, S holding the built-in rest pose, A
+ * and D steering the walker instead of running turners, the walker's clock set as W takes over, in
+ * the page as in Node) the spider never falls on this schedule, so
  * that is asserted; nor did session 7's set, while the session-4 set fell at 3.0 s and the
  * session-3 set at 22.1 s.
  */
@@ -17,10 +17,10 @@ import { RUN_E2E, mean, openApp, simState, startHarness, waitSimTime, type Harne
 import { Rng } from '../../src/core/rng.js';
 import { loadAmmoNode } from '../../src/sim/load-ammo-node.js';
 import { POSE_FLOATS, SpiderWorld } from '../../src/sim/world.js';
-import { DriveSession, driveControllers, drivePhysics, playSchedule } from '../../src/evolve/drive/drive-session.js';
+import { DriveSession, drivePhysics, playSchedule } from '../../src/evolve/drive/drive-session.js';
 import { sessionMetrics } from '../../src/evolve/drive/drive-metrics.js';
 import { KEY_CONTROLLER, randomSchedule, scheduleText } from '../../src/evolve/drive/drive-schedule.js';
-import { DEFAULT_SET, readSet } from '../../src/cli/drive.js';
+import { DEFAULT_SET, readSet, setControllers } from '../../src/cli/drive.js';
 
 const SEED = 4;
 const HZ = 60;
@@ -34,9 +34,11 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
   it('mirrors arachne drive tick for tick: no fall, W walks, S stops, the HUD shows the fall state', async () => {
     const holds = randomSchedule(new Rng(SEED), 36, [0.5, 6]);
     // Node: the CLI's code path on the default set.
-    const { list, physics, transitions, steering } = readSet(DEFAULT_SET);
+    const set = readSet(DEFAULT_SET);
+    const { list, physics, transitions, steering } = set;
+    expect(set.rest).toEqual(['stand']);
     const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
-    const node = playSchedule(new DriveSession(world, driveControllers(list), transitions, steering), holds, SEED);
+    const node = playSchedule(new DriveSession(world, setControllers(set, world.model), transitions, steering), holds, SEED);
     const p = world.poses;
     const s = world.model.sternum * POSE_FLOATS;
     const nodeEnd = { x: p[s], z: p[s + 2] };
@@ -48,7 +50,9 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     const bridges = await page.locator('[data-testid=bridges]').textContent();
     expect(bridges).toContain('turn_left steers walk at 1 rad/s');
     expect(bridges).toContain('turn_right steers walk at 1 rad/s');
-    expect(bridges).toContain('stand > walk via rest 0.75 s');
+    expect(bridges).toContain('stand > walk via rest 0.0167 s, clock at phase 0.1');
+    // The stand slot holds the rest pose: the library's slot list says so.
+    expect(await page.locator('select[data-slot=stand] option:checked').textContent()).toBe('(rest pose)');
     const api = 'window.__arachne.parts.live.api';
     await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(${SEED})); await ${api}.step(${PREP}); })()`);
     await waitSimTime(page, PREP / HZ - 1e-6);

@@ -1,16 +1,21 @@
 /**
- * The controller set, version 6: which genome file drives each of the page's four controllers,
+ * The controller set, version 7: which genome file drives each of the page's four controllers,
  * in which physics, which switches are bridged and which turns steer the walker. The page reads its defaults from public/genomes/default-set.json and
  * `arachne drive --set FILE` reads any set, so both run the same controllers. JSON:
  *
  *   format       "arachne-controller-set"
- *   version      6, 5 (the same without a bridge's clock `phase`), 4 (without turns that share a turner, "when"), 3 (without steering by a
+ *   version      7, 6 (the same without a stand that holds the rest pose), 5 (without a bridge's clock `phase` either), 4 (without turns that share a turner, "when"), 3 (without steering by a
  *                held lead either), 2 (without steering) or 1
  *                (without transitions either); a newer
  *                version is refused with a message saying so, never misread
  *   description  optional, shown nowhere but kept for people
  *   controllers  { walk?, stand?, turn_left?, turn_right? }: genome file paths relative to the
- *                set file (at least one); a missing one leaves its key doing nothing, as on the page
+ *                set file (at least one); a missing one leaves its key doing nothing, as on the page.
+ *                Version 7: `"stand": "rest"` makes the stand key hold the built-in rest pose
+ *                (episode/rest-phenome.ts, the pose the bridges use) instead of running a stander;
+ *                only the stand slot may. Why (session 22): with the default walker it stopped the
+ *                spider faster and kept it stiller than every evolved stander measured, and the
+ *                walker got going from it 0.6 s sooner (docs/RESULTS.md)
  *   physics      optional: "training" (the default, the page's default: Arachne's training
  *                physics as drivePhysics in drive-session.ts defines it) or "file" (the parameters
  *                recorded in the first genome file, in the order above): the page's two choices
@@ -31,7 +36,9 @@ import { TransitionListSchema } from './transitions.js';
 import { SteeringListSchema, sharesTurner } from './steering.js';
 
 export const CONTROLLER_SET_FORMAT = 'arachne-controller-set';
-export const CONTROLLER_SET_VERSION = 6;
+export const CONTROLLER_SET_VERSION = 7;
+/** A slot value naming the built-in rest pose instead of a genome file (version 7; the stand slot only). */
+export const REST_POSE = 'rest';
 /** The page's controller slots, in the order the page loads them (the first decides "file" physics). */
 export const SET_SLOTS = ['walk', 'stand', 'turn_left', 'turn_right'] as const;
 export type SetSlot = (typeof SET_SLOTS)[number];
@@ -41,7 +48,7 @@ const path = v.pipe(v.string(), v.minLength(1), v.maxLength(500), v.check((s) =>
 
 const ControllerSetSchema = v.pipe(v.strictObject({
   format: v.literal(CONTROLLER_SET_FORMAT),
-  version: v.picklist([1, 2, 3, 4, 5, CONTROLLER_SET_VERSION]),
+  version: v.picklist([1, 2, 3, 4, 5, 6, CONTROLLER_SET_VERSION]),
   description: v.optional(v.pipe(v.string(), v.maxLength(2000))),
   controllers: v.pipe(
     v.strictObject({ walk: v.optional(path), stand: v.optional(path), turn_left: v.optional(path), turn_right: v.optional(path) }),
@@ -55,6 +62,8 @@ v.check((s) => s.version >= 3 || s.steering.length === 0, 'steering needs versio
 v.check((s) => s.version >= 4 || s.steering.every((t) => t.lead === undefined), 'steering by a held lead needs version 4'),
 v.check((s) => s.version >= 5 || s.steering.every((t) => t.when === undefined), 'steering that shares a turner ("when") needs version 5'),
 v.check((s) => s.version >= 6 || s.transitions.every((t) => t.phase === undefined), "a bridge's clock phase needs version 6"),
+v.check((s) => s.version >= 7 || s.controllers.stand !== REST_POSE, 'a stand that holds the rest pose ("stand": "rest") needs version 7'),
+v.check((s) => SET_SLOTS.every((slot) => slot === 'stand' || s.controllers[slot] !== REST_POSE), 'only the stand slot may be the built-in rest pose ("rest")'),
 v.check((s) => s.steering.every((t) => sharesTurner(t) || !s.controllers[t.slot]), 'a steered slot names no file in controllers (it runs the walker), unless it shares a turner ("when")'),
 v.check((s) => s.steering.every((t) => !sharesTurner(t) || !!s.controllers[t.slot]), 'a slot that steers only sometimes ("when") names its turner in controllers'));
 
@@ -94,7 +103,15 @@ export function parseControllerSet(text: string): ControllerSet {
   return validateControllerSet(raw);
 }
 
-/** The set's (slot, path) pairs in the page's loading order. */
+/** The set's (slot, genome file path) pairs in the page's loading order (a slot that holds the rest pose is no file). */
 export function setEntries(set: ControllerSet): { slot: SetSlot; path: string }[] {
-  return SET_SLOTS.flatMap((slot) => (set.controllers[slot] ? [{ slot, path: set.controllers[slot] }] : []));
+  return SET_SLOTS.flatMap((slot) => {
+    const path = set.controllers[slot];
+    return path && !(slot === 'stand' && path === REST_POSE) ? [{ slot, path }] : [];
+  });
+}
+
+/** The slots whose key holds the built-in rest pose (version 7: the stand slot, `"stand": "rest"`). */
+export function restSlots(set: ControllerSet): SetSlot[] {
+  return set.controllers.stand === REST_POSE ? ['stand'] : [];
 }

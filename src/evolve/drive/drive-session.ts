@@ -21,6 +21,7 @@ import { Rng, deriveSeed } from '../../core/rng.js';
 import { JSON_ORDER_TRAINING_SIM_PARAMS, validateSimParams, type SimParams } from '../../sim/params.js';
 import { eulerAngles } from '../../sim/sensors.js';
 import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../../sim/world.js';
+import type { SpiderModel } from '../../sim/model.js';
 import { buildPhenome } from '../hyperneat/controller.js';
 import { SpiderDriver, type DriverController } from '../episode/driver.js';
 import { restPhenome } from '../episode/rest-phenome.js';
@@ -65,6 +66,19 @@ export function driveControllers(list: readonly NamedGenome[]): Map<string, Driv
     if (c.name === REST) throw new Error('"rest" is the built-in rest pose; name the controller otherwise');
     const f = c.file;
     out.set(c.name, { phenome: buildPhenome(controllerSpecOf({ genome: f.cppn.genome, substrate: f.substrate, controller: f.controller })), oscillator: f.controller.oscillator });
+  }
+  return out;
+}
+
+/**
+ * `controllers` with each of `slots` holding the built-in rest pose (a set's `"stand": "rest"`,
+ * controller-set.ts): the key runs the same controller as a bridge's "rest", under the slot's name.
+ */
+export function withRestSlots(controllers: ReadonlyMap<string, DriverController>, slots: readonly string[], model: SpiderModel): Map<string, DriverController> {
+  const out = new Map(controllers);
+  for (const slot of slots) {
+    if (out.has(slot)) throw new Error(`${slot}: both a genome file and the rest pose`);
+    out.set(slot, { phenome: restPhenome(model), oscillator: 'constant' });
   }
   return out;
 }

@@ -4,7 +4,7 @@
  * own champions. Their paths must be files the shipped index lists; one that is not is reported
  * and left out, the others still load.
  */
-import { parseControllerSet, setEntries } from '../../evolve/drive/controller-set.js';
+import { parseControllerSet, restSlots, setEntries } from '../../evolve/drive/controller-set.js';
 import type { Slot } from '../controllers.js';
 import type { Transition } from '../../evolve/drive/transitions.js';
 import type { Steering } from '../../evolve/drive/steering.js';
@@ -18,6 +18,8 @@ export interface DefaultSet {
   transitions: Transition[];
   /** The set's steered turns (none: the turn keys run their slots' files). */
   steering: Steering[];
+  /** The slots whose key holds the built-in rest pose (`"stand": "rest"`). */
+  rest: Slot[];
   warnings: string[];
 }
 
@@ -33,7 +35,7 @@ export async function loadDefaultSet(library: GenomeLibrary, base = './genomes/'
   const res = await fetch(`${base}${file}`);
   if (!res.ok) throw new Error(`${base}${file}: HTTP ${res.status}`);
   const set = parseControllerSet(await res.text());
-  const out: DefaultSet = { slots: {}, physics: set.physics, transitions: set.transitions, steering: set.steering, warnings: [] };
+  const out: DefaultSet = { slots: {}, physics: set.physics, transitions: set.transitions, steering: set.steering, rest: restSlots(set), warnings: [] };
   for (const { slot, path } of setEntries(set)) {
     const id = `shipped:${path}`; // the id GenomeLibrary gives a shipped file
     if (library.get(id)) out.slots[slot] = id;

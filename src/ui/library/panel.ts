@@ -96,7 +96,7 @@ export class LibraryPanel {
       row.className = 'slot-row';
       const select = document.createElement('select');
       select.dataset.slot = slot;
-      select.append(new Option('(none)', ''));
+      select.append(new Option(this.slots.holdsRest(slot) ? '(rest pose)' : '(none)', ''));
       for (const e of this.library.entries) select.append(new Option(`${e.name} [${e.task}]`, e.id, false, this.slots.get(slot) === e.id));
       select.addEventListener('change', () => void this.use(slot, select.value || null));
       row.append(span('', slot), select);

@@ -6,7 +6,7 @@
 import type { AmmoModule } from '../../sim/ammo-types.js';
 import { SpiderWorld, VELOCITY_FLOATS } from '../../sim/world.js';
 import type { DriverController } from '../../evolve/episode/driver.js';
-import { DriveSession, REST, driveControllers, drivePhysics } from '../../evolve/drive/drive-session.js';
+import { DriveSession, REST, driveControllers, drivePhysics, withRestSlots } from '../../evolve/drive/drive-session.js';
 import { validateGenomeFile } from '../../evolve/files/genome-file.js';
 import { FALL_CLEAR_SECONDS } from '../../evolve/drive/drive-metrics.js';
 import type { Transition } from '../../evolve/drive/transitions.js';
@@ -59,15 +59,17 @@ export class LiveSim {
   }
 
   /** Builds every controller before replacing any: a bad file leaves the running ones as they were. */
-  load(list: LiveController[], first?: string, defaultPhysics = false, transitions: readonly Transition[] = [], steering: readonly Steering[] = []): void {
+  load(list: LiveController[], first?: string, defaultPhysics = false, transitions: readonly Transition[] = [], steering: readonly Steering[] = [],
+    rest: readonly string[] = []): void {
     const checked = list.map((c) => ({ name: c.name, file: validateGenomeFile(c.file) }));
-    const next = driveControllers(checked);
+    const files = driveControllers(checked);
     const wanted = drivePhysics(checked, defaultPhysics ? 'training' : 'file');
     if (JSON.stringify(wanted) !== JSON.stringify(this.world.params)) {
       this.world.dispose();
       this.world = new SpiderWorld(this.ammo, wanted);
     }
-    this.tasks = new Map(checked.map((c) => [c.name, c.file.task]));
+    const next = withRestSlots(files, rest, this.world.model);
+    this.tasks = new Map([...checked.map((c): [string, string] => [c.name, c.file.task]), ...rest.map((slot): [string, string] => [slot, 'rest pose'])]);
     // A steered turn runs its controller's genome: the task shown is that one's.
     for (const s of steering) if (this.tasks.has(s.controller)) this.tasks.set(sharesTurner(s) ? steeredName(s.slot) : s.slot, this.tasks.get(s.controller)!);
     this.transitions = transitions;

@@ -79,7 +79,7 @@ describe('steering', () => {
     const held = [{ slot: 'turn_left', controller: 'walk', lead: 3 }];
     expect(parseControllerSet(JSON.stringify({ ...base, version: 4, steering: held })).steering).toEqual(held);
     expect(() => parseControllerSet(JSON.stringify({ ...base, version: 3, steering: held }))).toThrow(/held lead needs version 4/);
-    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 7 }))).toThrow(/version 7 is newer than this Arachne supports \(6\)/);
+    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 8 }))).toThrow(/version 8 is newer than this Arachne supports \(7\)/);
   });
 
   it('a held lead shows -lead as the heading input every tick; ended, the frame starts afresh', () => withStandingSpider((world, loop, still, seen) => {

@@ -34,7 +34,7 @@ describe('transitions', () => {
     expect(parseControllerSet(JSON.stringify({ ...base, version: 2, transitions: bridges })).transitions).toEqual(bridges);
     expect(parseControllerSet(JSON.stringify({ ...base, version: 1 })).transitions).toEqual([]);
     expect(() => parseControllerSet(JSON.stringify({ ...base, version: 1, transitions: bridges }))).toThrow(/transitions need version 2/);
-    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 7 }))).toThrow(/version 7 is newer/);
+    expect(() => parseControllerSet(JSON.stringify({ ...base, version: 8 }))).toThrow(/version 8 is newer/);
     expect(() => parseControllerSet(JSON.stringify({ ...base, version: 2, transitions: [t('stand', 'walk', 'walk', 1)] }))).toThrow(/transitions\.0/);
   });
 
