@@ -18,7 +18,7 @@ import { RhythmPhenome } from '../src/evolve/hyperneat/rhythm.js';
 import { SoftStartPhenome } from '../src/evolve/hyperneat/soft-start.js';
 import { LEGS } from '../src/sim/model.js';
 import type { Phenome } from '../src/evolve/hyperneat/phenome.js';
-import { SessionWatch } from './session-watch.mjs';
+import { turnRun } from './session-watch.mjs';
 
 const { values, positionals } = parseArgs({ allowPositionals: true, options: { k: { type: 'string', default: '0,0.3,-0.3,0.6,-0.6,1,-1' }, rate: { type: 'string', default: '0' }, seeds: { type: 'string', default: '4' } } });
 const file = validateGenomeFile(JSON.parse(readFileSync(positionals[0] ?? 'public/genomes/arachne-walker-handover.json', 'utf8')));
@@ -29,7 +29,6 @@ let rhythmic: Phenome = base.phenome;
 if (rhythmic instanceof SoftStartPhenome) rhythmic = rhythmic.inner;
 if (!(rhythmic instanceof RhythmPhenome)) throw new Error('the walker has no evolved rhythm (oscillator "rhythm")');
 const { inner, rhythm } = rhythmic;
-const hz = world.params.controlHz;
 const half = LEGS.length / 2;
 const rate = Number(values.rate);
 for (const k of values.k.split(',').map(Number)) {
@@ -40,18 +39,9 @@ for (const k of values.k.split(',').map(Number)) {
   const rows: string[] = [];
   let sumRate = 0, falls = 0;
   for (let seed = 1; seed <= Number(values.seeds); seed++) {
-    session.reset(seed, 'walk');
-    while (!world.inControl) session.tick();
-    const watch = new SessionWatch(session);
-    let turned = 0, speed = 0;
-    for (let t = 0; t < 35 * hz; t++) {
-      if (t === 5 * hz) session.use('turn');
-      session.tick();
-      const d = watch.step();
-      if (t >= 5 * hz) { turned += d; speed += session.speed(); }
-    }
-    sumRate += turned / 30; falls += watch.falls;
-    rows.push(`${(turned / 30).toFixed(2)} rad/s ${(speed / (30 * hz)).toFixed(2)} u/s${watch.falls ? ` ${watch.falls} fall` : ''}`);
+    const r = turnRun(session, seed, 'turn');
+    sumRate += r.rate; falls += r.falls;
+    rows.push(`${r.rate.toFixed(2)} rad/s ${r.speed.toFixed(2)} u/s${r.falls ? ` ${r.falls} fall` : ''}`);
   }
   console.log(`K ${k.toFixed(2).padStart(5)} rate ${rate}: mean ${(sumRate / Number(values.seeds)).toFixed(2)} rad/s, falls ${falls}  [${rows.join(' | ')}]`);
 }

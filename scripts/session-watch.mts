@@ -25,3 +25,23 @@ export class SessionWatch {
     return d;
   }
 }
+
+/**
+ * The steering scripts' run: from a reset with `seed`, the walker ("walk") walks 5 s, then `turn`
+ * runs 30 s; the turn rate over those 30 s (rad/s, + left), the mean speed and the falls.
+ */
+export function turnRun(session: DriveSession, seed: number, turn: string): { rate: number; speed: number; falls: number } {
+  const world = session.world;
+  const hz = world.params.controlHz;
+  session.reset(seed, 'walk');
+  while (!world.inControl) session.tick();
+  const watch = new SessionWatch(session);
+  let turned = 0, speed = 0;
+  for (let t = 0; t < 35 * hz; t++) {
+    if (t === 5 * hz) session.use(turn);
+    session.tick();
+    const d = watch.step();
+    if (t >= 5 * hz) { turned += d; speed += session.speed(); }
+  }
+  return { rate: turned / 30, speed: speed / (30 * hz), falls: watch.falls };
+}

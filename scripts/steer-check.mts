@@ -15,7 +15,7 @@ import { SpiderWorld } from '../src/sim/world.js';
 import { validateGenomeFile } from '../src/evolve/files/genome-file.js';
 import { DriveSession, driveControllers, drivePhysics } from '../src/evolve/drive/drive-session.js';
 import type { DriverController } from '../src/evolve/episode/driver.js';
-import { SessionWatch } from './session-watch.mjs';
+import { turnRun } from './session-watch.mjs';
 
 const { values, positionals } = parseArgs({ allowPositionals: true, options: { rate: { type: 'string' }, lead: { type: 'string' }, seeds: { type: 'string', default: '3' } } });
 if (!positionals[0] || (values.rate === undefined) === (values.lead === undefined)) throw new Error('usage: steer-check.mts FILE (--rate R | --lead L) [--seeds N]');
@@ -23,22 +23,12 @@ const file = validateGenomeFile(JSON.parse(readFileSync(positionals[0], 'utf8'))
 const list = [{ name: 'walk', file }];
 const world = new SpiderWorld(await loadAmmoNode(), { ...drivePhysics(list, 'file'), restNoise: 0.01 });
 const base = driveControllers(list).get('walk')!;
-const hz = world.params.controlHz;
 // Both as a set's steering does it, the walker's own phenome: --rate turns its heading frame, --lead holds its heading input (ControlLoop).
 const lead = Number(values.lead ?? 0);
 const steered: DriverController = values.rate !== undefined ? { ...base, steer: Number(values.rate) } : { ...base, lead };
 const session = new DriveSession(world, new Map([['walk', base], ['steer', steered]]));
 for (let seed = 1; seed <= Number(values.seeds); seed++) {
-  session.reset(seed, 'walk');
-  while (!world.inControl) session.tick();
-  const watch = new SessionWatch(session);
-  let turned = 0, speed = 0;
-  for (let t = 0; t < 35 * hz; t++) {
-    if (t === 5 * hz) session.use('steer');
-    session.tick();
-    const d = watch.step();
-    if (t >= 5 * hz) { turned += d; speed += session.speed(); }
-  }
-  console.log(`${values.rate !== undefined ? `rate ${values.rate}` : `lead ${lead}`} seed ${seed}: ${(turned / 30).toFixed(2)} rad/s (+ left), falls ${watch.falls}, mean speed ${(speed / (30 * hz)).toFixed(2)}`);
+  const r = turnRun(session, seed, 'steer');
+  console.log(`${values.rate !== undefined ? `rate ${values.rate}` : `lead ${lead}`} seed ${seed}: ${r.rate.toFixed(2)} rad/s (+ left), falls ${r.falls}, mean speed ${r.speed.toFixed(2)}`);
 }
 world.dispose();
