@@ -51,7 +51,8 @@ options:
                     unreached counts and lower_bounds (percentiles an unreached event may hold
                     down: an unreached time counts as its hold's length), falls_by_controller,
                     falls_after_switch (within 2 s of a switch), stalls_after (the controller
-                    the walk took over from) and transitions (the bridges in force)
+                    the walk took over from), transitions (the bridges in force) and rest_slots
+                    (the slots whose key holds the rest pose: a set's "stand": "rest")
   --events          after the table, every fall and stall: session, time, the controller running,
                     seconds since it took over, and the one before it (with what really ran
                     last, e.g. a steered walker, and how long that key was in force)
@@ -176,7 +177,7 @@ export async function run(argv: string[]): Promise<number> {
     process.stdout.write(table(count > 1 ? [...rows, { label: 'all', m: pooled(ms), fellAt: null }] : rows));
     if (values.events) process.stdout.write(eventList(rows));
     if (values.json) {
-      const out = { ...summarize(ms), sessions_fallen: fallen, nan_restarts: nanRestarts, seed, set: values.set ?? 'public/genomes/default-set.json', physics, transitions: transitions.map(transitionText), steering: steering.map(steeringText), schedule: values.keys ?? `random ${count} x ${values.minutes} min` };
+      const out = { ...summarize(ms), sessions_fallen: fallen, nan_restarts: nanRestarts, seed, set: values.set ?? 'public/genomes/default-set.json', physics, transitions: transitions.map(transitionText), steering: steering.map(steeringText), rest_slots: set.rest, schedule: values.keys ?? `random ${count} x ${values.minutes} min` };
       process.stdout.write(JSON.stringify(out) + '\n');
     }
     return 0;
