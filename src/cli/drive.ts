@@ -45,7 +45,8 @@ options:
                     runs first runs the bridge's controller for its seconds); every switch direct
   --json            after the table, one line of JSON: falls, stalls, stop_time_p50/p95 (after
                     S, until speed < 0.1), start_time_p50/p95 (after W, until speed > 1.5),
-                    turn_rate_left/right (rad/s while the turner runs), settled_speed_p50/p95
+                    stop_distance_p50/p95 (units slid from S to the stop), turn_rate_left/right
+                    (rad/s while the turner runs), settled_speed_p50/p95
                     (the largest speed 3 s or more into a stand held 5 s or more: how still it
                     stays once stopped), their event counts,
                     unreached counts and lower_bounds (percentiles an unreached event may hold
@@ -203,7 +204,7 @@ function pooled(ms: readonly SessionMetrics[]): SessionMetrics {
   const add = (f: (m: SessionMetrics) => number) => ms.reduce((a, m) => a + f(m), 0);
   return {
     seconds: add((m) => m.seconds), falls: add((m) => m.falls), stalls: add((m) => m.stalls), walkPeriods: add((m) => m.walkPeriods),
-    stops: ms.flatMap((m) => m.stops), starts: ms.flatMap((m) => m.starts), settled: ms.flatMap((m) => m.settled),
+    stops: ms.flatMap((m) => m.stops), stopDistances: ms.flatMap((m) => m.stopDistances), starts: ms.flatMap((m) => m.starts), settled: ms.flatMap((m) => m.settled),
     turnLeft: { radians: add((m) => m.turnLeft.radians), seconds: add((m) => m.turnLeft.seconds) },
     turnRight: { radians: add((m) => m.turnRight.radians), seconds: add((m) => m.turnRight.seconds) },
     walkTicks: add((m) => m.walkTicks), walkSpeedSum: add((m) => m.walkSpeedSum),

@@ -15,6 +15,10 @@
  * - settled speed: in a stand period of 5 s or more that began with a switch, the largest speed from
  *   3 s after the switch to its end: how still the spider stays once stopped (a stander that takes
  *   over from a bridge and then shifts its feet shows here, not in the stop time).
+ * - stop distance (session 22): per stop, the sternum's path from the switch to the stop, the
+ *   speed summed over those ticks x 1 / hz (to the period's end when it never stops): how far the
+ *   spider slides after S. A brake can stop sooner yet slide further (the rest pose against the
+ *   evolved stander), so the time alone does not say what a person sees.
  * - turn rate: heading change (unwrapped, per tick) over the ticks a turning controller ran,
  *   divided by their time; positive when turning the way the key asks.
  * A bridged switch (transitions.ts) is measured from the key: its period begins at the press, and
@@ -67,6 +71,8 @@ export interface SessionMetrics {
   /** Walk periods long enough to be judged for a stall. */
   walkPeriods: number;
   stops: ResponseEvent[];
+  /** Per stop, in the order of `stops`: units travelled from the switch to the stop (see the header). */
+  stopDistances: number[];
   starts: ResponseEvent[];
   /** Per stand period of SETTLED.minHoldSeconds or more after a switch: its largest speed from SETTLED.afterSeconds on. */
   settled: number[];
@@ -139,7 +145,7 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
   const sums = new Float64Array(n + 1);
   for (let i = 0; i < n; i++) sums[i + 1] = sums[i] + t.speed[i];
   const m: SessionMetrics = {
-    seconds: n / t.hz, falls: 0, stalls: 0, walkPeriods: 0, stops: [], starts: [], settled: [],
+    seconds: n / t.hz, falls: 0, stalls: 0, walkPeriods: 0, stops: [], stopDistances: [], starts: [], settled: [],
     turnLeft: { radians: 0, seconds: 0 }, turnRight: { radians: 0, seconds: 0 }, walkTicks: 0, walkSpeedSum: 0, events: [],
   };
   const all = periods(t);
@@ -151,7 +157,9 @@ export function sessionMetrics(t: DriveTrace): SessionMetrics {
   };
   for (const [pIndex, p] of all.entries()) {
     if (p.name === 'stand' && p.switched) {
-      m.stops.push(response(t, p, (s) => s < STOP_BELOW));
+      const stop = response(t, p, (s) => s < STOP_BELOW);
+      m.stops.push(stop);
+      m.stopDistances.push((sums[p.start + Math.round(stop.seconds * t.hz)] - sums[p.start]) / t.hz);
       if (p.end - p.start >= Math.round(SETTLED.minHoldSeconds * t.hz)) {
         let max = 0;
         for (let k = p.start + Math.round(SETTLED.afterSeconds * t.hz); k < p.end; k++) max = Math.max(max, t.speed[k]);
@@ -238,6 +246,7 @@ export function summarize(sessions: readonly SessionMetrics[]) {
   const stops = all('stops');
   const starts = all('starts');
   const settled = sessions.flatMap((s) => s.settled);
+  const slides = sessions.flatMap((s) => s.stopDistances);
   const walkTicks = sum((s) => s.walkTicks);
   return {
     sessions: sessions.length,
@@ -249,6 +258,8 @@ export function summarize(sessions: readonly SessionMetrics[]) {
     stop_unreached: stops.filter((e) => !e.reached).length,
     stop_time_p50: pct('stop_time_p50', stops, 0.5),
     stop_time_p95: pct('stop_time_p95', stops, 0.95),
+    stop_distance_p50: slides.length > 0 ? round(nearestRank(slides, 0.5)) : null,
+    stop_distance_p95: slides.length > 0 ? round(nearestRank(slides, 0.95)) : null,
     start_events: starts.length,
     start_unreached: starts.filter((e) => !e.reached).length,
     start_time_p50: pct('start_time_p50', starts, 0.5),

@@ -75,6 +75,19 @@ describe('drive metrics', () => {
     expect(s.stalls_after).toEqual({ rest: 1 });
   });
 
+  it('stop distance: the speed summed from the switch to the stop, over hz; to the end when it never stops', () => {
+    const t = trace('walk', [
+      ['stand', 20, (i) => [1.5, 1.0, 0.5, 0.2, 0.05][i] ?? 0.01], // stops on tick 4: (1.5 + 1 + 0.5 + 0.2 + 0.05) / 10
+      ['walk', 10, () => 2.0],
+      ['stand', 5, () => 0.4], //                                     never stops: 5 x 0.4 / 10
+    ]);
+    const m = sessionMetrics(t);
+    expect(m.stops.map((e) => e.seconds)).toEqual([0.5, 0.5]);
+    expect(m.stopDistances[0]).toBeCloseTo(0.325, 12);
+    expect(m.stopDistances[1]).toBeCloseTo(0.2, 12);
+    expect(summarize([m])).toMatchObject({ stop_distance_p50: 0.2, stop_distance_p95: 0.325 });
+  });
+
   it('settled speed: the largest speed 3 s or more into a stand of 5 s or more', () => {
     const t = trace('walk', [
       ['stand', 60, (i) => (i < 30 ? 1.0 : i === 45 ? 0.3 : 0.05)], // 6 s; from tick 30 on, at most 0.3
