@@ -13,6 +13,8 @@ import { runSwitchExperiment } from '../evolve/drive/switching.js';
 import { controllerSpecOf, type GenomeFile } from '../evolve/files/genome-file.js';
 import { readGenomeFile } from './genome-io.js';
 import { printHelp } from './args.js';
+import { REST_POSE } from '../evolve/drive/controller-set.js';
+import { restPhenome } from '../evolve/episode/rest-phenome.js';
 
 const HELP = `usage: arachne switch --stand FILE --walk FILE [--interval 5] [--duration 60] [--seed S] [--trace OUT.csv] [--json]
 
@@ -25,7 +27,8 @@ speed over 1/6 s windows), how many switches reached each, the paper's figures, 
 A run of D seconds has ceil(D / interval) - 1 switches: 60 s gives 11, 65 s gives 12.
 
 options:
-  --stand FILE     the standing controller (a genome file; required)
+  --stand FILE     the standing controller (a genome file, or "rest": the built-in rest pose, as a
+                   controller set's "stand": "rest"; required)
   --walk FILE      the walking controller (a genome file; required); its physics are used for both
   --interval S     seconds between switches, > 0 (default 5)
   --duration D     seconds of control, (0, 3600] (default 60)
@@ -57,12 +60,13 @@ export async function run(argv: string[]): Promise<number> {
   const duration = Number(values.duration);
   if (!(interval > 0) || !(duration > 0 && duration <= 3600)) throw new Error('--interval must be > 0 and --duration in (0, 3600]');
   const walkFile = readGenomeFile(values.walk);
-  const standFile = readGenomeFile(values.stand);
+  // --stand rest: the built-in rest pose, as a controller set's `"stand": "rest"` (controller-set.ts).
+  const standFile = values.stand === REST_POSE ? null : readGenomeFile(values.stand);
   // One spider runs both controllers, so one set of physics: the walker's.
   const sim = validateSimParams(walkFile.params.sim);
   if (!sim.ok) throw new Error(`${values.walk}: ${sim.errors.join('; ')}`);
-  const standSim = validateSimParams(standFile.params.sim);
-  const warning = standSim.ok && JSON.stringify(standSim.params) !== JSON.stringify(sim.params)
+  const standSim = standFile ? validateSimParams(standFile.params.sim) : null;
+  const warning = standSim?.ok && JSON.stringify(standSim.params) !== JSON.stringify(sim.params)
     ? 'stand and walk files record different sim params; using the walker\'s' : undefined;
   const ammo = await loadAmmoNode();
   const world = new SpiderWorld(ammo, sim.params);
@@ -71,7 +75,8 @@ export async function run(argv: string[]): Promise<number> {
       phenome: buildPhenome(controllerSpecOf({ genome: f.cppn.genome, substrate: f.substrate, controller: f.controller })),
       oscillator: f.controller.oscillator,
     });
-    const r = runSwitchExperiment(world, controller(walkFile), controller(standFile), { interval, duration, seed: Number(values.seed) });
+    const stand = standFile ? controller(standFile) : { phenome: restPhenome(world.model), oscillator: 'constant' as const };
+    const r = runSwitchExperiment(world, controller(walkFile), stand, { interval, duration, seed: Number(values.seed) });
     if (values.trace) {
       writeFileSync(values.trace, 't,speed,mode\n' + r.trace.map((s) => `${s.t.toFixed(4)},${s.speed.toFixed(5)},${s.mode}`).join('\n') + '\n');
     }
