@@ -12,7 +12,7 @@ import { SpiderWorld } from '../src/sim/world.js';
 import { DriveSession, drivePhysics, playSchedule, sessionSeeds } from '../src/evolve/drive/drive-session.js';
 import { randomSchedule } from '../src/evolve/drive/drive-schedule.js';
 import { sessionMetrics, summarize } from '../src/evolve/drive/drive-metrics.js';
-import { restPhenome } from '../src/evolve/episode/rest-phenome.js';
+import { restController } from '../src/evolve/episode/rest-phenome.js';
 import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 import type { Transition } from '../src/evolve/drive/transitions.js';
 
@@ -21,7 +21,7 @@ const set = readSet(values.set ?? DEFAULT_SET);
 const { list, physics, transitions, steering } = set;
 const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
 const controllers = setControllers(set, world.model);
-controllers.set('stand', { phenome: restPhenome(world.model), oscillator: 'constant' });
+controllers.set('stand', restController(world.model));
 const phase = values.phase === undefined ? undefined : Number(values.phase);
 const bridges: Transition[] = phase !== undefined ? [{ from: 'stand', to: 'walk', via: 'rest', seconds: 1 / world.params.controlHz, phase }] : values.direct ? [] : transitions;
 const session = new DriveSession(world, controllers, bridges, steering);

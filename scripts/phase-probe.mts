@@ -14,7 +14,7 @@ import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../src/sim/world.js';
 import { SpiderDriver } from '../src/evolve/episode/driver.js';
 import { drivePhysics } from '../src/evolve/drive/drive-session.js';
-import { restPhenome } from '../src/evolve/episode/rest-phenome.js';
+import { restController } from '../src/evolve/episode/rest-phenome.js';
 import { Rng, deriveSeed } from '../src/core/rng.js';
 import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 import { nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
@@ -27,7 +27,7 @@ const base = setControllers(set, world.model);
 const walk = base.get('walk')!;
 if (walk.oscillator !== 'rhythm') throw new Error('the walker has no rhythm clock');
 const hz = world.params.controlHz;
-const rest = { phenome: restPhenome(world.model), oscillator: 'constant' as const };
+const rest = restController(world.model);
 // --stand rest: the rest pose stands in for the set's stander (what scripts/drive-rest-stand.mts drives).
 const stand = values.stand === 'rest' ? rest : base.get('stand')!;
 // --from SLOT (session 22): after the stand, 0.75 s of the rest pose and then the set's SLOT (a turner from a stand).

@@ -14,7 +14,7 @@ import { controllerSpecOf, type GenomeFile } from '../evolve/files/genome-file.j
 import { readGenomeFile } from './genome-io.js';
 import { printHelp } from './args.js';
 import { REST_POSE } from '../evolve/drive/controller-set.js';
-import { restPhenome } from '../evolve/episode/rest-phenome.js';
+import { restController } from '../evolve/episode/rest-phenome.js';
 
 const HELP = `usage: arachne switch --stand FILE --walk FILE [--interval 5] [--duration 60] [--seed S] [--trace OUT.csv] [--json]
 
@@ -75,7 +75,7 @@ export async function run(argv: string[]): Promise<number> {
       phenome: buildPhenome(controllerSpecOf({ genome: f.cppn.genome, substrate: f.substrate, controller: f.controller })),
       oscillator: f.controller.oscillator,
     });
-    const stand = standFile ? controller(standFile) : { phenome: restPhenome(world.model), oscillator: 'constant' as const };
+    const stand = standFile ? controller(standFile) : restController(world.model);
     const r = runSwitchExperiment(world, controller(walkFile), stand, { interval, duration, seed: Number(values.seed) });
     if (values.trace) {
       writeFileSync(values.trace, 't,speed,mode\n' + r.trace.map((s) => `${s.t.toFixed(4)},${s.speed.toFixed(5)},${s.mode}`).join('\n') + '\n');

@@ -107,7 +107,7 @@ export function parseControllerSet(text: string): ControllerSet {
 export function setEntries(set: ControllerSet): { slot: SetSlot; path: string }[] {
   return SET_SLOTS.flatMap((slot) => {
     const path = set.controllers[slot];
-    return path && !(slot === 'stand' && path === REST_POSE) ? [{ slot, path }] : [];
+    return path && path !== REST_POSE ? [{ slot, path }] : []; // (the schema lets only the stand be the rest pose)
   });
 }
 

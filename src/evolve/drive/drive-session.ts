@@ -24,7 +24,7 @@ import { POSE_FLOATS, upAxisY, type SpiderWorld } from '../../sim/world.js';
 import type { SpiderModel } from '../../sim/model.js';
 import { buildPhenome } from '../hyperneat/controller.js';
 import { SpiderDriver, type DriverController } from '../episode/driver.js';
-import { restPhenome } from '../episode/rest-phenome.js';
+import { restController } from '../episode/rest-phenome.js';
 import { controllerSpecOf, type GenomeFile } from '../files/genome-file.js';
 import { KEY_CONTROLLER, type Hold } from './drive-schedule.js';
 import type { DriveTrace } from './drive-metrics.js';
@@ -78,7 +78,7 @@ export function withRestSlots(controllers: ReadonlyMap<string, DriverController>
   const out = new Map(controllers);
   for (const slot of slots) {
     if (out.has(slot)) throw new Error(`${slot}: both a genome file and the rest pose`);
-    out.set(slot, { phenome: restPhenome(model), oscillator: 'constant' });
+    out.set(slot, restController(model));
   }
   return out;
 }
@@ -102,7 +102,7 @@ export class DriveSession {
       this.steeredRuns.set(steeredName(s.slot), [s.slot, s.controller]);
       if (controllers.has(s.slot)) this.withTurner.set(s.slot, s);
     }
-    all.set(REST, { phenome: restPhenome(world.model), oscillator: 'constant' });
+    all.set(REST, restController(world.model));
     this.driver = new SpiderDriver(world, all);
   }
 

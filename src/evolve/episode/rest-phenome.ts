@@ -8,8 +8,14 @@ import { restPoseActions } from '../../sim/rest-pose.js';
 import { JOINT_SLOT } from '../../sim/sensors.js';
 import type { SpiderModel } from '../../sim/model.js';
 import type { Phenome } from './control-loop.js';
+import type { DriverController } from './driver.js';
 
 export function restPhenome(model: SpiderModel): Phenome {
   const targets = restPoseActions(model);
   return { tick: (_inputs, outputs) => outputs.set(targets, JOINT_SLOT) };
+}
+
+/** The rest pose as a driver's controller (a bridge's "rest", a set's `"stand": "rest"`, `switch --stand rest`). */
+export function restController(model: SpiderModel): DriverController {
+  return { phenome: restPhenome(model), oscillator: 'constant' };
 }
