@@ -71,7 +71,7 @@ function newRunConfig(args: NewRunArgs, log: Log): TrainConfig {
   const simCheck = validateSimParams(config.sim);
   if (!simCheck.ok) throw new Error(`--sim: ${simCheck.errors.join('; ')}`);
   if (leadFiles.length > 0) warnAboutLeads(task, simCheck.params, leadFiles, leadPaths, log);
-  else if (task === 'stand_after_walk' || task === 'walk_after_stand') log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
+  else if (task.includes('_after_')) log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
   if (args.init !== undefined) {
     const initFile = readGenomeFile(args.init);
     if (JSON.stringify(initFile.substrate) !== JSON.stringify(config.substrate)) {

@@ -1,5 +1,5 @@
 /**
- * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand|walk_steer
+ * `arachne train --task stand|walk|turn_left|turn_right|stand_after_walk|walk_after_stand|walk_steer|stop_after_walk
  *   --population 150 --generations 300 --workers N --seed S --out DIR [--seconds 10] [--resume]
  *   [--lead FILE [--lead-seconds 2,5]] [--init FILE] [--sim key=value,...] [--stall-stop S]`
  *
@@ -76,7 +76,7 @@ options:
                         lead and stall stop are recorded there)
   --init FILE           start from FILE's CPPN (it, plus mutated copies) instead of NEAT's minimal seed
   --lead FILE           every episode starts after FILE's controller has driven for a lead-in; the
-                        candidate takes over without a reset (lead-in tasks: stand_after_walk,
+                        candidate takes over without a reset (lead-in tasks: stand_after_walk, stop_after_walk,
                         walk_after_stand). Repeat it for a handover pool: each evaluation's lead
                         is drawn uniformly from the files (e.g. a walker trained to take over from
                         the stander and both turners, as a person switches on the page)

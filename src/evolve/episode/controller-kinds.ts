@@ -1,6 +1,6 @@
 /**
  * The one table of controller kinds. A task trains one of two kinds, keyed by its base task:
- * standers (stand, stand_after_walk) and movers (walk, turn_left, turn_right, walk_after_stand, walk_steer).
+ * standers (stand, stand_after_walk, stop_after_walk) and movers (walk, turn_left, turn_right, walk_after_stand, walk_steer).
  * A kind fixes the substrate, the NEAT preset and, per IO scheme, the oscillator; the oscillator in
  * turn fixes which input slots feed back the previous outputs (a genome file's
  * controller.feedbackSlots, checked against it). Everything that needs one of these reads it here.

@@ -22,15 +22,18 @@
  *      beyond the +-HEADING_RANGE a real heading error can show, instead of turning the heading
  *      frame at STEER_RATE (which only saturates the input at what any large error shows).
  *      The other tasks score as in version 4.
+ *
+ * stop_after_walk (session 23) is a task of its own, not a rules change: no file scored before it
+ * names it, so every older file replays as recorded under the version it names.
  */
 
-export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand', 'walk_steer'] as const;
+export const TASKS = ['walk', 'stand', 'turn_left', 'turn_right', 'stand_after_walk', 'walk_after_stand', 'walk_steer', 'stop_after_walk'] as const;
 export type TaskName = (typeof TASKS)[number];
 export type BaseTask = 'walk' | 'stand' | 'turn_left' | 'turn_right';
 
 /** The controller kind a task trains (its substrate, oscillator and NEAT preset): the *_after_* tasks train a stander / walker, walk_steer a walker. */
 export function baseTask(task: TaskName): BaseTask {
-  if (task === 'stand_after_walk') return 'stand';
+  if (task === 'stand_after_walk' || task === 'stop_after_walk') return 'stand';
   if (task === 'walk_after_stand' || task === 'walk_steer') return 'walk';
   return task;
 }

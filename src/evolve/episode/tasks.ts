@@ -32,6 +32,14 @@
  * Starting to walk counts forward speed only (+z), so lunging backward or
  * sideways earns no response credit; stopping counts any horizontal motion.
  *
+ * Stop after walk (session 23): a stander scored mostly on how soon it brings the walker to a stop,
+ * the drive test's stop time (speed below 0.1 over the meter's window): STOP_CREDIT x (1 - t /
+ * STOP_HORIZON) for a stop t s after the handover (0 at STOP_HORIZON or never), scaled by the
+ * fraction survived, plus the stand fitness, which pays for keeping still afterwards. Why: in
+ * stand_after_walk a stop 0.5 s sooner is worth about 0.1 against stand scores of 3-4, so the
+ * evolved standers slid less but stopped later than the rest pose (session 22), and issue 9 asks
+ * for the stop within 1 s at the 95th percentile.
+ *
  * Walk and steer: a walker following a commanded heading that turns (steer-task.ts).
  *
  * The task names and the rules versions are in task-registry.ts (re-exported here).
@@ -61,6 +69,11 @@ export const LEAP_HEIGHT = 2.5;
 export const TURN_WINDOW_CAP = 1.5;
 /** Credit per response threshold reached at once (half of it at the paper's time). */
 export const RESPONSE_CREDIT = 1;
+/** stop_after_walk: the credit of a stop at once, falling linearly to 0 at STOP_HORIZON seconds. */
+export const STOP_CREDIT = 8;
+export const STOP_HORIZON = 2;
+/** stop_after_walk's stop: the drive test's (drive-metrics.ts), speed below this (units/s). */
+export const STOP_BELOW = 0.1;
 
 /** What a task sees each control tick. */
 export interface TickView {
@@ -98,6 +111,7 @@ export function createTracker(task: TaskName, hz: number, rules: TaskRules = TAS
     case 'stand_after_walk': return new ResponseTracker(new StandTracker(hz), hz, 'walk->stand', false);
     case 'walk_after_stand': return new ResponseTracker(new WalkTracker(hz, leapRule, leapFloor, ownFrame), hz, 'stand->walk', ownFrame);
     case 'walk_steer': return new SteerTracker(hz, seed, seconds, leapRule, leapFloor, rules >= 5);
+    case 'stop_after_walk': return new StopTracker(new StandTracker(hz), hz);
   }
 }
 
@@ -164,6 +178,27 @@ class ResponseTracker implements TaskTracker {
     }
     terms.response = credit * survived;
     return makeFitness(base.value + credit * survived, terms);
+  }
+}
+
+/** stop_after_walk (see the header): the stand fitness plus the stop credit. */
+class StopTracker implements TaskTracker {
+  private readonly meter = new SpeedMeter();
+  private ticks = 0;
+  private stopAt: number | null = null;
+  constructor(private readonly inner: TaskTracker, private readonly hz: number) {}
+  tick(v: TickView): void {
+    this.inner.tick(v);
+    this.ticks++;
+    this.meter.push(v.x, v.z);
+    // As ResponseTracker counts: the first tick after the handover is 0 s, and only a whole window counts.
+    if (this.stopAt === null && this.meter.full && this.meter.speed(this.hz) < STOP_BELOW) this.stopAt = (this.ticks - 1) / this.hz;
+  }
+  finish(alive: number, seconds: number): Fitness {
+    const base = this.inner.finish(alive, seconds);
+    const survived = seconds > 0 ? Math.min(1, alive / seconds) : 0;
+    const credit = this.stopAt === null ? 0 : STOP_CREDIT * Math.max(0, 1 - this.stopAt / STOP_HORIZON);
+    return makeFitness(base.value + credit * survived, { ...base.terms, base: base.value, toBelow0_1: this.stopAt ?? -1, stop: credit * survived });
   }
 }
 

@@ -8,8 +8,8 @@
  * train --lead FILE [--lead FILE ...]` does (lead-config.ts: the lead and handover pool): the pool is the
  * files, then the champions of the named earlier stages, in that order; each evaluation draws one
  * of them and its lead-in seconds, uniform in `seconds` (default DEFAULT_LEAD_SECONDS, 2-5 s), from
- * its own seed. The *_after_* tasks (stand_after_walk, walk_after_stand) need a lead, and at least
- * one lead of the kind they take over from (a mover for stand_after_walk, a stander for
+ * its own seed. The *_after_* tasks (stand_after_walk, stop_after_walk, walk_after_stand) need a lead, and at least
+ * one lead of the kind they take over from (a mover for stand_after_walk and stop_after_walk, a stander for
  * walk_after_stand). `before` adds a lead-in chain (lead-config.ts LeadConfig.before): per evaluation
  * `count` controllers (default 1-2) of its pool, files then stage champions as above, drive before
  * the lead, `seconds` each (default 1-10 s), as a person's earlier keys do on the page.
@@ -43,7 +43,7 @@ export interface LeadSources {
 
 /** The kind a *_after_* task takes over from; null for the others (any lead will do). */
 function handoverFrom(task: TaskName): ControllerKindName | null {
-  return task === 'stand_after_walk' ? 'mover' : task === 'walk_after_stand' ? 'stander' : null;
+  return task === 'stand_after_walk' || task === 'stop_after_walk' ? 'mover' : task === 'walk_after_stand' ? 'stander' : null;
 }
 
 /** Why these leads cannot train `task` (null: they can): an *_after_* task needs one lead of the kind it takes over from. */

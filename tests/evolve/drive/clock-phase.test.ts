@@ -105,4 +105,42 @@ describe('a bridge\'s clock phase', () => {
       }
     }
   }));
+
+  it('a turner that shares its key with steering ("moving") takes over from the stand at the bridge\'s phase; while the walker walks the key steers it, with no bridge', () => withWorld((world) => {
+    // The turners set since session 23: A from a stand runs the left turner through one tick of the
+    // rest pose, its clock at phase 0.1; A while walking steers the walker.
+    const hz = world.params.controlHz;
+    const left = recorder();
+    const walk = recorder();
+    const controllers = new Map<string, DriverController>([
+      ['walk', { phenome: walk, oscillator: 'rhythm' }],
+      ['stand', { phenome: { tick: () => {} }, oscillator: 'constant' }],
+      ['turn_left', { phenome: left, oscillator: 'rhythm' }],
+    ]);
+    const oneTick = 1 / hz;
+    const bridges: Transition[] = [{ from: 'stand', to: 'turn_left', via: 'rest', seconds: oneTick, phase: 0.1 }];
+    const s = new DriveSession(world, controllers, bridges, [{ slot: 'turn_left', controller: 'walk', rate: 1, when: 'moving' }]);
+    s.reset(3, 'stand');
+    while (!world.inControl) s.tick();
+    for (let k = 0; k < 23; k++) s.tick();
+    expect(s.use('turn_left')).toBe(true);
+    expect(s.running).toBe('rest');
+    s.tick();
+    for (let k = 0; k < 10; k++) s.tick();
+    expect(left.seen).toHaveLength(10);
+    for (let k = 0; k < 10; k++) {
+      const a = 2 * Math.PI * 0.1 + RHYTHM * k / hz;
+      expect(left.seen[k][0]).toBeCloseTo(Math.sin(a), 9);
+      expect(left.seen[k][1]).toBeCloseTo(Math.cos(a), 9);
+    }
+    // From the walker the key steers: no bridge, the walker's clock runs on.
+    s.use('walk');
+    for (let k = 0; k < 5; k++) s.tick();
+    const seen = walk.seen.length;
+    expect(s.use('turn_left')).toBe(true);
+    expect(s.running).not.toBe('rest');
+    s.tick();
+    expect(walk.seen).toHaveLength(seen + 1);
+    expect(left.seen).toHaveLength(10);
+  }));
 });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, LEAP_FACTOR, LEAP_HEIGHT, type TaskRules, type TickView } from '../../../src/evolve/episode/tasks.js';
+import { createTracker, WALK_WINDOW_CAP, SURVIVAL_CREDIT, LEAP_FACTOR, LEAP_HEIGHT, STOP_CREDIT, STOP_HORIZON, type TaskRules, type TickView } from '../../../src/evolve/episode/tasks.js';
 import { switchResponses, meanResponseTimes } from '../../../src/evolve/episode/response-times.js';
 
 const view = (z: number, x = 0): TickView => ({ x, y: 0.8, z, vx: 0, vy: 0, vz: 0, heading: 0, upright: 1 });
@@ -160,7 +160,7 @@ describe('response times', () => {
 
 describe('response tasks (after a switch)', () => {
   /** A sternum moving along z at speed(t) units/s, sampled at 60 Hz. */
-  function drive(task: 'stand_after_walk' | 'walk_after_stand', speed: (t: number) => number, seconds = 3) {
+  function drive(task: 'stand_after_walk' | 'walk_after_stand' | 'stop_after_walk', speed: (t: number) => number, seconds = 3) {
     const tracker = createTracker(task, 60);
     let z = 0;
     for (let k = 0; k < seconds * 60; k++) {
@@ -207,5 +207,41 @@ describe('response tasks (after a switch)', () => {
     for (let k = 0; k < 60; k++) t2.tick(view(0));
     const half = t2.finish(1, 2);
     expect(half.terms.response).toBeCloseTo(full.terms.response / 2, 12);
+  });
+
+  it('stop_after_walk: the stand fitness plus STOP_CREDIT x (1 - t / STOP_HORIZON) for a stop below 0.1 at t, scaled by the fraction survived', () => {
+    // A sternum that moves 1.5 / 60 units in each of its first `ticks` ticks and then stands.
+    const run = (ticks: number, alive = 3, seconds = 3) => {
+      const t = createTracker('stop_after_walk', 60);
+      let z = 0;
+      for (let k = 0; k < seconds * 60; k++) {
+        if (k < ticks) z += 1.5 / 60;
+        t.tick(view(z));
+      }
+      return t.finish(alive, seconds);
+    };
+    // The meter's window at tick k (from 0) spans positions k-10..k, i.e. the steps of ticks k-9..k,
+    // and its speed is 1.5 x (moving steps in it) / 10: 0.15 with one, so below 0.1 only with none,
+    // first at k = ticks + 9; a tick k is k / 60 s after the handover.
+    for (const ticks of [30, 54, 90]) {
+      const f = run(ticks);
+      const stopAt = (ticks + 9) / 60;
+      expect(f.terms.toBelow0_1).toBeCloseTo(stopAt, 12);
+      expect(f.terms.stop).toBeCloseTo(STOP_CREDIT * (1 - stopAt / STOP_HORIZON), 12);
+      expect(f.value).toBeCloseTo(f.terms.base + f.terms.stop, 12);
+    }
+    expect(run(30).value).toBeGreaterThan(run(54).value);
+    // Never stopping (or stopping after STOP_HORIZON) earns no stop credit.
+    const never = run(180);
+    expect(never.terms.toBelow0_1).toBe(-1);
+    expect(never.terms.stop).toBe(0);
+    expect(run(120).terms.stop).toBe(0);
+    // Half the episode survived: half the credit.
+    expect(run(30, 1.5, 3).terms.stop).toBeCloseTo(run(30).terms.stop / 2, 12);
+    // The stand part is stand_after_walk's base on the same motion.
+    let z = 0;
+    const sw = createTracker('stand_after_walk', 60);
+    for (let k = 0; k < 180; k++) { if (k < 30) z += 1.5 / 60; sw.tick(view(z)); }
+    expect(run(30).terms.base).toBe(sw.finish(3, 3).terms.base);
   });
 });
