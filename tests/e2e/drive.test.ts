@@ -7,8 +7,8 @@
  * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
  * With the default set (since session 22: the handover walker, S holding the built-in rest pose, A
- * and D steering the walker instead of running turners, the walker's clock set as W takes over, in
- * the page as in Node) the spider never falls on this schedule, so
+ * and D steering the walker instead of running turners, the walker's clock set as W takes over from
+ * the stand or, since session 23, from the rest pose the session starts in, in the page as in Node) the spider never falls on this schedule, so
  * that is asserted; nor did session 7's set, while the session-4 set fell at 3.0 s and the
  * session-3 set at 22.1 s.
  */
@@ -51,6 +51,7 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     expect(bridges).toContain('turn_left steers walk at 1 rad/s');
     expect(bridges).toContain('turn_right steers walk at 1 rad/s');
     expect(bridges).toContain('stand > walk via rest 0.0167 s, clock at phase 0.1');
+    expect(bridges).toContain('rest > walk via stand 0.0167 s, clock at phase 0.1');
     // The stand slot holds the rest pose: the library's slot list says so.
     expect(await page.locator('select[data-slot=stand] option:checked').textContent()).toBe('(rest pose)');
     const api = 'window.__arachne.parts.live.api';

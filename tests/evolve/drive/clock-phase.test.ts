@@ -143,4 +143,30 @@ describe('a bridge\'s clock phase', () => {
     expect(walk.seen).toHaveLength(seen + 1);
     expect(left.seen).toHaveLength(10);
   }));
+
+  it('from the rest pose a session starts in: a bridge via the stand (which may hold the same pose) sets the walker\'s clock too', () => withWorld((world) => {
+    // The default set since session 23: { from: 'rest', to: 'walk', via: 'stand', one tick, phase 0.1 }.
+    const hz = world.params.controlHz;
+    const walk = recorder();
+    let standTicks = 0;
+    const controllers = new Map<string, DriverController>([
+      ['walk', { phenome: walk, oscillator: 'rhythm' }],
+      ['stand', { phenome: { tick: () => void standTicks++ }, oscillator: 'constant' }],
+    ]);
+    const s = new DriveSession(world, controllers, [{ from: 'rest', to: 'walk', via: 'stand', seconds: 1 / hz, phase: 0.1 }]);
+    s.reset(4, 'rest');
+    while (!world.inControl) s.tick();
+    for (let k = 0; k < 41; k++) s.tick();
+    expect(s.use('walk')).toBe(true);
+    expect(s.running).toBe('stand');
+    s.tick();
+    expect(standTicks).toBe(1);
+    for (let k = 0; k < 10; k++) s.tick();
+    expect(walk.seen).toHaveLength(10);
+    for (let k = 0; k < 10; k++) {
+      const a = 2 * Math.PI * 0.1 + RHYTHM * k / hz;
+      expect(walk.seen[k][0]).toBeCloseTo(Math.sin(a), 9);
+      expect(walk.seen[k][1]).toBeCloseTo(Math.cos(a), 9);
+    }
+  }));
 });
