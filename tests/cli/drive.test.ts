@@ -30,7 +30,7 @@ describe('arachne drive', () => {
     const b = await lastJson(args);
     expect(b.line).toBe(a.line);
     expect(a.table).toMatch(/session +seconds +falls/);
-    expect(a.json).toMatchObject({ sessions: 1, seconds: 12, start_events: 1, stop_events: 1, physics: 'file', set: 'public/genomes/default-set.json', rest_slots: ['stand'] });
+    expect(a.json).toMatchObject({ sessions: 1, seconds: 12, start_events: 1, stop_events: 1, physics: 'file', set: 'public/genomes/default-set.json', rest_slots: [] });
     for (const k of ['falls', 'stalls', 'stop_time_p50', 'stop_time_p95', 'start_time_p50', 'start_time_p95', 'turn_rate_left', 'turn_rate_right']) {
       expect(a.json).toHaveProperty(k);
     }

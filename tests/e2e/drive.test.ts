@@ -6,9 +6,9 @@
  * stops it, and the HUD's fall state is the world's at every key: "fallen" only while it is down,
  * and once it is up again "upright" with the count of falls `arachne drive` counts.
  *
- * With the default set (since session 22: the handover walker, S holding the built-in rest pose, A
- * and D steering the walker instead of running turners, the walker's clock set as W takes over from
- * the stand or, since session 23, from the rest pose the session starts in, in the page as in Node) the spider never falls on this schedule, so
+ * With the default set (since session 23: the handover walker, S running the brake stander, A and D
+ * steering the walker instead of running turners, the walker's clock set as W takes over from the
+ * stand or from the rest pose the session starts in, in the page as in Node) the spider never falls on this schedule, so
  * that is asserted; nor did session 7's set, while the session-4 set fell at 3.0 s and the
  * session-3 set at 22.1 s.
  */
@@ -36,7 +36,7 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     // Node: the CLI's code path on the default set.
     const set = readSet(DEFAULT_SET);
     const { list, physics, transitions, steering } = set;
-    expect(set.rest).toEqual(['stand']);
+    expect(set.rest).toEqual([]);
     const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(list, physics));
     const node = playSchedule(new DriveSession(world, setControllers(set, world.model), transitions, steering), holds, SEED);
     const p = world.poses;
@@ -52,8 +52,8 @@ describe.runIf(RUN_E2E)('driving the page with a random key schedule', () => {
     expect(bridges).toContain('turn_right steers walk at 1 rad/s');
     expect(bridges).toContain('stand > walk via rest 0.0167 s, clock at phase 0.1');
     expect(bridges).toContain('rest > walk via stand 0.0167 s, clock at phase 0.1');
-    // The stand slot holds the rest pose: the library's slot list says so.
-    expect(await page.locator('select[data-slot=stand] option:checked').textContent()).toBe('(rest pose)');
+    // The stand slot runs the brake stander: the library's slot list says so.
+    expect(await page.locator('select[data-slot=stand] option:checked').textContent()).toBe('Arachne stander, brake (generation 52) [stop_after_walk]');
     const api = 'window.__arachne.parts.live.api';
     await page.evaluate(`(async () => { await ${api}.setPaused(true); await window.__arachne.parts.live.refresh(${api}.reset(${SEED})); await ${api}.step(${PREP}); })()`);
     await waitSimTime(page, PREP / HZ - 1e-6);

@@ -4,7 +4,7 @@
  * share link, save, delete). Every failure is shown and leaves the library and
  * the running controllers as they were.
  */
-import { SLOTS, type ControllerSlots, type Slot } from '../controllers.js';
+import { SLOTS, slotForTask, type ControllerSlots, type Slot } from '../controllers.js';
 import { errorText, toast } from '../toast.js';
 import { acceptDrops, downloadGenome, readGenomeFile } from './files.js';
 import { shareUrl } from './share.js';
@@ -112,7 +112,7 @@ export class LibraryPanel {
     const fit = Number.isFinite(e.fitness) ? ` · fitness ${e.fitness.toFixed(2)}` : '';
     li.append(span('name', e.name), span('muted', `${e.task} · ${e.source}${fit}`));
     li.title = e.description;
-    const slot = (SLOTS as readonly string[]).includes(e.task) ? (e.task as Slot) : null;
+    const slot = slotForTask(e.task); // (a tandem task's stander drives the stand slot)
     if (slot) li.append(button(`drive as ${slot}`, () => void this.use(slot, e.id)));
     li.append(button('download', async () => downloadGenome(await this.library.file(e.id), e.name)));
     li.append(button('share link', () => void this.share(e)));

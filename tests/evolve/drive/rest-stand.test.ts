@@ -6,12 +6,15 @@
 import { describe, expect, it } from 'vitest';
 import { parseControllerSet, restSlots, setEntries } from '../../../src/evolve/drive/controller-set.js';
 import { DriveSession, REST, drivePhysics, withRestSlots } from '../../../src/evolve/drive/drive-session.js';
-import { DEFAULT_SET, readSet, setControllers } from '../../../src/cli/drive.js';
+import { fileURLToPath } from 'node:url';
+import { readSet, setControllers } from '../../../src/cli/drive.js';
 import { liveArg } from '../../../src/workers/live-args.js';
 import { loadAmmoNode } from '../../../src/sim/load-ammo-node.js';
 import { SpiderWorld } from '../../../src/sim/world.js';
 
 const base = { format: 'arachne-controller-set', version: 7 };
+/** A shipped set whose S holds the rest pose (the default set did in session 22; since session 23 it runs the brake stander). */
+const REST_SET = fileURLToPath(new URL('../../../public/genomes/turners-set.json', import.meta.url));
 
 describe('a stand that holds the rest pose', () => {
   it('is version 7, the stand slot only, and no file', () => {
@@ -24,18 +27,18 @@ describe('a stand that holds the rest pose', () => {
     expect(() => parseControllerSet(JSON.stringify({ ...base, controllers: { stand: 'rest', turn_left: 'rest' } }))).toThrow(/only the stand slot/);
   });
 
-  it('the shipped default set holds it, and readSet reports it', () => {
-    const set = readSet(DEFAULT_SET);
+  it('the shipped turners set holds it, and readSet reports it', () => {
+    const set = readSet(REST_SET);
     expect(set.rest).toEqual(['stand']);
-    expect(set.list.map((c) => c.name)).toEqual(['walk']);
+    expect(set.list.map((c) => c.name)).toEqual(['walk', 'turn_left', 'turn_right']);
   });
 
   it('S runs exactly the rest pose a bridge runs, in real Bullet; a slot cannot be both', async () => {
-    const set = readSet(DEFAULT_SET);
+    const set = readSet(REST_SET);
     const world = new SpiderWorld(await loadAmmoNode(), drivePhysics(set.list, set.physics));
     try {
       const controllers = setControllers(set, world.model);
-      expect([...controllers.keys()].sort()).toEqual(['stand', 'walk']);
+      expect([...controllers.keys()].sort()).toEqual(['stand', 'turn_left', 'turn_right', 'walk']);
       const hashAfter = (key: string) => {
         const s = new DriveSession(world, controllers, [], []);
         s.reset(5, 'walk');
