@@ -21,6 +21,15 @@ function recorder(): Phenome & { seen: [number, number][] } {
   return { seen, tick: (inputs) => void seen.push([inputs[3], inputs[7]]) };
 }
 
+/** The first 10 clock inputs seen start at `phase` cycles and run on at the rhythm's rate. */
+function expectClockFrom(seen: readonly [number, number][], phase: number, hz: number): void {
+  for (let k = 0; k < 10; k++) {
+    const a = 2 * Math.PI * phase + RHYTHM * k / hz;
+    expect(seen[k][0]).toBeCloseTo(Math.sin(a), 9);
+    expect(seen[k][1]).toBeCloseTo(Math.cos(a), 9);
+  }
+}
+
 async function withWorld(run: (world: SpiderWorld) => void): Promise<void> {
   const world = new SpiderWorld(await loadAmmoNode());
   try {
@@ -128,11 +137,7 @@ describe('a bridge\'s clock phase', () => {
     s.tick();
     for (let k = 0; k < 10; k++) s.tick();
     expect(left.seen).toHaveLength(10);
-    for (let k = 0; k < 10; k++) {
-      const a = 2 * Math.PI * 0.1 + RHYTHM * k / hz;
-      expect(left.seen[k][0]).toBeCloseTo(Math.sin(a), 9);
-      expect(left.seen[k][1]).toBeCloseTo(Math.cos(a), 9);
-    }
+    expectClockFrom(left.seen, 0.1, hz);
     // From the walker the key steers: no bridge, the walker's clock runs on.
     s.use('walk');
     for (let k = 0; k < 5; k++) s.tick();
@@ -163,10 +168,6 @@ describe('a bridge\'s clock phase', () => {
     expect(standTicks).toBe(1);
     for (let k = 0; k < 10; k++) s.tick();
     expect(walk.seen).toHaveLength(10);
-    for (let k = 0; k < 10; k++) {
-      const a = 2 * Math.PI * 0.1 + RHYTHM * k / hz;
-      expect(walk.seen[k][0]).toBeCloseTo(Math.sin(a), 9);
-      expect(walk.seen[k][1]).toBeCloseTo(Math.cos(a), 9);
-    }
+    expectClockFrom(walk.seen, 0.1, hz);
   }));
 });
