@@ -104,7 +104,8 @@ describe.runIf(RUN_E2E)('the page in Chromium', () => {
     await page.waitForFunction((t) => Math.abs(((window as any).__arachne.sim()?.time ?? 0) - t) < 1e-6, prepEnd);
     const start = await simState(page);
     await page.keyboard.down('w');
-    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.active === 'walk');
+    // (W from the rest pose is bridged: one tick of the stand slot, then the walker; the key's controller is the requested one.)
+    await page.waitForFunction(() => (window as any).__arachne.parts.live.status.requested === 'walk');
     await page.evaluate(`${api}.step(240)`);
     await waitSimTime(page, prepEnd + 4 - 1e-6);
     await page.keyboard.up('w');

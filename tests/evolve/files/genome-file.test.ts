@@ -125,7 +125,7 @@ describe('genome file: malformed corpus', () => {
     const b = raw(); b.provenance.createdAt = 'yesterday';
     rejects(b, 'provenance.createdAt', /ISO 8601/);
     const c = raw(); c.task = 'fly';
-    rejects(c, 'task', /unknown task \(known: walk, stand, turn_left, turn_right, stand_after_walk, walk_after_stand, walk_steer\)/);
+    rejects(c, 'task', /unknown task \(known: walk, stand, turn_left, turn_right, stand_after_walk, walk_after_stand, walk_steer, stop_after_walk\)/);
     const d = raw(); d.params.neat.deep = { a: { b: 1 } };
     rejects(d, 'params.neat.deep', /Invalid type/);
     const e = raw(); e.fitness.rules = 6;
