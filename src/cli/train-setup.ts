@@ -5,7 +5,7 @@
  */
 import { existsSync, readFileSync } from 'node:fs';
 import { Trainer, defaultTrainConfig, type TrainConfig, type TrainerCheckpoint } from '../evolve/train/trainer.js';
-import { baseTask, isTaskName } from '../evolve/episode/tasks.js';
+import { baseTask, isTaskName, takesOverFrom } from '../evolve/episode/tasks.js';
 import { validateSimParams, type SimParams } from '../sim/params.js';
 import type { GenomeFile } from '../evolve/files/genome-file.js';
 import { readGenomeFile } from './genome-io.js';
@@ -71,7 +71,7 @@ function newRunConfig(args: NewRunArgs, log: Log): TrainConfig {
   const simCheck = validateSimParams(config.sim);
   if (!simCheck.ok) throw new Error(`--sim: ${simCheck.errors.join('; ')}`);
   if (leadFiles.length > 0) warnAboutLeads(task, simCheck.params, leadFiles, leadPaths, log);
-  else if (task.includes('_after_')) log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
+  else if (takesOverFrom(task) !== null) log(`warning: ${task} without --lead starts from the prepared pose (no handover)`);
   if (args.init !== undefined) {
     const initFile = readGenomeFile(args.init);
     if (JSON.stringify(initFile.substrate) !== JSON.stringify(config.substrate)) {

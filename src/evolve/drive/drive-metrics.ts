@@ -24,7 +24,7 @@
  * A bridged switch (transitions.ts) is measured from the key: its period begins at the press, and
  * only a fall names the controller that was really running (trace.running).
  */
-import { STARTS_FROM } from '../episode/response-times.js';
+import { STARTS_FROM, START_ABOVE, STOP_BELOW } from '../episode/response-times.js';
 
 export interface DriveTrace {
   hz: number;
@@ -45,8 +45,7 @@ export interface DriveTrace {
   down: boolean[];
 }
 
-export const STOP_BELOW = 0.1;
-export const START_ABOVE = 1.5;
+export { STOP_BELOW, START_ABOVE };
 export const STALL = Object.freeze({ minHoldSeconds: 3, skipSeconds: 2, windowSeconds: 1, below: 0.5 });
 export const FALL_CLEAR_SECONDS = 1;
 export const SETTLED = Object.freeze({ minHoldSeconds: 5, afterSeconds: 3 });

@@ -186,12 +186,7 @@ export class DriveSession {
   speed(): number { return this.driver.speed(); }
 
   /** Sternum heading (yaw, rad; grows turning left). */
-  heading(): number {
-    const p = this.world.poses;
-    const s = this.world.model.sternum * POSE_FLOATS;
-    eulerAngles(p[s + 3], p[s + 4], p[s + 5], p[s + 6], this.euler);
-    return this.euler[2];
-  }
+  heading(): number { return sternumHeading(this.world, this.euler); }
 
   /** The world's fall condition at this tick (vital contact, or tipped past fallUpright); unlike world.fell it does not latch. */
   downNow(): boolean {
@@ -200,6 +195,14 @@ export class DriveSession {
     const s = w.model.sternum * POSE_FLOATS;
     return w.inControl && (w.vitalContact || upAxisY(p[s + 3], p[s + 4], p[s + 5], p[s + 6]) < w.params.fallUpright);
   }
+}
+
+/** The world's sternum heading (yaw, rad; grows turning left); `euler` is scratch space, so a caller per tick allocates nothing. */
+export function sternumHeading(world: SpiderWorld, euler: number[] = [0, 0, 0]): number {
+  const p = world.poses;
+  const s = world.model.sternum * POSE_FLOATS;
+  eulerAngles(p[s + 3], p[s + 4], p[s + 5], p[s + 6], euler);
+  return euler[2];
 }
 
 export interface PlayResult {

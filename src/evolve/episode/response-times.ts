@@ -29,9 +29,13 @@ export interface SwitchResponse {
   times: Record<string, number | null>;
 }
 
+/** The paper's outer thresholds (units/s): a stop is the speed below STOP_BELOW, a start above START_ABOVE (the drive test's, stop_after_walk's). */
+export const STOP_BELOW = 0.1;
+export const START_ABOVE = 1.5;
+
 export const RESPONSE_THRESHOLDS: Record<string, { below?: number; above?: number }[]> = {
-  'walk->stand': [{ below: 1 }, { below: 0.1 }],
-  'stand->walk': [{ above: 0.5 }, { above: 1.5 }],
+  'walk->stand': [{ below: 1 }, { below: STOP_BELOW }],
+  'stand->walk': [{ above: 0.5 }, { above: START_ABOVE }],
 };
 
 /** The paper's mean response times (s), section 3.3, keyed like meanResponseTimes. */

@@ -38,6 +38,13 @@ export function baseTask(task: TaskName): BaseTask {
   return task;
 }
 
+/** A lead-in task (the *_after_* tasks) takes over from another controller: the base task of that one; null for the others. */
+export function takesOverFrom(task: TaskName): BaseTask | null {
+  if (task === 'stand_after_walk' || task === 'stop_after_walk') return 'walk';
+  if (task === 'walk_after_stand') return 'stand';
+  return null;
+}
+
 export function isTaskName(s: unknown): s is TaskName {
   return typeof s === 'string' && (TASKS as readonly string[]).includes(s);
 }

@@ -49,7 +49,7 @@ export * from './task-registry.js';
 import type { Fitness } from './fitness.js';
 import { makeFitness } from './fitness.js';
 import { cos, hypot2, hypot3, sin } from '../../core/det-math.js';
-import { PAPER_RESPONSE_TIMES, RESPONSE_THRESHOLDS, SpeedMeter, crossed, thresholdLabel } from './response-times.js';
+import { PAPER_RESPONSE_TIMES, RESPONSE_THRESHOLDS, STOP_BELOW, SpeedMeter, crossed, thresholdLabel } from './response-times.js';
 import { SteerTracker } from './steer-task.js';
 
 /** Units of forward credit a 1 s window can earn at most (a lunge cannot earn more than this once). */
@@ -72,8 +72,6 @@ export const RESPONSE_CREDIT = 1;
 /** stop_after_walk: the credit of a stop at once, falling linearly to 0 at STOP_HORIZON seconds. */
 export const STOP_CREDIT = 8;
 export const STOP_HORIZON = 2;
-/** stop_after_walk's stop: the drive test's (drive-metrics.ts), speed below this (units/s). */
-export const STOP_BELOW = 0.1;
 
 /** What a task sees each control tick. */
 export interface TickView {

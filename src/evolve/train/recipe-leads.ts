@@ -26,7 +26,7 @@
 import { validateGenomeFile, type GenomeFile } from '../files/genome-file.js';
 import { controllerKind, type ControllerKindName } from '../episode/controller-kinds.js';
 import { DEFAULT_LEAD_SECONDS, MAX_LEADS, beforeDrawProblems, leadRangeProblems } from '../episode/lead.js';
-import type { TaskName } from '../episode/task-registry.js';
+import { takesOverFrom, type TaskName } from '../episode/task-registry.js';
 import type { LeadConfig, LeadFile } from './lead-config.js';
 import type { Recipe, RecipeStage } from './recipe-format.js';
 
@@ -43,7 +43,8 @@ export interface LeadSources {
 
 /** The kind a *_after_* task takes over from; null for the others (any lead will do). */
 function handoverFrom(task: TaskName): ControllerKindName | null {
-  return task === 'stand_after_walk' || task === 'stop_after_walk' ? 'mover' : task === 'walk_after_stand' ? 'stander' : null;
+  const from = takesOverFrom(task);
+  return from === null ? null : controllerKind(from).name;
 }
 
 /** Why these leads cannot train `task` (null: they can): an *_after_* task needs one lead of the kind it takes over from. */

@@ -11,7 +11,7 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller } from 'lil-gui';
-import { TASKS, type TaskName } from '../../evolve/episode/tasks.js';
+import { TASKS, takesOverFrom, type TaskName } from '../../evolve/episode/tasks.js';
 import { slotForTask } from '../controllers.js';
 import { TrainingCharts } from './charts.js';
 import { TrainingSession, type GenerationReport, type Progress, type RecipeProgress, type RunState, type StageChampion, type TrainSettings } from './session.js';
@@ -101,7 +101,7 @@ export class TrainPanel {
     const f = gui.addFolder('Train');
     const s = this.settings;
     // The lead-in tasks need a lead controller, which only the CLI can give them (train --lead).
-    f.add(s, 'task', TASKS.filter((t) => !t.includes('_after_'))).name('task');
+    f.add(s, 'task', TASKS.filter((t) => takesOverFrom(t) === null)).name('task');
     f.add(s, 'populationSize', 2, 1000, 1).name('population');
     f.add(s, 'generations', 1, 10000, 1).name('generations');
     f.add(s, 'seconds', 0.5, 60, 0.5).name('episode (s)');
