@@ -8,7 +8,7 @@
  * then the rest pose. Its cost is the drive test's stop time (speed over 1/6 s first below 0.1, 2.5 s
  * if never), plus 1 if the speed rises above 0.15 again 0.3 s or more after the stop, plus 5 for a
  * fall. `--shared` optimises one brake for all the states together (cost: the mean of the worst and
- * the mean of the states' costs). Prints one JSON line per state (or one for --shared): the set's
+ * the mean of the states' costs; `--test SEEDS` then measures it on other states). Prints one JSON line per state (or one for --shared): the set's
  * stander's stop time, the rest pose's, the optimised brake's, its held time and largest offset.
  *
  * Starts (`--start`). The state: the walker for 5-20 s, then the set's stander for 1-10 s
@@ -16,7 +16,7 @@
  * phase (a 42nd value, mod 1). Its cost is the drive test's start time (speed first above 1.5, 3 s
  * if never), plus 1 if the walk that follows averages below 1 unit/s over 3 s, plus 5 for a fall.
  * Printed beside it: the set's own start (one tick of the rest pose, then the walker at phase 0.1).
- *   npx tsx scripts/response-oracle.mts [--set FILE] [--seeds 21,23,20,10] [--generations 12] [--shared] [--start]
+ *   npx tsx scripts/response-oracle.mts [--set FILE] [--seeds 21,23,20,10] [--generations 12] [--shared [--test 9,10,...]] [--start]
  */
 import { parseArgs } from 'node:util';
 import { loadAmmoNode } from '../src/sim/load-ammo-node.js';
@@ -32,7 +32,7 @@ import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 const { values } = parseArgs({
   options: {
     set: { type: 'string' }, seeds: { type: 'string', default: '21,23,20,10' }, generations: { type: 'string', default: '12' },
-    shared: { type: 'boolean', default: false }, start: { type: 'boolean', default: false },
+    shared: { type: 'boolean', default: false }, test: { type: 'string' }, start: { type: 'boolean', default: false },
   },
 });
 const seeds = values.seeds.split(',').map(Number);
@@ -147,6 +147,9 @@ if (values.shared) {
   };
   const b = optimise(cost, x0, new Rng(deriveSeed(99, 0)), 'shared');
   console.log(JSON.stringify({ seeds, set: seeds.map((s) => measure(s, null).seconds), optimised: seeds.map((s) => measure(s, b.x).seconds), ...summary(b.x) }));
+  // --test SEEDS: the shared result on states it was not optimised on.
+  const test = values.test?.split(',').map(Number) ?? [];
+  if (test.length) console.log(JSON.stringify({ test, set: test.map((s) => measure(s, null).seconds), optimised: test.map((s) => measure(s, b.x).seconds), falls: test.filter((s) => measure(s, b.x).cost >= 5).length }));
 } else {
   for (const s of seeds) {
     const own = measure(s, null).seconds;

@@ -5,7 +5,8 @@
  * JSON file (public/recipes/*.json, so the page and the CLI read the same ones):
  *
  *   format   "arachne-recipe"
- *   version  4 (older files still load: version 3 is version 4 without `advance.restartUnless`;
+ *   version  5 (older files still load: version 4 is version 5 without `restOffset`; version 3 is
+ *            version 4 without `advance.restartUnless`;
  *            version 2 is version 3 without `advance.restarts`; version 1
  *            is version 2 without `populations`, stage `population`, stage `lead` and the *_after_*
  *            stage tasks)
@@ -19,6 +20,9 @@
  *   softStart  optional: seconds over which the controllers' commands are blended in when they
  *            take over (hyperneat/soft-start.ts); absent: none. A stage's own softStart overrides
  *            it (0: none), e.g. a gait found with a free start, then made to start gently
+ *   restOffset  optional (version 5, one-population recipes): the controllers' joint outputs are
+ *            offsets from the rest pose scaled by it (hyperneat/rest-offset.ts), in every stage, so
+ *            NEAT's minimal seed starts near the standing pose; absent: absolute commands
  *   population  genomes per population (NEAT's population size)
  *   restartImprovement  optional: when a population goes on to a new stage, NEAT's records of
  *            improvement start afresh (withImprovementRestarted: species' best fitness, the
@@ -65,6 +69,7 @@ import { MAX_BEFORE, MAX_LEADS, MAX_LEAD_SECONDS } from '../episode/lead.js';
 import { AGGREGATES, type Aggregate } from './robust.js';
 import { validateSimParams } from '../../sim/params.js';
 import { MAX_SOFT_START } from '../hyperneat/soft-start.js';
+import { MAX_REST_OFFSET } from '../hyperneat/rest-offset.js';
 import { LEAD_PATH, stageLeadProblems } from './recipe-leads.js';
 import { stageHandoffProblems } from './recipe-handoff.js';
 
@@ -123,13 +128,14 @@ const StageSchema = v.strictObject({
 
 const RecipeSchema = v.strictObject({
   format: v.literal(RECIPE_FORMAT),
-  version: v.picklist([1, 2, 3, 4] as const),
+  version: v.picklist([1, 2, 3, 4, 5] as const),
   name: v.pipe(v.string(), v.minLength(1), v.maxLength(80)),
   description: v.optional(v.pipe(v.string(), v.maxLength(4000))),
   task: v.optional(v.picklist(BASE_TASKS)),
   populations: v.optional(v.pipe(v.array(v.strictObject({ name: populationName, task: v.picklist(BASE_TASKS) })), v.minLength(2), v.maxLength(4))),
   io: v.picklist(IO_SCHEMES as IoScheme[]),
   softStart: v.optional(real(0, MAX_SOFT_START)),
+  restOffset: v.optional(v.pipe(v.number(), v.finite(), v.gtValue(0), v.maxValue(MAX_REST_OFFSET))),
   population: count(4, 10000),
   restartImprovement: v.optional(v.boolean()),
   stages: v.pipe(v.array(StageSchema), v.minLength(1), v.maxLength(20)),
@@ -196,6 +202,10 @@ export function parseRecipe(input: unknown): Recipe {
     if ((u.minFalls ?? 0) > (u.maxFalls ?? u.starts)) fail(`${at}: minFalls ${u.minFalls} is more than ${u.maxFalls === undefined ? `its ${u.starts} starts` : `maxFalls ${u.maxFalls}`}`);
     if ((u.maxFalls ?? 0) > u.starts) fail(`${at}: maxFalls ${u.maxFalls} is more than its ${u.starts} starts`);
   });
+  if (recipe.restOffset !== undefined) {
+    if (recipe.version < 5) fail('restOffset: needs version 5 of the recipe format');
+    if (recipe.populations) fail('restOffset: is for a recipe of one population (each population of a set would need its own)');
+  }
   if (recipe.populations) {
     if (recipe.task !== undefined) fail('task: a recipe with populations gives each population its task instead');
     recipe.populations.forEach((p, i) => {

@@ -92,6 +92,7 @@ export function stageConfig(recipe: Recipe, k: number, seed: number, generation:
     seconds: s.seconds,
     io: recipe.io,
     ...(softStart ? { softStart } : {}),
+    ...(recipe.restOffset ? { restOffset: recipe.restOffset } : {}),
     ...(s.sim ? { sim: s.sim as TrainConfig['sim'] } : {}),
     ...(s.stallSeconds ? { stallSeconds: s.stallSeconds } : {}),
     ...(s.draws && s.draws > 1 ? { robust: { draws: s.draws, aggregate: s.aggregate ?? 'lowerHalfMean', racing: s.racing ?? true, keep: s.keep ?? 0.5, ...(s.fallFactor !== undefined ? { fallFactor: s.fallFactor } : {}) } } : {}),

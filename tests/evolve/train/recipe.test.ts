@@ -85,10 +85,23 @@ describe('training recipes', () => {
     expect([0, 1, 2].map((k) => stageConfig(staged, k, 1, 0).softStart)).toEqual([0.75, undefined, 0.5]);
   });
 
+  it('gives every stage of a version-5 recipe its rest offset, and refuses one it cannot apply', () => {
+    const r = structuredClone(tiny);
+    (r as { version: number }).version = 5;
+    r.restOffset = 0.2;
+    const parsed = parseRecipe(r);
+    for (const k of [0, 1, 2]) expect(stageConfig(parsed, k, 1, 0).restOffset).toBe(0.2);
+    expect(stageConfig(tiny, 1, 1, 0)).not.toHaveProperty('restOffset');
+    const bad = (patch: (r: Recipe) => void): (() => void) => () => { const b = structuredClone(r); patch(b); parseRecipe(b); };
+    expect(bad((b) => { (b as { version: number }).version = 4; })).toThrow(/restOffset: needs version 5/);
+    expect(bad((b) => { b.restOffset = 0; })).toThrow(/restOffset/);
+    expect(bad((b) => { b.restOffset = 1.5; })).toThrow(/restOffset/);
+  });
+
   it('refuses malformed recipes, naming the field', () => {
     const bad = (patch: (r: Recipe) => void): (() => void) => () => { const r = structuredClone(tiny); patch(r); parseRecipe(r); };
     expect(bad((r) => { r.stages = []; })).toThrow(/stages/);
-    expect(bad((r) => { (r as { version: number }).version = 5; })).toThrow(/version/);
+    expect(bad((r) => { (r as { version: number }).version = 6; })).toThrow(/version/);
     expect(bad((r) => { r.stages[0].advance.maxGenerations = 0; })).toThrow(/maxGenerations/);
     expect(bad((r) => { r.stages[1].sim = { restNoise: 5 }; })).toThrow(/stages\.1\.sim.*restNoise/);
     expect(bad((r) => { r.stages[1].keep = 0; })).toThrow(/stages\.1\.keep/);

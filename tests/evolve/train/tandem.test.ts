@@ -221,6 +221,7 @@ describe('bad leads are refused, naming the stage and the field', () => {
       [(r) => { r.populations!.push({ name: 'turner', task: 'turn_left' }); }, /populations\.2: no stage trains turner/],
       [(r) => { r.stages[3].name = 'stop'; }, /stages\.3\.name: stop is the name of an earlier stage/],
       [(r) => { (r as { version: number }).version = 1; }, /populations: needs version 2/],
+      [(r) => { (r as { version: number }).version = 5; r.restOffset = 0.2; }, /restOffset: is for a recipe of one population/],
     ];
     for (const [patch, want] of cases) expect(bad(patch), String(want)).toThrow(want);
     // A version-1 recipe cannot have a lead either.
