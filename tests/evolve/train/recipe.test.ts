@@ -6,6 +6,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { RecipeRun, parseRecipe, stageConfig, type Recipe, type StageEvent } from '../../../src/evolve/train/recipe.js';
+import { championFile } from '../../../src/evolve/train/champion-file.js';
 import { runAll as runToEnd, tinyRecipe, useSerialEvaluator } from './recipe-fixtures.js';
 
 const tiny = tinyRecipe();
@@ -83,6 +84,23 @@ describe('training recipes', () => {
     r.stages[2].softStart = 0.5;
     const staged = parseRecipe(r);
     expect([0, 1, 2].map((k) => stageConfig(staged, k, 1, 0).softStart)).toEqual([0.75, undefined, 0.5]);
+  });
+
+  it('trains with a version-5 recipe\'s rest offset: its champions are scored and written with it', async () => {
+    const r = structuredClone(tiny);
+    (r as { version: number }).version = 5;
+    r.restOffset = 0.2;
+    r.stages = r.stages.slice(0, 1);
+    const plain = structuredClone(tiny);
+    plain.stages = plain.stages.slice(0, 1);
+    const [withOffset, without] = await Promise.all([runAll(RecipeRun.create(parseRecipe(r), 5)), runAll(RecipeRun.create(parseRecipe(plain), 5))]);
+    const end = (events: StageEvent[]) => events.find((e) => e.kind === 'stage-end')!;
+    const a = end(withOffset), b = end(without);
+    if (a.kind !== 'stage-end' || b.kind !== 'stage-end') throw new Error('no stage end');
+    expect(championFile(a.config, a.champion!, '2026-12-24T00:00:00.000Z').controller.restOffset).toBe(0.2);
+    expect(championFile(b.config, b.champion!, '2026-12-24T00:00:00.000Z').controller).not.toHaveProperty('restOffset');
+    // The same seed and genomes, scored with commands read from the rest pose: other fitness.
+    expect(a.best).not.toBe(b.best);
   });
 
   it('gives every stage of a version-5 recipe its rest offset, and refuses one it cannot apply', () => {
