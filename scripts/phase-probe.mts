@@ -15,7 +15,7 @@ import { SpiderWorld } from '../src/sim/world.js';
 import { SpiderDriver } from '../src/evolve/episode/driver.js';
 import { drivePhysics } from '../src/evolve/drive/drive-session.js';
 import { restController } from '../src/evolve/episode/rest-phenome.js';
-import { Rng, deriveSeed } from '../src/core/rng.js';
+import { startState } from './probe-states.mjs';
 import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 import { nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
 
@@ -38,8 +38,7 @@ const run = (ticks: number) => { for (let t = 0; t < ticks; t++) driver.tick(); 
 for (const phase of values.phases.split(',')) {
   const times: number[] = [];
   for (let s = 1; s <= Number(values.seeds); s++) {
-    const rng = new Rng(deriveSeed(21, s, 3));
-    const walkSeconds = 5 + 15 * rng.next(), standSeconds = 1 + 9 * rng.next();
+    const { walkSeconds, standSeconds, rng } = startState(s);
     driver.reset(s);
     while (!world.inControl) driver.tick();
     driver.use('walk'); run(Math.round(walkSeconds * hz));

@@ -27,6 +27,7 @@ import { restController } from '../src/evolve/episode/rest-phenome.js';
 import { restPoseActions } from '../src/sim/rest-pose.js';
 import { JOINT_SLOT } from '../src/sim/sensors.js';
 import { Rng, deriveSeed } from '../src/core/rng.js';
+import { startState, stopStateWalkSeconds } from './probe-states.mjs';
 import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 
 const { values } = parseArgs({
@@ -64,7 +65,7 @@ function useOpenLoop(x: Float64Array): void {
 
 /** Walks state `s`'s lead, then brakes with `x` or, for null, the set's stander. */
 function stopCost(s: number, x: Float64Array | null): { seconds: number; cost: number } {
-  const walkSeconds = 5 + 15 * new Rng(deriveSeed(21, s, 1)).next(); // stop-probe.mts's draw
+  const walkSeconds = stopStateWalkSeconds(s);
   driver.reset(s);
   while (!world.inControl) driver.tick();
   driver.use('walk');
@@ -85,8 +86,7 @@ function stopCost(s: number, x: Float64Array | null): { seconds: number; cost: n
 
 /** Walks and stands state `s`'s lead, then kicks with `x` before the walker or, for null, starts as the set does. */
 function startCost(s: number, x: Float64Array | null): { seconds: number; cost: number } {
-  const rng = new Rng(deriveSeed(21, s, 3)); // phase-probe.mts's draw
-  const walkSeconds = 5 + 15 * rng.next(), standSeconds = 1 + 9 * rng.next();
+  const { walkSeconds, standSeconds } = startState(s);
   driver.reset(s);
   while (!world.inControl) driver.tick();
   driver.use('walk');

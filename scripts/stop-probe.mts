@@ -15,7 +15,7 @@ import { SpiderDriver, type DriverController } from '../src/evolve/episode/drive
 import { drivePhysics } from '../src/evolve/drive/drive-session.js';
 import { restPhenome } from '../src/evolve/episode/rest-phenome.js';
 import { JOINT_SLOT } from '../src/sim/sensors.js';
-import { Rng, deriveSeed } from '../src/core/rng.js';
+import { stopStateWalkSeconds } from './probe-states.mjs';
 import { DEFAULT_SET, readSet, setControllers } from '../src/cli/drive.js';
 import { nearestRank as q } from '../src/evolve/drive/drive-metrics.js';
 
@@ -35,7 +35,7 @@ for (const [name, brake] of Object.entries(brakes)) {
   const times: number[] = [];
   let falls = 0;
   for (let s = 1; s <= Number(values.seeds); s++) {
-    const walkSeconds = 5 + 15 * new Rng(deriveSeed(21, s, 1)).next();
+    const walkSeconds = stopStateWalkSeconds(s);
     driver.reset(s);
     while (!world.inControl) driver.tick();
     driver.use('walk');
